@@ -3,8 +3,8 @@
 //!
 //! The effective stiffness `K̂ = K + a0·M + a1·C` is factored once per scenario; the step is then
 //! `u' = K̂⁻¹·(p' + M·m + C·c)` with `m = a0·u + a2·v + a3·a` and `c = a1·u + a4·v + a5·a`,
-//! which uses the precomputed gain `G = K̂⁻¹·[M | C]` (`n × 2n`) and the two load columns
-//! `K̂⁻¹·e_axle`: the road enters only at the two axles. The step allocates nothing.
+//! which uses the precomputed gain `G = K̂⁻¹·[M | C | e_front | e_rear]` (`n × (2n + 2)`): the
+//! road enters only at the two axles. The step allocates nothing.
 
 use nalgebra::{DMatrix, DVector};
 
@@ -23,11 +23,8 @@ const BETA: f64 = 0.25;
 pub struct Newmark {
     n: usize,
     dt: f64,
-    /// `K̂⁻¹·[M | C]`, `n × 2n`, column-major: the step is then a sum of independent column
-    /// updates, which vectorises (a row-wise dot product would be a serial reduction).
-    gain: Vec<f64>,
-    /// `K̂⁻¹·e_axle` for the front and rear axle.
-    load_gain: [Vec<f64>; 2],
+    /// `K̂⁻¹·[M | C | e_front | e_rear]` in row blocks (see `GainBlocks`).
+    gain: GainBlocks,
     a0: f64,
     a1: f64,
     a2: f64,
@@ -56,22 +53,16 @@ impl Newmark {
         let chol = k_hat.cholesky().ok_or_else(|| {
             ScenarioError::Numerical("effective stiffness is not positive definite".into())
         })?;
-        let mut blocks = DMatrix::zeros(n, 2 * n);
-        blocks.view_mut((0, 0), (n, n)).copy_from(m);
-        blocks.view_mut((0, n), (n, n)).copy_from(c);
-        let g = chol.solve(&blocks);
-        let gain = g.as_slice().to_vec();
-        let column = |chol: &nalgebra::Cholesky<f64, nalgebra::Dyn>, dof: usize| {
-            let mut e = DVector::zeros(n);
-            e[dof] = 1.0;
-            chol.solve(&e).as_slice().to_vec()
-        };
+        let mut rhs = DMatrix::zeros(n, 2 * n + 2);
+        rhs.view_mut((0, 0), (n, n)).copy_from(m);
+        rhs.view_mut((0, n), (n, n)).copy_from(c);
         let axles = model.vehicle.axle_dofs();
+        rhs[(axles[0], 2 * n)] = 1.0;
+        rhs[(axles[1], 2 * n + 1)] = 1.0;
         Ok(Self {
             n,
             dt,
-            load_gain: [column(&chol, axles[0]), column(&chol, axles[1])],
-            gain,
+            gain: GainBlocks::new(&chol.solve(&rhs)),
             a0,
             a1,
             a2,
@@ -86,6 +77,63 @@ impl Newmark {
     /// The time step, s.
     pub fn dt(&self) -> f64 {
         self.dt
+    }
+}
+
+/// Rows of a gain block: its outputs stay in registers while the columns stream past.
+const BLOCK: usize = 8;
+
+/// A dense `rows × cols` matrix stored for a fast product with a vector: rows in blocks of
+/// `BLOCK` (the last one zero-padded), each block column-major and contiguous. The product is
+/// then, per block, a stream of whole-column multiply-adds into `BLOCK` accumulators, with no
+/// load or store of the output inside the loop (a plain column-major product reloads and stores
+/// every output once per column, which costs more than the arithmetic at this size).
+#[derive(Clone, Debug)]
+struct GainBlocks {
+    rows: usize,
+    cols: usize,
+    /// Block `b`, column `j`, row `r` at `(b·cols + j)·BLOCK + r`.
+    data: Vec<f64>,
+}
+
+impl GainBlocks {
+    fn new(m: &DMatrix<f64>) -> Self {
+        let (rows, cols) = m.shape();
+        let blocks = rows.div_ceil(BLOCK);
+        let mut data = vec![0.0; blocks * cols * BLOCK];
+        for b in 0..blocks {
+            for j in 0..cols {
+                for r in 0..BLOCK.min(rows - b * BLOCK) {
+                    data[(b * cols + j) * BLOCK + r] = m[(b * BLOCK + r, j)];
+                }
+            }
+        }
+        Self { rows, cols, data }
+    }
+
+    /// Rows rounded up to whole blocks: the length `apply` writes.
+    fn padded_rows(&self) -> usize {
+        self.rows.div_ceil(BLOCK) * BLOCK
+    }
+
+    /// `out = self · x`, with `x.len() == cols` and `out.len() == padded_rows()`; the padded
+    /// rows come out 0.
+    fn apply(&self, x: &[f64], out: &mut [f64]) {
+        assert_eq!(x.len(), self.cols);
+        assert_eq!(out.len(), self.padded_rows());
+        for (block, out) in self
+            .data
+            .chunks_exact(self.cols * BLOCK)
+            .zip(out.chunks_exact_mut(BLOCK))
+        {
+            let mut acc = [0.0; BLOCK];
+            for (column, &xj) in block.chunks_exact(BLOCK).zip(x) {
+                for r in 0..BLOCK {
+                    acc[r] += column[r] * xj;
+                }
+            }
+            out.copy_from_slice(&acc);
+        }
     }
 }
 
@@ -123,10 +171,10 @@ pub struct Simulation {
     u: Vec<f64>,
     v: Vec<f64>,
     a: Vec<f64>,
+    /// The next displacement, padded to whole row blocks of the gain.
     u_next: Vec<f64>,
-    /// Scratch: `a0·u + a2·v + a3·a` and `a1·u + a4·v + a5·a`.
-    inertia: Vec<f64>,
-    viscous: Vec<f64>,
+    /// Scratch: the gain's input `[a0·u + a2·v + a3·a, a1·u + a4·v + a5·a, p_front, p_rear]`.
+    input: Vec<f64>,
     speed: f64,
     wheelbase: f64,
     contact_length: f64,
@@ -157,6 +205,7 @@ impl Simulation {
         let stepper = Newmark::new(model, dt)?;
         let statics = Statics::solve(model)?;
         let n = stepper.n;
+        let u_next = vec![0.0; stepper.gain.padded_rows()];
         let brace_form = |i: usize| {
             let o = model.brace_force(i);
             (o.displacement, o.velocity)
@@ -167,9 +216,8 @@ impl Simulation {
             u: vec![0.0; n],
             v: vec![0.0; n],
             a: vec![0.0; n],
-            u_next: vec![0.0; n],
-            inertia: vec![0.0; n],
-            viscous: vec![0.0; n],
+            u_next,
+            input: vec![0.0; 2 * n + 2],
             speed: model.scenario.run.speed,
             wheelbase: model.vehicle.params.wheelbase,
             contact_length: model.contact_length,
@@ -244,27 +292,27 @@ impl Simulation {
         let rear_next = self.rear_position + self.speed * self.stepper.dt;
         let p = self.road_loads(road, rear_next);
         let st = &self.stepper;
-        for i in 0..n {
-            self.u_next[i] = p[0] * st.load_gain[0][i] + p[1] * st.load_gain[1][i];
+        let (inertia, rest) = self.input.split_at_mut(n);
+        let (viscous, loads) = rest.split_at_mut(n);
+        // Zipped slices rather than indices, so that these loops vectorise without bounds checks.
+        let state = self.u.iter().zip(&self.v).zip(&self.a);
+        for ((m, c), ((&u, &v), &a)) in inertia.iter_mut().zip(viscous.iter_mut()).zip(state) {
+            *m = st.a0 * u + st.a2 * v + st.a3 * a;
+            *c = st.a1 * u + st.a4 * v + st.a5 * a;
         }
-        for i in 0..n {
-            let (u, v, a) = (self.u[i], self.v[i], self.a[i]);
-            self.inertia[i] = st.a0 * u + st.a2 * v + st.a3 * a;
-            self.viscous[i] = st.a1 * u + st.a4 * v + st.a5 * a;
+        loads.copy_from_slice(&p);
+        st.gain.apply(&self.input, &mut self.u_next);
+        let state = self
+            .u
+            .iter_mut()
+            .zip(self.v.iter_mut())
+            .zip(self.a.iter_mut());
+        for (((u, v), a), &u_next) in state.zip(&self.u_next) {
+            let a_new = st.a0 * (u_next - *u) - st.a2 * *v - st.a3 * *a;
+            *v += st.a6 * *a + st.a7 * a_new;
+            *a = a_new;
+            *u = u_next;
         }
-        let state = self.inertia.iter().chain(&self.viscous);
-        for (column, &x) in st.gain.chunks_exact(n).zip(state) {
-            for (next, g) in self.u_next.iter_mut().zip(column) {
-                *next += g * x;
-            }
-        }
-        for i in 0..n {
-            let a_new =
-                st.a0 * (self.u_next[i] - self.u[i]) - st.a2 * self.v[i] - st.a3 * self.a[i];
-            self.v[i] += st.a6 * self.a[i] + st.a7 * a_new;
-            self.a[i] = a_new;
-        }
-        std::mem::swap(&mut self.u, &mut self.u_next);
         self.time = t_next;
         self.rear_position = rear_next;
         self.update_forces();
@@ -429,5 +477,29 @@ impl RunningStats {
         }
         let m = self.mean();
         (self.sum_sq / self.count as f64 - m * m).max(0.0).sqrt()
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The blocked product equals nalgebra's for every row count around the block size,
+    /// with the padded rows left at zero.
+    #[test]
+    fn gain_blocks_multiply_like_the_dense_matrix() {
+        for rows in 1..=3 * BLOCK + 1 {
+            let cols = rows + 3;
+            let m = DMatrix::from_fn(rows, cols, |i, j| ((i * 7 + j * 13) % 11) as f64 - 5.0);
+            let x = DVector::from_fn(cols, |j, _| 0.5 + j as f64 * 0.25);
+            let g = GainBlocks::new(&m);
+            let mut out = vec![f64::NAN; g.padded_rows()];
+            g.apply(x.as_slice(), &mut out);
+            let expected = &m * &x;
+            for i in 0..rows {
+                assert!((out[i] - expected[i]).abs() <= 1e-12 * expected[i].abs().max(1.0));
+            }
+            assert!(out[rows..].iter().all(|&y| y == 0.0));
+        }
     }
 }
