@@ -156,6 +156,69 @@ fn simulate_writes_one_row_per_step() {
     std::fs::remove_dir_all(&dir).ok();
 }
 
+#[test]
+fn road_json_identifies_the_realisation_and_its_csv_has_its_statistics() {
+    let b = json(&["road", "--json"]);
+    let digest = b["digest"].as_str().unwrap();
+    assert!(digest.len() == 16 && digest.chars().all(|c| c.is_ascii_hexdigit()));
+    // The amplitudes are exact band integrals, so the grid RMS is the band's σ.
+    let (rms, band) = (
+        b["rms_height_m"].as_f64().unwrap(),
+        b["band_rms_m"].as_f64().unwrap(),
+    );
+    assert!((rms / band - 1.0).abs() < 1e-9, "{rms} vs {band}");
+    // Deterministic per seed; another seed or grade is another road (same grid).
+    assert_eq!(json(&["road", "--json"])["digest"], b["digest"]);
+    let seed = json(&["road", "--json", "--seed", "2"]);
+    let grade = json(&["road", "--json", "--grade", "D"]);
+    assert_ne!(seed["digest"], b["digest"]);
+    assert_ne!(grade["digest"], b["digest"]);
+    assert_eq!(seed["grid_points"], b["grid_points"]);
+    // Grade D is two classes rougher than B: 4² in Gd(n0), so 4 in RMS height.
+    let ratio = grade["rms_height_m"].as_f64().unwrap() / rms;
+    assert!((ratio - 4.0).abs() < 1e-9, "{ratio}");
+    // The shortest period is 10/nmin; a longer one is asked for with --length.
+    assert!((b["period_m"].as_f64().unwrap() - 10.0 / 0.011).abs() < 1e-6);
+    let long = json(&["road", "--json", "--length", "5000"]);
+    assert!(long["period_m"].as_f64().unwrap() >= 5000.0);
+
+    let dir = std::env::temp_dir().join(format!("beamride-road-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let path = dir.join("road.csv");
+    let out = beamride(&[
+        "road",
+        "--band-min",
+        "0.05",
+        "--out",
+        path.to_str().unwrap(),
+    ]);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let text = std::fs::read_to_string(&path).unwrap();
+    let rows: Vec<Vec<f64>> = text
+        .lines()
+        .skip(1)
+        .map(|l| l.split(',').map(|x| x.parse().unwrap()).collect())
+        .collect();
+    let summary = json(&["road", "--json", "--band-min", "0.05"]);
+    assert_eq!(rows.len() as u64, summary["grid_points"].as_u64().unwrap());
+    let mean_square = rows.iter().map(|r| r[1] * r[1]).sum::<f64>() / rows.len() as f64;
+    let band_rms = summary["band_rms_m"].as_f64().unwrap();
+    assert!((mean_square.sqrt() / band_rms - 1.0).abs() < 1e-6);
+    // The slope integrates to the height: trapezoidal rule over one grid step.
+    let dx = rows[1][0] - rows[0][0];
+    let worst = rows
+        .windows(2)
+        .map(|w| (w[1][1] - w[0][1] - 0.5 * dx * (w[0][2] + w[1][2])).abs())
+        .fold(0.0, f64::max);
+    assert!(worst < 1e-3 * band_rms, "slope vs height: {worst}");
+    std::fs::remove_dir_all(&dir).ok();
+    fails_naming(&["road", "--length", "-5"], "--length");
+}
+
 fn fails_naming(args: &[&str], field: &str) {
     let out = beamride(args);
     assert!(!out.status.success(), "beamride {args:?} should fail");

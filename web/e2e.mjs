@@ -2,7 +2,8 @@
 // playwright-core. For each case it loads the page from a local server, waits for the wasm to
 // start, and checks: no console errors, a canvas that is not blank, and that the app's exported
 // state (scenario + stationary RMS) equals what the native `beamride rms --json` prints for the
-// same scenario (the app's TOML fed to `--scenario`).
+// same scenario (the app's TOML fed to `--scenario`), and that the road it drives on is the one
+// `beamride road --json` builds for that scenario, bit for bit (the same digest of every sample).
 //
 // Environment: BEAMRIDE_DIST (the built page, default $CARGO_TARGET_DIR/web/dist),
 // BEAMRIDE_BIN (the native binary, default $CARGO_TARGET_DIR/debug/beamride), CHROMIUM
@@ -73,11 +74,12 @@ function colourCount(png) {
   return seen.size;
 }
 
-function nativeReport(toml) {
+/** What the native binary prints for `command --json --scenario FILE` with the app's TOML. */
+function native(command, toml) {
   const dir = mkdtempSync(join(tmpdir(), "beamride-e2e-"));
   const file = join(dir, "scenario.toml");
   writeFileSync(file, toml);
-  return JSON.parse(execFileSync(bin, ["rms", "--json", "--scenario", file], { encoding: "utf8" }));
+  return execFileSync(bin, [command, "--json", "--scenario", file], { encoding: "utf8" }).trim();
 }
 
 async function runCase(browser, base, { name, fragment, expect, screenshot, then }) {
@@ -111,12 +113,17 @@ async function runCase(browser, base, { name, fragment, expect, screenshot, then
     const diffs = differences(expect(state.scenario), true);
     check(diffs.length === 0, `scenario as expected ${diffs.join("; ")}`);
   }
-  const native = nativeReport(toml);
+  const nativeRoad = native("road", toml);
+  const road = await page.evaluate(() => window.beamride.beamride_road());
+  check(road === nativeRoad,
+    `road equals native \`beamride road --json\` exactly (digest ${JSON.parse(nativeRoad).digest})` +
+    (road === nativeRoad ? "" : `\n     app:    ${road}\n     native: ${nativeRoad}`));
+  const nativeRms = JSON.parse(native("rms", toml));
   largest = { value: 0, path: "" };
-  const diffs = differences(state, native);
+  const diffs = differences(state, nativeRms);
   check(diffs.length === 0,
-    `exported state equals native \`beamride rms --json\` (${Object.keys(native).length} keys, ` +
-    `${native.points.length} points, rel. tol. ${RELATIVE_TOLERANCE})` +
+    `exported state equals native \`beamride rms --json\` (${Object.keys(nativeRms).length} keys, ` +
+    `${nativeRms.points.length} points, rel. tol. ${RELATIVE_TOLERANCE})` +
     (diffs.length ? `\n     ${diffs.slice(0, 10).join("\n     ")}` : ""));
   console.log(`     largest relative difference ${largest.value.toExponential(2)} at ${largest.path}`);
   const frame = JSON.parse(await page.evaluate(() => window.beamride.beamride_frame_time()));
@@ -126,7 +133,7 @@ async function runCase(browser, base, { name, fragment, expect, screenshot, then
     `${frame.steps} steps in the last frame)`);
   frameTimes.push({ name, ...frame });
   console.log(`     #1 disp RMS ${(1e3 * state.points[0].disp).toFixed(4)} mm (app) vs ` +
-    `${(1e3 * native.points[0].disp).toFixed(4)} mm (native)`);
+    `${(1e3 * nativeRms.points[0].disp).toFixed(4)} mm (native)`);
   check(errors.length === 0, `no console errors${errors.length ? ": " + errors.join(" | ") : ""}`);
   await page.close();
   return state;

@@ -358,6 +358,11 @@ impl Live {
         [s[0] + d[0] < 0.0, s[1] + d[1] < 0.0]
     }
 
+    /// The road's summary as `beamride road --json` prints it, character for character.
+    pub fn road_json(&self) -> String {
+        serde_json::to_string(&self.road.summary()).unwrap_or_default()
+    }
+
     /// The scenario and its stationary RMS in the shape `beamride rms --json` prints.
     pub fn state_json(&self) -> serde_json::Value {
         let r = &self.report;

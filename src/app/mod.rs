@@ -48,8 +48,26 @@ const MAX_STEPS_PER_FRAME: usize = 2000;
 const SWEEP_BUDGET: Duration = Duration::from_micros(1500);
 
 thread_local! {
-    static EXPORTED: RefCell<(String, String)> = const { RefCell::new((String::new(), String::new())) };
+    static EXPORTED: RefCell<Exported> = const { RefCell::new(Exported::EMPTY) };
     static FRAME_TIME: std::cell::Cell<[f64; 7]> = const { std::cell::Cell::new([0.0; 7]) };
+}
+
+/// What the page can read of the app (see `web.rs`).
+struct Exported {
+    /// [`Live::state_json`].
+    state: String,
+    /// The scenario as TOML.
+    toml: String,
+    /// [`Live::road_json`].
+    road: String,
+}
+
+impl Exported {
+    const EMPTY: Self = Self {
+        state: String::new(),
+        toml: String::new(),
+        road: String::new(),
+    };
 }
 
 /// The frame-time readout as JSON: smoothed and worst app frame time, simulation time per
@@ -71,12 +89,18 @@ pub fn exported_frame_time() -> String {
 /// The current scenario and its stationary RMS as JSON, in the shape of `beamride rms --json`
 /// (empty before the first frame).
 pub fn exported_state() -> String {
-    EXPORTED.with(|e| e.borrow().0.clone())
+    EXPORTED.with(|e| e.borrow().state.clone())
 }
 
 /// The current scenario as TOML.
 pub fn exported_toml() -> String {
-    EXPORTED.with(|e| e.borrow().1.clone())
+    EXPORTED.with(|e| e.borrow().toml.clone())
+}
+
+/// The road's summary as JSON, in the shape of `beamride road --json` (its digest identifies the
+/// realisation bit for bit).
+pub fn exported_road() -> String {
+    EXPORTED.with(|e| e.borrow().road.clone())
 }
 
 /// The app.
@@ -199,9 +223,12 @@ impl BeamrideApp {
             return;
         }
         self.exported_revision = Some(self.live.revision);
-        let json = self.live.state_json().to_string();
-        let toml = self.live.scenario.to_toml();
-        EXPORTED.with(|e| *e.borrow_mut() = (json, toml));
+        let exported = Exported {
+            state: self.live.state_json().to_string(),
+            toml: self.live.scenario.to_toml(),
+            road: self.live.road_json(),
+        };
+        EXPORTED.with(|e| *e.borrow_mut() = exported);
     }
 
     /// Advances the animation by `wall_dt` seconds of wall-clock time (scaled by the playback

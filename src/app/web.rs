@@ -65,6 +65,12 @@ pub fn beamride_scenario_toml() -> String {
     super::exported_toml()
 }
 
+/// The road's summary as JSON (what `beamride road --json` prints, digest included).
+#[wasm_bindgen]
+pub fn beamride_road() -> String {
+    super::exported_road()
+}
+
 /// The frame-time readout as JSON (`frame_ms`, `worst_frame_ms`, `simulation_ms`, `steps`).
 #[wasm_bindgen]
 pub fn beamride_frame_time() -> String {

@@ -40,6 +40,9 @@ enum Command {
     /// Time histories of a Newmark run as CSV: the road under each tyre, every DOF and the three
     /// points (displacement, velocity, acceleration), one row per step.
     Simulate(SimulateArgs),
+    /// The road realisation of a scenario's grade, band and seed: its period, grid, RMS height
+    /// and digest (the fingerprint the web app shows too), optionally the profile as CSV.
+    Road(RoadArgs),
     /// A parameter study of the paper (contact length, speed, grade, brace stiffness) as
     /// DIR/<study>.csv and DIR/<study>.svg.
     Study(study::StudyArgs),
@@ -170,6 +173,23 @@ struct SimulateArgs {
     out: PathBuf,
 }
 
+#[derive(Debug, Args)]
+#[command(allow_negative_numbers = true)]
+struct RoadArgs {
+    #[command(flatten)]
+    scenario: ScenarioArgs,
+    /// Shortest period of the realisation, m (default 0: the shortest allowed, 10/nmin, which is
+    /// the road the web app drives on).
+    #[arg(long, value_name = "M", default_value_t = 0.0)]
+    length: f64,
+    /// Write the profile at the grid points as CSV: position, height, slope.
+    #[arg(long, value_name = "FILE.csv")]
+    out: Option<PathBuf>,
+    /// Print one JSON object instead of a table.
+    #[arg(long)]
+    json: bool,
+}
+
 fn parse_grade(s: &str) -> Result<RoadClass, String> {
     s.parse()
 }
@@ -251,6 +271,7 @@ fn run(cli: Cli) -> anyhow::Result<()> {
         Command::Rms(a) => rms(&a),
         Command::Modes(a) => modes(&a),
         Command::Simulate(a) => simulate(&a),
+        Command::Road(a) => road(&a),
         Command::Study(a) => study::study(&a),
         Command::Paper(a) => study::paper(&a),
         Command::ContactLength(a) => study::contact_length(&a),
@@ -455,6 +476,54 @@ pub fn dof_names(model: &Model) -> Vec<String> {
     }
     names.extend(["yv", "thetav", "y1", "y2"].map(String::from));
     names
+}
+
+fn road(a: &RoadArgs) -> anyhow::Result<()> {
+    let s = a.scenario.build()?;
+    if !(a.length.is_finite() && (0.0..=1e7).contains(&a.length)) {
+        anyhow::bail!("--length = {} is out of range: 0 to 1e7 m", a.length);
+    }
+    let road = RoadProfile::generate(&s.road, a.length);
+    if let Some(out) = &a.out {
+        let file = std::fs::File::create(out)
+            .with_context(|| format!("cannot create {}", out.display()))?;
+        let mut w = csv::Writer::from_writer(std::io::BufWriter::new(file));
+        w.write_record(["x_m", "height_m", "slope"])?;
+        for (x, _) in road.grid_heights() {
+            let r = road.point(x);
+            w.write_record([
+                format!("{x}"),
+                format!("{:e}", r.height),
+                format!("{:e}", r.slope),
+            ])?;
+        }
+        w.flush()?;
+    }
+    let r = road.summary();
+    if a.json {
+        outln!("{}", serde_json::to_string(&r)?);
+    } else {
+        outln!(
+            "road grade {} seed {}, band {}..{} cycles/m",
+            r.grade,
+            r.seed,
+            r.band_min,
+            r.band_max
+        );
+        outln!(
+            "period {:.3} m on {} grid points ({:.4} m apart)",
+            r.period_m,
+            r.grid_points,
+            r.grid_spacing_m
+        );
+        outln!(
+            "RMS height {:.6e} m (band integral: {:.6e} m)",
+            r.rms_height_m,
+            r.band_rms_m
+        );
+        outln!("digest {}", r.digest);
+    }
+    Ok(())
 }
 
 fn simulate(a: &SimulateArgs) -> anyhow::Result<()> {

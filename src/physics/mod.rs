@@ -18,6 +18,7 @@ pub mod beam;
 pub mod braces;
 pub mod contact;
 pub mod error;
+pub mod fft;
 pub mod integrator;
 pub mod modal;
 pub mod observables;

@@ -8,13 +8,13 @@
 //! road's slope, curvature and running integral; between grid points a cubic Hermite interpolant
 //! gives the road at any position, and the running integral gives the footprint average exactly.
 //!
-//! Portability: the phases (ChaCha8), amplitudes and the spectrum fed to the FFT are the same
-//! bits natively and in wasm, and rustfft runs its scalar code on both. The FFT's own twiddle
-//! factors, however, come from the platform's `cos`/`sin` (glibc natively, the musl-derived
-//! libm in wasm), which differ in the last bit for about 6 % of the angles, so the synthesised
-//! heights agree to round-off (~1e-16 relative), not bit for bit.
+//! Portability: the same seed gives the same road natively and in wasm, bit for bit. The phases
+//! (ChaCha8) and amplitudes are IEEE arithmetic, the trigonometry is libm's (pure Rust), and the
+//! inverse FFT is rustfft's scalar code with platform-independent twiddles (see `fft`).
+//! [`RoadProfile::digest`] fingerprints a realisation so the two builds can be compared.
 
 use std::f64::consts::PI;
+use std::hash::Hasher;
 use std::str::FromStr;
 
 use num_complex::Complex64;
@@ -145,6 +145,10 @@ pub struct RoadProfile {
     /// Unit-roughness samples per grid point: `[R, r, r', r'']` (running integral, height,
     /// slope, curvature).
     samples: Vec<[f64; 4]>,
+    /// FNV-1a of the grid spacing and every sample's bits (see `digest`).
+    samples_digest: u64,
+    /// Mean square of the unit-roughness heights over the grid.
+    unit_mean_square: f64,
     harmonics: Vec<Harmonic>,
     obstacle: Option<Obstacle>,
 }
@@ -191,6 +195,16 @@ impl RoadProfile {
         }
 
         let samples = synthesise(&harmonics, points, dn);
+        let samples_digest = {
+            let mut hasher = fnv::FnvHasher::default();
+            hasher.write(&dx.to_bits().to_le_bytes());
+            for x in samples.iter().flatten() {
+                hasher.write(&x.to_bits().to_le_bytes());
+            }
+            hasher.finish()
+        };
+        let unit_mean_square =
+            samples.iter().map(|v| v[1] * v[1]).sum::<f64>() / samples.len() as f64;
         Self {
             grade: params.grade,
             scale: params.grade.roughness().sqrt(),
@@ -199,6 +213,8 @@ impl RoadProfile {
             period,
             dx,
             samples,
+            samples_digest,
+            unit_mean_square,
             harmonics,
             obstacle: params.obstacle.clone(),
         }
@@ -261,6 +277,33 @@ impl RoadProfile {
             .iter()
             .enumerate()
             .map(move |(j, v)| (j as f64 * self.dx, scale * v[1]))
+    }
+
+    /// What identifies and characterises this realisation (what `beamride road --json` prints
+    /// and the web app exports).
+    pub fn summary(&self) -> RoadSummary {
+        RoadSummary {
+            grade: self.grade,
+            seed: self.seed,
+            band_min: self.band.0,
+            band_max: self.band.1,
+            period_m: self.period,
+            grid_points: self.samples.len(),
+            grid_spacing_m: self.dx,
+            rms_height_m: self.scale * self.unit_mean_square.sqrt(),
+            band_rms_m: self.grade.band_variance(self.band.0, self.band.1).sqrt(),
+            digest: self.digest(),
+        }
+    }
+
+    /// A fingerprint of the realisation, as 16 hex digits: FNV-1a over the bits of the grid
+    /// spacing and every grid sample (hashed once, when the road is built), then of the grade's
+    /// scale. Equal digests natively and in wasm mean the same road, bit for bit.
+    pub fn digest(&self) -> String {
+        let mut hasher = fnv::FnvHasher::default();
+        hasher.write(&self.samples_digest.to_le_bytes());
+        hasher.write(&self.scale.to_bits().to_le_bytes());
+        format!("{:016x}", hasher.finish())
     }
 
     /// The grid cell holding `s` and the cubic Hermite basis there. The grid length is a power
@@ -343,6 +386,32 @@ impl RoadProfile {
     }
 }
 
+/// Summary of a road realisation.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct RoadSummary {
+    /// ISO 8608 class.
+    pub grade: RoadClass,
+    /// Seed of the phases.
+    pub seed: u64,
+    /// Band, cycles/m.
+    pub band_min: f64,
+    /// Band, cycles/m.
+    pub band_max: f64,
+    /// Period of the realisation, m.
+    pub period_m: f64,
+    /// Grid points per period.
+    pub grid_points: usize,
+    /// Grid spacing, m.
+    pub grid_spacing_m: f64,
+    /// RMS height over the grid, m (equals `band_rms_m` up to round-off: the amplitudes are
+    /// exact band integrals).
+    pub rms_height_m: f64,
+    /// `√∫Gd dn` over the band, m.
+    pub band_rms_m: f64,
+    /// [`RoadProfile::digest`].
+    pub digest: String,
+}
+
 /// A grid cell and the cubic Hermite basis `[h00, dx·h10, h01, dx·h11]` at a point in it.
 struct Cell {
     a: usize,
@@ -353,8 +422,6 @@ struct Cell {
 /// Evaluates `[R, r, r', r'']` of the harmonics on `points` grid points by two packed inverse
 /// FFTs (each packs two real signals as real and imaginary part).
 fn synthesise(harmonics: &[Harmonic], points: usize, dn: f64) -> Vec<[f64; 4]> {
-    let mut planner = rustfft::FftPlanner::<f64>::new();
-    let fft = planner.plan_fft_inverse(points);
     let mut first = vec![Complex64::new(0.0, 0.0); points];
     let mut second = vec![Complex64::new(0.0, 0.0); points];
     let i = Complex64::new(0.0, 1.0);
@@ -376,8 +443,8 @@ fn synthesise(harmonics: &[Harmonic], points: usize, dn: f64) -> Vec<[f64; 4]> {
         pack(&mut first, integral, height);
         pack(&mut second, slope, curvature);
     }
-    fft.process(&mut first);
-    fft.process(&mut second);
+    super::fft::inverse_in_place(&mut first);
+    super::fft::inverse_in_place(&mut second);
     first
         .iter()
         .zip(&second)
@@ -391,7 +458,7 @@ pub fn obstacle_height(o: &Obstacle, s: f64) -> f64 {
     if u <= 0.0 || u >= o.length {
         0.0
     } else {
-        0.5 * o.height * (1.0 - (2.0 * PI * u / o.length).cos())
+        0.5 * o.height * (1.0 - libm::cos(2.0 * PI * u / o.length))
     }
 }
 
@@ -401,12 +468,12 @@ pub fn obstacle_slope(o: &Obstacle, s: f64) -> f64 {
     if u <= 0.0 || u >= o.length {
         0.0
     } else {
-        0.5 * o.height * (2.0 * PI / o.length) * (2.0 * PI * u / o.length).sin()
+        0.5 * o.height * (2.0 * PI / o.length) * libm::sin(2.0 * PI * u / o.length)
     }
 }
 
 /// Running integral of a (1 − cos) obstacle from far behind it, m².
 pub fn obstacle_integral(o: &Obstacle, s: f64) -> f64 {
     let u = (s - o.position).clamp(0.0, o.length);
-    0.5 * o.height * (u - o.length / (2.0 * PI) * (2.0 * PI * u / o.length).sin())
+    0.5 * o.height * (u - o.length / (2.0 * PI) * libm::sin(2.0 * PI * u / o.length))
 }
