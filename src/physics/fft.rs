@@ -53,23 +53,38 @@ fn portable_twiddle(x: f64) -> f64 {
     }
 }
 
-/// In-place inverse FFT (unnormalised, `x_n = Σ X_k·e^{+2πikn/N}`) of a power-of-two length, the
-/// same bits natively and in wasm.
-pub fn inverse_in_place(buffer: &mut [Complex64]) {
-    let n = buffer.len();
-    assert!(
-        n.is_power_of_two() && n.trailing_zeros() <= GRID_BITS as u32,
-        "portable FFT length must be a power of two up to 2^{GRID_BITS}"
-    );
-    let mut planner = rustfft::FftPlanner::<PortableF64>::new();
-    let fft = planner.plan_fft_inverse(n);
-    let mut data: Vec<Complex<PortableF64>> = buffer
-        .iter()
-        .map(|c| Complex::new(PortableF64(c.re), PortableF64(c.im)))
-        .collect();
-    fft.process(&mut data);
-    for (out, c) in buffer.iter_mut().zip(&data) {
-        *out = Complex64::new(c.re.0, c.im.0);
+/// An inverse FFT (unnormalised, `x_n = Σ X_k·e^{+2πikn/N}`) of one power-of-two length, the
+/// same bits natively and in wasm. Planning computes the twiddles, so plan once per length.
+pub struct InverseFft {
+    fft: std::sync::Arc<dyn rustfft::Fft<PortableF64>>,
+}
+
+impl InverseFft {
+    /// Plans the transform of length `n`, a power of two up to 2^22.
+    pub fn new(n: usize) -> Self {
+        assert!(
+            n.is_power_of_two() && n.trailing_zeros() <= GRID_BITS as u32,
+            "portable FFT length must be a power of two up to 2^{GRID_BITS}"
+        );
+        let fft = rustfft::FftPlanner::<PortableF64>::new().plan_fft_inverse(n);
+        Self { fft }
+    }
+
+    /// Transforms `buffer` (of the planned length) in place.
+    pub fn process(&self, buffer: &mut [Complex64]) {
+        assert_eq!(
+            buffer.len(),
+            self.fft.len(),
+            "buffer length is not the planned length"
+        );
+        let mut data: Vec<Complex<PortableF64>> = buffer
+            .iter()
+            .map(|c| Complex::new(PortableF64(c.re), PortableF64(c.im)))
+            .collect();
+        self.fft.process(&mut data);
+        for (out, c) in buffer.iter_mut().zip(&data) {
+            *out = Complex64::new(c.re.0, c.im.0);
+        }
     }
 }
 
@@ -241,7 +256,7 @@ mod tests {
             .map(|k| Complex64::new((k as f64 * 0.37).sin(), (k as f64 * 0.91).cos()))
             .collect();
         let mut fast = spectrum.clone();
-        inverse_in_place(&mut fast);
+        InverseFft::new(n).process(&mut fast);
         for (m, y) in fast.iter().enumerate() {
             let direct: Complex64 = spectrum
                 .iter()
@@ -261,7 +276,7 @@ mod tests {
             .map(|k| Complex64::from_polar(1.0, libm::sin(k as f64 * 0.7) * 3.0))
             .collect();
         let mut portable = spectrum.clone();
-        inverse_in_place(&mut portable);
+        InverseFft::new(n).process(&mut portable);
         let mut plain = spectrum;
         rustfft::FftPlanner::<f64>::new()
             .plan_fft_inverse(n)

@@ -443,8 +443,9 @@ fn synthesise(harmonics: &[Harmonic], points: usize, dn: f64) -> Vec<[f64; 4]> {
         pack(&mut first, integral, height);
         pack(&mut second, slope, curvature);
     }
-    super::fft::inverse_in_place(&mut first);
-    super::fft::inverse_in_place(&mut second);
+    let fft = super::fft::InverseFft::new(points);
+    fft.process(&mut first);
+    fft.process(&mut second);
     first
         .iter()
         .zip(&second)
