@@ -5,16 +5,10 @@
 use beamride::app::{BeamrideApp, State};
 use beamride::physics::{ContactModel, Scenario};
 use egui::accesskit::Role;
-use egui_kittest::Harness;
 use egui_kittest::kittest::Queryable;
 
-fn harness(app: BeamrideApp) -> Harness<'static, BeamrideApp> {
-    let mut h = Harness::builder()
-        .with_size(egui::vec2(1600.0, 1200.0))
-        .build_ui_state(|ui, app: &mut BeamrideApp| app.frame(ui, 1.0 / 60.0), app);
-    h.run_steps(2);
-    h
-}
+mod common;
+use common::harness;
 
 #[test]
 fn speed_slider_changes_the_scenario_and_the_live_model() {

@@ -6,8 +6,9 @@ use beamride::app::fragment::{from_fragment, to_fragment};
 use beamride::app::{BeamrideApp, State};
 use beamride::physics::scenario::Obstacle;
 use beamride::physics::{ContactModel, RoadClass, Scenario};
-use egui_kittest::Harness;
 use egui_kittest::kittest::Queryable;
+
+mod common;
 
 #[test]
 fn default_state_has_an_empty_fragment() {
@@ -86,10 +87,7 @@ fn a_bad_fragment_shows_the_message_and_the_defaults() {
     let app = BeamrideApp::from_fragment("#speed=fast&grade=D");
     assert_eq!(app.state.scenario, Scenario::default());
     assert!(app.message.is_some());
-    let mut h = Harness::builder()
-        .with_size(egui::vec2(1600.0, 1200.0))
-        .build_ui_state(|ui, app: &mut BeamrideApp| app.frame(ui, 1.0 / 60.0), app);
-    h.run_steps(2);
+    let mut h = common::harness(app);
     // The message names the bad entry and says what is shown instead.
     h.get_by_label_contains("speed=fast");
     h.get_by_label_contains("showing the paper's defaults");

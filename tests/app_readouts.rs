@@ -9,13 +9,8 @@ use egui::accesskit::Role;
 use egui_kittest::Harness;
 use egui_kittest::kittest::Queryable;
 
-fn harness(app: BeamrideApp) -> Harness<'static, BeamrideApp> {
-    let mut h = Harness::builder()
-        .with_size(egui::vec2(1600.0, 1200.0))
-        .build_ui_state(|ui, app: &mut BeamrideApp| app.frame(ui, 1.0 / 60.0), app);
-    h.run_steps(2);
-    h
-}
+mod common;
+use common::harness;
 
 fn assert_table_shows(h: &Harness<'_, BeamrideApp>, scenario: &Scenario) {
     let report = spectral_report(&Model::new(scenario).unwrap(), &[]).unwrap();

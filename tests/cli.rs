@@ -22,6 +22,30 @@ fn json(args: &[&str]) -> Value {
     serde_json::from_slice(&out.stdout).unwrap()
 }
 
+/// Runs the binary with `args` plus `--out FILE.csv` and returns the header and the numeric rows
+/// of the CSV it wrote.
+fn csv_output(args: &[&str]) -> (Vec<String>, Vec<Vec<f64>>) {
+    let dir = std::env::temp_dir().join(format!("beamride-cli-{}-{}", args[0], std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let path = dir.join("out.csv");
+    let mut all = args.to_vec();
+    all.extend(["--out", path.to_str().unwrap()]);
+    let out = beamride(&all);
+    assert!(
+        out.status.success(),
+        "beamride {all:?} failed: {}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let text = std::fs::read_to_string(&path).unwrap();
+    std::fs::remove_dir_all(&dir).ok();
+    let mut lines = text.lines();
+    let header = lines.next().unwrap().split(',').map(String::from).collect();
+    let rows = lines
+        .map(|l| l.split(',').map(|x| x.parse().unwrap()).collect())
+        .collect();
+    (header, rows)
+}
+
 fn point(v: &Value, i: usize, key: &str) -> f64 {
     v["points"][i][key].as_f64().unwrap()
 }
@@ -104,10 +128,7 @@ fn modes_json_are_ascending_and_match_the_element_count() {
 
 #[test]
 fn simulate_writes_one_row_per_step() {
-    let dir = std::env::temp_dir().join(format!("beamride-cli-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
-    let path = dir.join("run.csv");
-    let out = beamride(&[
+    let (header, rows) = csv_output(&[
         "simulate",
         "--duration",
         "2",
@@ -115,26 +136,13 @@ fn simulate_writes_one_row_per_step() {
         "0.005",
         "--warm-up",
         "1",
-        "--out",
-        path.to_str().unwrap(),
     ]);
-    assert!(
-        out.status.success(),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
-    let text = std::fs::read_to_string(&path).unwrap();
-    let mut lines = text.lines();
-    let header: Vec<&str> = lines.next().unwrap().split(',').collect();
     assert_eq!(header[0], "t_s");
     assert!(
-        header.contains(&"road_front_m")
-            && header.contains(&"#3_acc_m_s2")
-            && header.contains(&"thetav")
+        ["road_front_m", "#3_acc_m_s2", "thetav"]
+            .iter()
+            .all(|h| header.iter().any(|x| x == h))
     );
-    let rows: Vec<Vec<f64>> = lines
-        .map(|l| l.split(',').map(|x| x.parse().unwrap()).collect())
-        .collect();
     assert_eq!(rows.len(), 400);
     assert!(
         rows.iter()
@@ -153,7 +161,6 @@ fn simulate_writes_one_row_per_step() {
         worst < 0.2 * scale,
         "rear road lag mismatch {worst} vs {scale}"
     );
-    std::fs::remove_dir_all(&dir).ok();
 }
 
 #[test]
@@ -182,27 +189,8 @@ fn road_json_identifies_the_realisation_and_its_csv_has_its_statistics() {
     let long = json(&["road", "--json", "--length", "5000"]);
     assert!(long["period_m"].as_f64().unwrap() >= 5000.0);
 
-    let dir = std::env::temp_dir().join(format!("beamride-road-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
-    let path = dir.join("road.csv");
-    let out = beamride(&[
-        "road",
-        "--band-min",
-        "0.05",
-        "--out",
-        path.to_str().unwrap(),
-    ]);
-    assert!(
-        out.status.success(),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
-    let text = std::fs::read_to_string(&path).unwrap();
-    let rows: Vec<Vec<f64>> = text
-        .lines()
-        .skip(1)
-        .map(|l| l.split(',').map(|x| x.parse().unwrap()).collect())
-        .collect();
+    let (header, rows) = csv_output(&["road", "--band-min", "0.05"]);
+    assert_eq!(header, ["x_m", "height_m", "slope"]);
     let summary = json(&["road", "--json", "--band-min", "0.05"]);
     assert_eq!(rows.len() as u64, summary["grid_points"].as_u64().unwrap());
     let mean_square = rows.iter().map(|r| r[1] * r[1]).sum::<f64>() / rows.len() as f64;
@@ -215,7 +203,6 @@ fn road_json_identifies_the_realisation_and_its_csv_has_its_statistics() {
         .map(|w| (w[1][1] - w[0][1] - 0.5 * dx * (w[0][2] + w[1][2])).abs())
         .fold(0.0, f64::max);
     assert!(worst < 1e-3 * band_rms, "slope vs height: {worst}");
-    std::fs::remove_dir_all(&dir).ok();
     fails_naming(&["road", "--length", "-5"], "--length");
 }
 

@@ -4,11 +4,8 @@
 # wasm32-unknown-unknown target and wasm-bindgen-cli at the Cargo.lock version, which
 # web/tools.sh installs when missing. An optional wasm-opt pass (Debian's binaryen) runs when WASM_OPT=1.
 set -euo pipefail
-cd "$(dirname "$0")/.."
-ROOT="$PWD"
-TARGET_DIR="${CARGO_TARGET_DIR:-target}"
-case "$TARGET_DIR" in /*) ;; *) TARGET_DIR="$ROOT/$TARGET_DIR" ;; esac
-export CARGO_TARGET_DIR="$TARGET_DIR"
+# shellcheck source=web/env.sh
+source "$(dirname "$0")/env.sh"
 OUT="$TARGET_DIR/web/dist"
 # shellcheck source=web/tools.sh
 source "$ROOT/web/tools.sh"

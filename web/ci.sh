@@ -4,12 +4,8 @@
 # e2e test), builds the page and the native CLI, and runs the browser end-to-end test.
 # Idempotent: each install is skipped when already in place. Honours CARGO_TARGET_DIR.
 set -euo pipefail
-cd "$(dirname "$0")/.."
-ROOT="$PWD"
-TARGET_DIR="${CARGO_TARGET_DIR:-target}"
-case "$TARGET_DIR" in /*) ;; *) TARGET_DIR="$ROOT/$TARGET_DIR" ;; esac
-export CARGO_TARGET_DIR="$TARGET_DIR"
-export PATH="$HOME/.cargo/bin:$PATH"
+# shellcheck source=web/env.sh
+source "$(dirname "$0")/env.sh"
 step() { echo "== web/ci.sh: $*"; }
 
 # 1–2. The wasm target and wasm-bindgen-cli: web/build.sh installs them (web/tools.sh).

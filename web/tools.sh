@@ -2,8 +2,7 @@
 # Installs what building the page needs, each only when missing: the wasm32 target and
 # wasm-bindgen-cli at exactly the version of the wasm-bindgen crate in Cargo.lock (from
 # crates.io; a tool that downloads its own binaries would fail on these machines).
-# Sourced by web/build.sh from the repository root.
-export PATH="$HOME/.cargo/bin:$PATH"
+# Sourced by web/build.sh, after web/env.sh.
 
 # 1. The wasm target.
 if ! rustup target list --installed | grep -qx wasm32-unknown-unknown; then

@@ -1,13 +1,12 @@
 //! The brace-stiffness design chart: RMS at #1, #2, #3 over 1e5–1e10 N/m, everything else as set,
 //! recomputed a few points per frame whenever another setting changes.
 
-use egui_plot::{Legend, Line, Plot, Points, VLine};
 use web_time::Duration;
 
-use super::draw::POINT_COLOURS;
 use super::live::Live;
-use super::quantity::{Quantity, power_of_ten};
+use super::quantity::Quantity;
 use super::sweep::StiffnessSweep;
+use super::sweep_chart::{SweepAxis, sweep_chart_ui};
 
 /// The design-chart view.
 #[derive(Debug, Default)]
@@ -29,43 +28,20 @@ impl DesignChart {
 
     /// Shows the chart.
     pub fn ui(&mut self, ui: &mut egui::Ui, live: &Live, height: f32) {
-        let sweep = &self.sweep.0;
-        ui.horizontal(|ui| {
-            ui.label("Both braces swept over 1e5–1e10 N/m:");
-            self.quantity.ui(ui);
-            if !sweep.done() {
-                ui.label(format!("computing… {:.0} %", 100.0 * sweep.progress()));
-            }
-        });
-        let q = self.quantity;
-        let k_now = live.scenario.braces.front.stiffness;
-        Plot::new("design_chart")
-            .height((height - 30.0).max(80.0))
-            .legend(Legend::default())
-            .x_axis_label("brace stiffness [N/m]")
-            .y_axis_label(q.label())
-            .x_axis_formatter(|m, _| power_of_ten(m.value))
-            .include_y(0.0)
-            .allow_scroll(false)
-            .show(ui, |plot| {
-                for i in 0..3 {
-                    let pts: Vec<[f64; 2]> = sweep
-                        .xs
-                        .iter()
-                        .zip(&sweep.rows)
-                        .filter_map(|(k, r)| r.map(|r| [k.log10(), q.scale() * r[i][q.index()]]))
-                        .collect();
-                    plot.line(Line::new(["#1", "#2", "#3"][i], pts).color(POINT_COLOURS[i]));
-                }
-                plot.vline(VLine::new("current stiffness", k_now.log10()));
-                let here: Vec<[f64; 2]> = live
-                    .report
-                    .points
-                    .iter()
-                    .take(3)
-                    .map(|p| [k_now.log10(), q.scale() * [p.disp, p.vel, p.acc][q.index()]])
-                    .collect();
-                plot.points(Points::new("now", here).radius(4.0));
-            });
+        sweep_chart_ui(
+            ui,
+            &SweepAxis {
+                id: "design_chart",
+                title: "Both braces swept over 1e5–1e10 N/m:",
+                label: "brace stiffness [N/m]",
+                now: "current stiffness",
+                log: true,
+            },
+            &self.sweep.0,
+            &mut self.quantity,
+            live,
+            live.scenario.braces.front.stiffness,
+            height,
+        );
     }
 }

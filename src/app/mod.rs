@@ -6,7 +6,7 @@
 //! - views, one per file, each with a `ui` method: [`controls`], [`scene`] (drawn through
 //!   [`draw`]), [`readouts`], [`time_plot`], [`psd_plot`], [`design_chart`], [`speed_chart`],
 //!   [`modes_view`];
-//! - [`sweep`]: parameter sweeps spread over frames; [`frame_timer`]: the frame-time readout;
+//! - [`sweep`]: parameter sweeps spread over frames, drawn by [`sweep_chart`]; [`frame_timer`]: the frame-time readout;
 //! - `web` (wasm only): entry point, exported state functions, browser file and URL access.
 //!
 //! The app never does physics itself: it edits a scenario and calls [`crate::physics`].
@@ -26,6 +26,7 @@ pub mod sharing;
 pub mod speed_chart;
 pub mod state;
 pub mod sweep;
+pub mod sweep_chart;
 pub mod time_plot;
 #[cfg(target_arch = "wasm32")]
 pub mod web;
