@@ -33,6 +33,31 @@ fn newmark_over_one_road_period_equals_the_exact_average_over_that_road() {
         .collect();
     let discrete = solver.discrete_variances(&RoadInput::of(&model), &obs, road.harmonics());
     let report = newmark_report_on(&model, &road, &[]).unwrap();
+    // The bending moment comes from equilibrium, with a term in Z̈: the time run must agree too.
+    let moments: Vec<_> = points
+        .iter()
+        .map(|(n, x)| model.bending_moment_at(n, *x))
+        .collect();
+    let exact_moments =
+        solver.discrete_variances(&RoadInput::of(&model), &moments, road.harmonics());
+    for (p, d) in report.points.iter().zip(&exact_moments) {
+        let exact = d.rms()[0];
+        if p.name == "#1" {
+            assert_eq!(
+                (p.moment, exact),
+                (0.0, 0.0),
+                "the free end carries no moment"
+            );
+            continue;
+        }
+        let rel = (p.moment - exact).abs() / exact;
+        assert!(
+            rel < 2e-3,
+            "{} moment: {} vs {exact}: {rel:e}",
+            p.name,
+            p.moment
+        );
+    }
     for (p, d) in report.points.iter().zip(&discrete) {
         let exact = d.rms();
         for (q, ours) in [p.disp, p.vel, p.acc].into_iter().enumerate() {

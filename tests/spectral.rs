@@ -5,20 +5,23 @@
 use std::f64::consts::PI;
 
 use beamride::physics::contact::footprint_filter;
-use beamride::physics::observables::paper_points;
+use beamride::physics::observables::{Observable, paper_points};
 use beamride::physics::road::RoadClass;
 use beamride::physics::spectral::{DEFAULT_TOLERANCE, RoadInput, SpectralSolver};
 use beamride::physics::{ContactModel, Model, Scenario};
 use nalgebra::{DMatrix, DVector};
 use num_complex::Complex64;
 
-/// σ² of the deflection at `x` (and of its two rates) by solving `(K − ω²M + iωC)·Z = F` densely
-/// at each of many log-spaced frequencies and integrating by the trapezoid rule in `ln f`.
-fn dense_reference(model: &Model, x: f64, points: usize) -> [f64; 3] {
+/// `∫ g(Z(ω), ω)·Sr(f) df` over the band, with `Z` from solving `(K − ω²M + iωC)·Z = F` densely
+/// at each of many log-spaced frequencies, integrated by the trapezoid rule in `ln f`.
+fn dense_integral<const K: usize>(
+    model: &Model,
+    points: usize,
+    g: impl Fn(&DVector<Complex64>, f64) -> [f64; K],
+) -> [f64; K] {
     let input = RoadInput::of(model);
     let (f_lo, f_hi) = input.frequency_band();
     let n = model.dofs.total;
-    let shape = model.beam.shape_functions(x);
     let tyres = model.vehicle.tyres();
     let axles = model.vehicle.axle_dofs();
     let wheelbase = model.vehicle.params.wheelbase;
@@ -28,7 +31,7 @@ fn dense_reference(model: &Model, x: f64, points: usize) -> [f64; 3] {
         to_c(&model.damping),
         to_c(&model.stiffness),
     );
-    let density = |f: f64| -> [f64; 3] {
+    let density = |f: f64| -> [f64; K] {
         let w = 2.0 * PI * f;
         let iw = Complex64::new(0.0, w);
         let a = &k - &m * Complex64::new(w * w, 0.0) + &c * iw;
@@ -42,23 +45,68 @@ fn dense_reference(model: &Model, x: f64, points: usize) -> [f64; 3] {
             rhs[axles[i]] = (tyres[i].0 + iw * tyres[i].1) * u[i];
         }
         let z = a.lu().solve(&rhs).unwrap();
-        let y: Complex64 = (0..4)
-            .map(|i| z[shape.first_dof + i] * shape.value[i])
-            .sum();
-        let base = y.norm_sqr() * input.time_psd(f) * f;
-        [base, base * w * w, base * w.powi(4)]
+        g(&z, w).map(|v| v * input.time_psd(f) * f)
     };
     let (a, b) = (f_lo.ln(), f_hi.ln());
     let h = (b - a) / (points - 1) as f64;
-    let mut sum = [0.0; 3];
+    let mut sum = [0.0; K];
     for i in 0..points {
         let weight = if i == 0 || i == points - 1 { 0.5 } else { 1.0 };
         let d = density((a + h * i as f64).exp());
-        for q in 0..3 {
+        for q in 0..K {
             sum[q] += weight * h * d[q];
         }
     }
     sum
+}
+
+/// σ² of the deflection at `x` and of its two rates, densely.
+fn dense_reference(model: &Model, x: f64, points: usize) -> [f64; 3] {
+    let shape = model.beam.shape_functions(x);
+    dense_integral(model, points, |z, w| {
+        let y: Complex64 = (0..4)
+            .map(|i| z[shape.first_dof + i] * shape.value[i])
+            .sum();
+        let base = y.norm_sqr();
+        [base, base * w * w, base * w.powi(4)]
+    })
+}
+
+/// σ² of an observable without road terms, `cᵀZ + iω·dᵀZ − ω²·eᵀZ`, densely.
+fn dense_observable(model: &Model, o: &Observable, points: usize) -> f64 {
+    assert_eq!(o.road, [(0.0, 0.0); 2]);
+    let form = |f: &[(usize, f64)], z: &DVector<Complex64>| -> Complex64 {
+        f.iter().map(|&(j, c)| z[j] * c).sum()
+    };
+    dense_integral(model, points, |z, w| {
+        let y = form(&o.displacement, z) + Complex64::new(0.0, w) * form(&o.velocity, z)
+            - w * w * form(&o.acceleration, z);
+        [y.norm_sqr()]
+    })[0]
+}
+
+#[test]
+fn the_bending_moment_matches_a_dense_solve() {
+    // The moment is taken from equilibrium, with coefficients on Z, Ż and Z̈: this checks the
+    // modal solver's acceleration path against the dense solve.
+    let model = Model::new(&Scenario::default()).unwrap();
+    let solver = SpectralSolver::new(&model).unwrap();
+    let l = model.beam.length;
+    let observables: Vec<_> = [l / 4.0, l / 2.0, 0.7 * l]
+        .iter()
+        .map(|&x| model.bending_moment_at("", x))
+        .collect();
+    let result = solver.variances(&RoadInput::of(&model), &observables, DEFAULT_TOLERANCE);
+    for (o, v) in observables.iter().zip(&result.variances) {
+        let reference = dense_observable(&model, o, 60_000);
+        let rel = (v.value[0] - reference).abs() / reference;
+        assert!(
+            rel < 2e-4,
+            "{:?}: {} vs {reference}: {rel:e}",
+            o.quantity,
+            v.value[0]
+        );
+    }
 }
 
 fn check_against_dense(s: &Scenario) {

@@ -419,14 +419,18 @@ impl Simulation {
         self.separation = Separation::default();
     }
 
-    /// Value of an observable now (`cᵀZ + dᵀŻ + road terms`).
+    /// Value of an observable now (`cᵀZ + dᵀŻ + eᵀZ̈ + road terms`).
     pub fn observe(&self, o: &Observable) -> f64 {
         let mut y: f64 = o
             .displacement
             .iter()
             .map(|&(j, c)| c * self.u[j])
             .sum::<f64>()
-            + o.velocity.iter().map(|&(j, c)| c * self.v[j]).sum::<f64>();
+            + o.velocity.iter().map(|&(j, c)| c * self.v[j]).sum::<f64>()
+            + o.acceleration
+                .iter()
+                .map(|&(j, c)| c * self.a[j])
+                .sum::<f64>();
         for w in 0..2 {
             let (e, g) = o.road[w];
             y += e * self.road_now[w].height + g * self.speed * self.road_now[w].slope;

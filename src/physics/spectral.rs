@@ -80,6 +80,8 @@ impl RoadInput {
 struct Projection {
     on_displacement: Vec<Complex64>,
     on_velocity: Vec<Complex64>,
+    /// On the modal coordinates of `Z`; `Z̈ = −ω²·Z` exactly in the frequency domain.
+    on_acceleration: Vec<Complex64>,
     road: [(f64, f64); 2],
     orders: usize,
 }
@@ -152,6 +154,11 @@ impl SpectralSolver {
                     .map(|k| dot(&o.velocity, k) * self.modes.eigenvalues[k])
                     .collect()
             },
+            on_acceleration: if o.acceleration.is_empty() {
+                Vec::new()
+            } else {
+                (0..m).map(|k| dot(&o.acceleration, k)).collect()
+            },
             road: o.road,
             orders: if o.has_derivatives() { 3 } else { 1 },
         }
@@ -191,6 +198,15 @@ impl SpectralSolver {
                 .zip(q)
                 .map(|(a, b)| a * b)
                 .sum::<Complex64>();
+        }
+        if !p.on_acceleration.is_empty() {
+            y -= w
+                * w
+                * p.on_acceleration
+                    .iter()
+                    .zip(q)
+                    .map(|(a, b)| a * b)
+                    .sum::<Complex64>();
         }
         for (wheel, &(e, g)) in p.road.iter().enumerate() {
             if e != 0.0 || g != 0.0 {

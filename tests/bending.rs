@@ -1,0 +1,104 @@
+//! The bending moment from the equilibrium of the beam beyond the section: zero at the free ends,
+//! and closer to the converged moment than the elements' own curvature.
+#![allow(clippy::unwrap_used)]
+
+use beamride::physics::observables::{Observable, Quantity};
+use beamride::physics::spectral::{DEFAULT_TOLERANCE, RoadInput, SpectralSolver};
+use beamride::physics::{Model, Scenario};
+
+/// RMS of each observable, stationary.
+fn rms(model: &Model, observables: &[Observable]) -> Vec<f64> {
+    let solver = SpectralSolver::new(model).unwrap();
+    let r = solver.variances(&RoadInput::of(model), observables, DEFAULT_TOLERANCE * 0.1);
+    r.variances.iter().map(|v| v.rms()[0]).collect()
+}
+
+/// The whole internal moment `EI·(w'' + β·ẇ'')` from the elements' curvature at `x`, averaged
+/// over the two elements that meet there when `x` is a node (the curvature jumps across nodes,
+/// and the mean of the two sides is the more accurate value).
+fn curvature_moment(model: &Model, x: f64) -> Observable {
+    let ei = model.beam.flexural_rigidity;
+    let beta = model.rayleigh.beta;
+    let eps = 1e-9 * model.beam.length;
+    let sides = [x - eps, x + eps].map(|x| model.beam.shape_functions(x));
+    let form = |factor: f64| {
+        sides
+            .iter()
+            .flat_map(|s| (0..4).map(move |i| (s.first_dof + i, 0.5 * factor * s.curvature[i])))
+            .collect()
+    };
+    Observable {
+        name: "curvature".into(),
+        quantity: Quantity::BendingMoment { x },
+        displacement: form(ei),
+        velocity: form(beta * ei),
+        acceleration: Vec::new(),
+        road: [(0.0, 0.0); 2],
+    }
+}
+
+fn model(elements: usize) -> Model {
+    let mut s = Scenario::default();
+    s.beam.elements = elements;
+    Model::new(&s).unwrap()
+}
+
+#[test]
+fn the_free_ends_carry_no_moment() {
+    for elements in [1, 4, 7] {
+        let m = model(elements);
+        let l = m.beam.length;
+        let o = [0.0, l, l / 2.0].map(|x| m.bending_moment_at("", x));
+        let r = rms(&m, &o);
+        // At x = L nothing is beyond the section; at x = 0 everything is, and the model's
+        // global moment balance (consistent mass, brace forces) makes the sum vanish.
+        assert_eq!(r[1], 0.0);
+        assert!(
+            r[0] < 1e-8 * r[2],
+            "{elements} elements: {} vs {}",
+            r[0],
+            r[2]
+        );
+    }
+}
+
+#[test]
+fn equilibrium_moment_converges_fast_and_to_the_curvature_moment() {
+    let fine = model(32);
+    let coarse = model(4);
+    let l = fine.beam.length;
+    // The paper's #2 and #3 (nodes of both meshes), and a section between the braces.
+    for x in [l / 4.0, l / 2.0, 0.6 * l] {
+        let reference = rms(
+            &fine,
+            &[fine.bending_moment_at("", x), curvature_moment(&fine, x)],
+        );
+        // On the fine mesh the two recoveries agree: the reference is the converged moment.
+        assert!(
+            (reference[1] / reference[0] - 1.0).abs() < 2e-3,
+            "x = {x}: fine mesh, equilibrium {} vs curvature {}",
+            reference[0],
+            reference[1]
+        );
+        // With the paper's four elements the equilibrium moment is already within 1 %, the
+        // curvature is not.
+        let both = rms(
+            &coarse,
+            &[
+                coarse.bending_moment_at("", x),
+                curvature_moment(&coarse, x),
+            ],
+        );
+        let (equilibrium, curvature) = (
+            (both[0] / reference[0] - 1.0).abs(),
+            (both[1] / reference[0] - 1.0).abs(),
+        );
+        assert!(
+            equilibrium < 0.01 && equilibrium < curvature,
+            "x = {x}: 4 elements off by {equilibrium:.2e} (equilibrium), {curvature:.2e} (curvature)"
+        );
+        eprintln!(
+            "x = {x:.3}: 4 elements off by {equilibrium:.2e} (equilibrium), {curvature:.2e} (curvature)"
+        );
+    }
+}
