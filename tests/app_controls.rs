@@ -3,7 +3,7 @@
 #![allow(clippy::unwrap_used)]
 
 use beamride::app::{BeamrideApp, State};
-use beamride::physics::{ContactModel, Scenario};
+use beamride::physics::{ContactModel, RoadProfile, Scenario};
 use egui::accesskit::Role;
 use egui_kittest::kittest::Queryable;
 
@@ -65,12 +65,22 @@ fn contact_elements_and_reset_to_paper() {
     assert_eq!(h.state().live.scenario.beam.elements, 8);
     assert_eq!(h.state().live.model.dofs.total, 2 * 9 + 4);
 
+    // The road panel shows the digest `beamride road` prints for the same road; a new road
+    // has another.
+    let digest = |seed: u64| {
+        let mut s = Scenario::default();
+        s.road.seed = seed;
+        RoadProfile::generate(&s.road, 0.0).digest()[..8].to_owned()
+    };
+    let before = digest(Scenario::default().road.seed);
+    h.get_by_label_contains(&format!("digest {before}"));
     h.get_by_label("New road").click();
     h.run_steps(2);
-    assert_ne!(
-        h.state().live.scenario.road.seed,
-        Scenario::default().road.seed
-    );
+    let seed = h.state().live.scenario.road.seed;
+    assert_ne!(seed, Scenario::default().road.seed);
+    let after = digest(seed);
+    assert_ne!(after, before);
+    h.get_by_label_contains(&format!("digest {after}"));
 
     h.get_by_label("Reset to paper").click();
     h.run_steps(2);

@@ -230,6 +230,18 @@ fn road_ui(ui: &mut Ui, s: &mut Scenario, live: &Live) {
             s.road.seed = next_seed(s.road.seed);
         }
     });
+    let road = live.road.summary();
+    ui.weak(format!(
+        "{:.0} m of road, repeating; RMS height {:.1} mm; digest {}",
+        road.period_m,
+        1e3 * road.rms_height_m,
+        &road.digest[..8]
+    ))
+    .on_hover_text(format!(
+        "`beamride road --scenario FILE.toml` prints digest {} for this scenario: the page and \
+         the command line drive on the same road, bit for bit",
+        road.digest
+    ));
     let mut on = s.road.obstacle.is_some();
     if ui
         .checkbox(&mut on, "obstacle")
