@@ -16,11 +16,18 @@ use beamride::physics::studies::{Study, Sweep, run_study, study_row};
 use nalgebra::DMatrix;
 use num_complex::Complex64;
 
-/// Every RMS a report carries, in a fixed order.
+/// Every RMS a report carries, in a fixed order, except the bending moment at the beam's free
+/// ends, which is exactly 0 whatever the input (checked here).
 fn all_rms(r: &Report) -> Vec<f64> {
+    let length = Scenario::default().beam.length;
     let mut v = Vec::new();
     for p in &r.points {
-        v.extend([p.disp, p.vel, p.acc, p.moment]);
+        v.extend([p.disp, p.vel, p.acc]);
+        if p.x == 0.0 || p.x == length {
+            assert_eq!(p.moment, 0.0, "moment at the free end {}", p.name);
+        } else {
+            v.push(p.moment);
+        }
     }
     v.extend(r.braces.iter().chain(&r.tyres).map(|f| f.rms));
     v
