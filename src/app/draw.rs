@@ -153,50 +153,46 @@ pub fn vehicle(
     // Body: deck and cab, following bounce and pitch.
     let rear_end = axles[1] - REAR_OVERHANG;
     let deck_front = CAB.0 - 0.05;
-    let deck: Vec<Pos2> = [
-        (rear_end, BODY_BOTTOM),
-        (deck_front, BODY_BOTTOM),
-        (deck_front, BODY_TOP),
-        (rear_end, BODY_TOP),
-    ]
-    .iter()
-    .map(|&(d, y)| to(d, y + body_at(d)))
-    .collect();
-    painter.add(Shape::convex_polygon(
-        deck,
+    // A polygon of the body, its corners as (distance ahead of the centre of mass, height).
+    let body_polygon = |corners: &[(f64, f64)], fill: Color32, stroke: Stroke| {
+        let points: Vec<Pos2> = corners
+            .iter()
+            .map(|&(d, y)| to(d, y + body_at(d)))
+            .collect();
+        painter.add(Shape::convex_polygon(points, fill, stroke));
+    };
+    body_polygon(
+        &[
+            (rear_end, BODY_BOTTOM),
+            (deck_front, BODY_BOTTOM),
+            (deck_front, BODY_TOP),
+            (rear_end, BODY_TOP),
+        ],
         Color32::from_rgb(120, 130, 145),
         thin,
-    ));
+    );
     let (c0, c1, ch) = (CAB.0, CAB.0 + CAB.1, CAB.2);
-    let cab: Vec<Pos2> = [
-        (c0, BODY_BOTTOM),
-        (c1, BODY_BOTTOM),
-        (c1, ch - 0.5),
-        (c1 - 0.35, ch),
-        (c0, ch),
-    ]
-    .iter()
-    .map(|&(d, y)| to(d, y + body_at(d)))
-    .collect();
-    painter.add(Shape::convex_polygon(
-        cab,
+    body_polygon(
+        &[
+            (c0, BODY_BOTTOM),
+            (c1, BODY_BOTTOM),
+            (c1, ch - 0.5),
+            (c1 - 0.35, ch),
+            (c0, ch),
+        ],
         Color32::from_rgb(200, 90, 60),
         thin,
-    ));
-    let window: Vec<Pos2> = [
-        (c1 - 0.45, ch - 0.1),
-        (c1 - 0.12, ch - 0.45),
-        (c1 - 0.12, ch - 0.8),
-        (c1 - 0.5, ch - 0.8),
-    ]
-    .iter()
-    .map(|&(d, y)| to(d, y + body_at(d)))
-    .collect();
-    painter.add(Shape::convex_polygon(
-        window,
+    );
+    body_polygon(
+        &[
+            (c1 - 0.45, ch - 0.1),
+            (c1 - 0.12, ch - 0.45),
+            (c1 - 0.12, ch - 0.8),
+            (c1 - 0.5, ch - 0.8),
+        ],
         Color32::from_rgb(190, 220, 240),
         Stroke::NONE,
-    ));
+    );
 
     // Wheels, tyre springs, footprints, suspension.
     let lc = model.contact_length;
