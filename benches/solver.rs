@@ -4,33 +4,42 @@
 
 use std::hint::black_box;
 
-use beamride::physics::integrator::Simulation;
-use beamride::physics::observables::paper_points;
-use beamride::physics::road::RoadProfile;
-use beamride::physics::spectral::{DEFAULT_TOLERANCE, RoadInput, SpectralSolver};
-use beamride::physics::{Model, Scenario};
+use beamride::physics::{
+    DEFAULT_TOLERANCE, Model, RoadProfile, Scenario, Simulation, SpectralSolver, Weighting,
+};
 use criterion::{Criterion, Throughput, criterion_group, criterion_main};
 
+/// The sum of the acceleration variances at the paper's three points (with their displacement
+/// and velocity variances computed alongside, as the report does).
 fn three_point_rms(model: &Model, solver: &SpectralSolver) -> f64 {
-    let obs: Vec<_> = paper_points(model.beam.length)
+    let functionals: Vec<_> = model
+        .points
         .iter()
-        .map(|(n, x)| model.beam_deflection(n, *x))
+        .flat_map(|p| {
+            let w = model.structure.beam_deflection(p.x);
+            [
+                Weighting::None,
+                Weighting::Derivative(1),
+                Weighting::Derivative(2),
+            ]
+            .map(|k| w.clone().weighted(k))
+        })
         .collect();
-    let r = solver.variances(&RoadInput::of(model), &obs, DEFAULT_TOLERANCE);
-    r.variances.iter().map(|v| v.value[2]).sum()
+    let r = solver.variances(&model.input, &functionals, DEFAULT_TOLERANCE);
+    r.variances.iter().skip(2).step_by(3).sum()
 }
 
 fn spectral(c: &mut Criterion) {
     let s = Scenario::default();
     let model = Model::new(&s).unwrap();
-    let solver = SpectralSolver::new(&model).unwrap();
+    let solver = SpectralSolver::new(&model.structure).unwrap();
     c.bench_function("spectral rms, 3 points, solver built", |b| {
         b.iter(|| black_box(three_point_rms(&model, &solver)))
     });
     c.bench_function("spectral rms, 3 points, from scenario", |b| {
         b.iter(|| {
             let model = Model::new(black_box(&s)).unwrap();
-            let solver = SpectralSolver::new(&model).unwrap();
+            let solver = SpectralSolver::new(&model.structure).unwrap();
             black_box(three_point_rms(&model, &solver))
         })
     });
@@ -40,7 +49,8 @@ fn newmark(c: &mut Criterion) {
     let s = Scenario::default();
     let model = Model::new(&s).unwrap();
     let road = RoadProfile::generate(&s.road, 2000.0);
-    let mut sim = Simulation::new(&model, s.time_step(), &road, 0.0).unwrap();
+    let mut sim =
+        Simulation::new(&model.structure, &model.input, s.time_step(), &road, 0.0).unwrap();
     let steps = 10_000u64;
     let mut group = c.benchmark_group("newmark");
     group.throughput(Throughput::Elements(steps));
@@ -65,7 +75,7 @@ fn sweep(c: &mut Criterion) {
                 let mut s = Scenario::default();
                 s.set_brace_stiffness(10f64.powf(5.0 + 5.0 * i as f64 / 99.0));
                 let model = Model::new(&s).unwrap();
-                let solver = SpectralSolver::new(&model).unwrap();
+                let solver = SpectralSolver::new(&model.structure).unwrap();
                 total += three_point_rms(&model, &solver);
             }
             black_box(total)

@@ -2,9 +2,11 @@
 //!
 //! - [`physics`]: the model and its solvers (no UI);
 #![doc = "- `cli` (native only): the command line."]
-//! - [`app`]: the eframe/egui visualiser, native and wasm.
+//! - [`app`]: the eframe/egui visualiser, native and wasm;
+//! - [`palette`]: the point colours the app and the figures share.
 
 pub mod app;
+pub mod palette;
 pub mod physics;
 
 #[cfg(not(target_arch = "wasm32"))]

@@ -18,8 +18,9 @@ fn speed_slider_changes_the_scenario_and_the_live_model() {
     h.run_steps(2);
     let app = h.state();
     assert_eq!(app.state.scenario.run.speed, 25.0);
-    assert_eq!(app.live.scenario.run.speed, 25.0);
-    assert_eq!(app.live.report.points.len(), 3);
+    assert_eq!(app.live.scenario().run.speed, 25.0);
+    assert_eq!(app.live.model().input.speed, 25.0);
+    assert_eq!(app.live.report().points.len(), 3);
     assert!(app.message.is_none(), "{:?}", app.message);
 }
 
@@ -29,7 +30,7 @@ fn brace_slider_sets_both_braces_and_can_set_them_apart() {
     h.get_by_role_and_label(Role::Slider, "brace stiffness [N/m]")
         .set_value_accesskit(1e7);
     h.run_steps(2);
-    let b = &h.state().live.scenario.braces;
+    let b = &h.state().live.scenario().braces;
     assert!(
         (b.front.stiffness / 1e7 - 1.0).abs() < 1e-9,
         "{}",
@@ -42,7 +43,7 @@ fn brace_slider_sets_both_braces_and_can_set_them_apart() {
     h.get_by_role_and_label(Role::Slider, "rear brace k2 [N/m]")
         .set_value_accesskit(3e9);
     h.run_steps(2);
-    let b = &h.state().live.scenario.braces;
+    let b = &h.state().live.scenario().braces;
     assert!((b.front.stiffness / 1e7 - 1.0).abs() < 1e-9);
     assert!(
         (b.rear.stiffness / 3e9 - 1.0).abs() < 1e-9,
@@ -56,14 +57,14 @@ fn contact_elements_and_reset_to_paper() {
     let mut h = harness(BeamrideApp::new(State::default()));
     h.get_by_role_and_label(Role::RadioButton, "point").click();
     h.run_steps(2);
-    assert_eq!(h.state().live.scenario.contact.model, ContactModel::Point);
-    assert_eq!(h.state().live.model.contact_length, 0.0);
+    assert_eq!(h.state().live.scenario().contact.model, ContactModel::Point);
+    assert_eq!(h.state().live.model().contact_length(), 0.0);
 
     h.get_by_role_and_label(Role::Slider, "elements")
         .set_value_accesskit(8.0);
     h.run_steps(2);
-    assert_eq!(h.state().live.scenario.beam.elements, 8);
-    assert_eq!(h.state().live.model.dofs.total, 2 * 9 + 4);
+    assert_eq!(h.state().live.scenario().beam.elements, 8);
+    assert_eq!(h.state().live.model().structure.dofs.total, 2 * 9 + 4);
 
     // The road panel shows the digest `beamride road` prints for the same road; a new road
     // has another.
@@ -76,7 +77,7 @@ fn contact_elements_and_reset_to_paper() {
     h.get_by_label_contains(&format!("digest {before}"));
     h.get_by_label("New road").click();
     h.run_steps(2);
-    let seed = h.state().live.scenario.road.seed;
+    let seed = h.state().live.scenario().road.seed;
     assert_ne!(seed, Scenario::default().road.seed);
     let after = digest(seed);
     assert_ne!(after, before);
@@ -84,7 +85,7 @@ fn contact_elements_and_reset_to_paper() {
 
     h.get_by_label("Reset to paper").click();
     h.run_steps(2);
-    assert_eq!(h.state().live.scenario, Scenario::default());
+    assert_eq!(*h.state().live.scenario(), Scenario::default());
 }
 
 #[test]
@@ -93,7 +94,7 @@ fn contact_length_slider_is_capped_by_the_tyre() {
     h.get_by_role_and_label(Role::Slider, "contact length [m]")
         .set_value_accesskit(0.5);
     h.run_steps(2);
-    let s = &h.state().live.scenario;
+    let s = h.state().live.scenario();
     assert!(s.contact.length <= s.contact.max_length() + 1e-12);
     assert!(s.contact.length > 0.4, "{}", s.contact.length);
     assert!(h.state().message.is_none());
@@ -104,21 +105,21 @@ fn obstacle_and_playback_controls() {
     let mut h = harness(BeamrideApp::new(State::default()));
     h.get_by_label("obstacle").click();
     h.run_steps(2);
-    assert!(h.state().live.scenario.road.obstacle.is_some());
+    assert!(h.state().live.scenario().road.obstacle.is_some());
     h.get_by_role_and_label(Role::RadioButton, "pothole")
         .click();
     h.run_steps(2);
-    let o = h.state().live.scenario.road.obstacle.clone().unwrap();
+    let o = h.state().live.scenario().road.obstacle.clone().unwrap();
     assert!(o.height < 0.0);
 
-    let t0 = h.state().live.sim.time();
+    let t0 = h.state().live.sim().time();
     h.run_steps(5);
-    assert!(h.state().live.sim.time() > t0, "the animation advances");
+    assert!(h.state().live.sim().time() > t0, "the animation advances");
     h.get_by_label("Pause").click();
     h.run_steps(2);
-    let t1 = h.state().live.sim.time();
+    let t1 = h.state().live.sim().time();
     h.run_steps(5);
-    assert_eq!(h.state().live.sim.time(), t1, "paused");
+    assert_eq!(h.state().live.sim().time(), t1, "paused");
     h.get_by_role_and_label(Role::Slider, "exaggeration [×]")
         .set_value_accesskit(100.0);
     h.run_steps(2);

@@ -4,8 +4,7 @@
 
 use beamride::app::fragment::{from_fragment, to_fragment};
 use beamride::app::{BeamrideApp, State};
-use beamride::physics::scenario::Obstacle;
-use beamride::physics::{ContactModel, RoadClass, Scenario};
+use beamride::physics::{ContactModel, Obstacle, RoadClass, Scenario};
 use egui_kittest::kittest::Queryable;
 
 mod common;
@@ -40,7 +39,7 @@ fn whole_scenario_round_trips() {
     s.braces.front.stiffness = 2.5e6;
     s.braces.rear.stiffness = 7.1e9;
     s.contact.length = 0.123456789;
-    s.vehicle.front.tyre_stiffness = 4.1e6;
+    s.vehicle.axles[0].tyre_stiffness = 4.1e6;
     s.beam.damping_ratio = 0.035;
     s.road.obstacle = Some(Obstacle {
         height: -0.04,
@@ -57,6 +56,37 @@ fn whole_scenario_round_trips() {
     assert_eq!(back.playback.rate, 0.25);
     assert_eq!(back.playback.exaggeration, 42.0);
     assert!(back.separate_braces);
+}
+
+/// A vehicle of three axles and extra observation points travel in the fragment, list entries
+/// by index; a link of the two-axle form reads as the list.
+#[test]
+fn axle_and_point_lists_round_trip() {
+    let mut state = State::default();
+    let s = &mut state.scenario;
+    let rear = s.vehicle.axles[1].clone();
+    s.vehicle.axles[1].position += 0.65;
+    s.vehicle.axles[1].mass = rear.mass / 2.0;
+    s.vehicle.axles.push(beamride::physics::Axle {
+        position: rear.position - 0.65,
+        mass: rear.mass / 2.0,
+        ..rear
+    });
+    s.add_points(&[1.25, 6.5]);
+    s.validate().unwrap();
+    let frag = to_fragment(&state);
+    assert!(frag.contains("vehicle.axles.2."), "{frag}");
+    let back = from_fragment(&frag).unwrap();
+    assert_eq!(back.scenario, state.scenario, "{frag}");
+    assert_eq!(back.scenario.vehicle.axles.len(), 3);
+    assert_eq!(back.scenario.points.len(), 5);
+
+    let legacy = from_fragment("#vehicle.front.tyre_stiffness=4e6")
+        .unwrap()
+        .scenario;
+    let mut expected = Scenario::default();
+    expected.vehicle.axles[0].tyre_stiffness = 4e6;
+    assert_eq!(legacy, expected);
 }
 
 #[test]
@@ -91,7 +121,7 @@ fn a_bad_fragment_shows_the_message_and_the_defaults() {
     // The message names the bad entry and says what is shown instead.
     h.get_by_label_contains("speed=fast");
     h.get_by_label_contains("showing the paper's defaults");
-    assert_eq!(h.state().live.scenario, Scenario::default());
+    assert_eq!(*h.state().live.scenario(), Scenario::default());
     h.get_by_label("dismiss").click();
     h.run_steps(2);
     assert!(h.state().message.is_none());

@@ -1,10 +1,10 @@
-//! Headless UI tests: the RMS table shows the spectral solver's numbers, and follows a change.
+//! Headless UI tests: the readouts show the spectral solver's numbers for every channel, and
+//! follow a change.
 #![allow(clippy::unwrap_used)]
 
-use beamride::app::readouts::{acc_text, disp_text, vel_text};
+use beamride::app::readouts::{acc_text, disp_text, value_text, vel_text};
 use beamride::app::{BeamrideApp, State};
-use beamride::physics::report::spectral_report;
-use beamride::physics::{Model, Scenario};
+use beamride::physics::{Location, Model, Quantity, Scenario, spectral_report};
 use egui::accesskit::Role;
 use egui_kittest::Harness;
 use egui_kittest::kittest::Queryable;
@@ -12,17 +12,43 @@ use egui_kittest::kittest::Queryable;
 mod common;
 use common::harness;
 
+fn shows(h: &Harness<'_, BeamrideApp>, text: &str) -> bool {
+    h.query_all_by_label(text).next().is_some()
+}
+
 fn assert_table_shows(h: &Harness<'_, BeamrideApp>, scenario: &Scenario) {
-    let report = spectral_report(&Model::new(scenario).unwrap(), &[]).unwrap();
+    let report = spectral_report(&Model::new(scenario).unwrap()).unwrap();
     assert_eq!(report.points.len(), 3);
-    for p in &report.points {
-        for text in [disp_text(p.disp), vel_text(p.vel), acc_text(p.acc)] {
+    // The paper's three quantities at each point, as the table writes them.
+    for (i, p) in report.points.iter().enumerate() {
+        let at = Location::Point(i);
+        let rms = |q: Quantity| report.rms(q, at).unwrap();
+        for text in [
+            disp_text(rms(Quantity::Displacement)),
+            vel_text(rms(Quantity::Velocity)),
+            acc_text(rms(Quantity::Acceleration)),
+        ] {
             assert!(
-                h.query_by_label(&text).is_some(),
+                shows(h, &text),
                 "the table lacks {text} ({} of the solver)",
                 p.name
             );
         }
+    }
+    // And every other channel: moments, relative displacements, brace and tyre forces.
+    for c in &report.channels {
+        let text = value_text(c.quantity, c.rms);
+        assert!(
+            shows(h, &text),
+            "the readouts lack {text} ({} of the solver)",
+            c.id
+        );
+    }
+    // The forces carry their label and static load.
+    for c in report.channels.iter().filter(|c| !c.quantity.at_point()) {
+        assert!(shows(h, &c.label), "no row {}", c.label);
+        let load = format!("{:.0}", c.static_value.unwrap());
+        assert!(shows(h, &load), "{}: static load {load}", c.id);
     }
 }
 
@@ -49,8 +75,39 @@ fn running_rms_is_collected() {
     h.run_steps(30);
     let app = h.state();
     assert!(app.live.running_seconds() > 0.3);
-    let run = app.live.running_rms(0);
+    let run: Vec<f64> = [
+        Quantity::Displacement,
+        Quantity::Velocity,
+        Quantity::Acceleration,
+    ]
+    .map(|q| app.live.running_rms(q, Location::Point(0)).unwrap())
+    .into();
     assert!(run.iter().all(|v| v.is_finite() && *v > 0.0), "{run:?}");
+    // Every channel runs, in channel order; only the free end's moment stays 0.
+    let channels = app.live.channels();
+    let stats = app.live.running_stats();
+    assert_eq!(stats.len(), channels.len());
+    assert_eq!(channels.len(), app.live.report().channels.len());
+    for (c, s) in channels.iter().zip(stats) {
+        assert!(s.count > 0, "{}", c.id);
+        let free_end = c.quantity == Quantity::BendingMoment && c.location == Location::Point(0);
+        if free_end {
+            assert_eq!(s.rms(), 0.0);
+        } else {
+            assert!(
+                s.rms().is_finite() && s.rms() > 0.0,
+                "{}: {}",
+                c.id,
+                s.rms()
+            );
+        }
+        assert_eq!(
+            app.live.running_rms(c.quantity, c.location),
+            Some(s.rms()),
+            "{}",
+            c.id
+        );
+    }
 }
 
 #[test]
@@ -63,14 +120,23 @@ fn exported_state_has_the_cli_shape() {
         "points",
         "braces",
         "tyres",
+        "channels",
         "contact_length",
         "relative_error",
+        "stage_errors",
         "time_step",
         "separation",
     ] {
         assert!(json.get(key).is_some(), "missing {key}");
     }
     assert_eq!(json["method"], "spectral");
+    // The report's own JSON, character for character (compared as text: a JSON number read
+    // back may differ from the written one in the last bit).
+    let live = &h.state().live;
+    assert_eq!(
+        beamride::app::exported_state(),
+        live.report().to_json(live.scenario()).to_string()
+    );
     let toml = beamride::app::exported_toml();
-    assert_eq!(Scenario::from_toml(&toml).unwrap(), h.state().live.scenario);
+    assert_eq!(Scenario::from_toml(&toml).unwrap(), *live.scenario());
 }

@@ -1,9 +1,7 @@
 //! The beam alone: element matrices and free-free frequencies against closed forms.
 #![allow(clippy::unwrap_used, clippy::needless_range_loop)]
 
-use beamride::physics::beam::Beam;
-use beamride::physics::modal::undamped_modes;
-use beamride::physics::scenario::BeamParams;
+use beamride::physics::{Beam, BeamParams, undamped_modes};
 use nalgebra::DVector;
 
 fn beam(elements: usize) -> Beam {

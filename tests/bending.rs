@@ -2,38 +2,35 @@
 //! and closer to the converged moment than the elements' own curvature.
 #![allow(clippy::unwrap_used)]
 
-use beamride::physics::observables::{Observable, Quantity};
-use beamride::physics::spectral::{DEFAULT_TOLERANCE, RoadInput, SpectralSolver};
-use beamride::physics::{Model, Scenario};
+use beamride::physics::{DEFAULT_TOLERANCE, Functional, Model, Scenario, SpectralSolver};
 
-/// RMS of each observable, stationary.
-fn rms(model: &Model, observables: &[Observable]) -> Vec<f64> {
-    let solver = SpectralSolver::new(model).unwrap();
-    let r = solver.variances(&RoadInput::of(model), observables, DEFAULT_TOLERANCE * 0.1);
-    r.variances.iter().map(|v| v.rms()[0]).collect()
+/// RMS of each functional, stationary.
+fn rms(model: &Model, functionals: &[Functional]) -> Vec<f64> {
+    let solver = SpectralSolver::new(&model.structure).unwrap();
+    solver
+        .variances(&model.input, functionals, DEFAULT_TOLERANCE * 0.1)
+        .rms()
 }
 
 /// The whole internal moment `EI·(w'' + β·ẇ'')` from the elements' curvature at `x`, averaged
 /// over the two elements that meet there when `x` is a node (the curvature jumps across nodes,
 /// and the mean of the two sides is the more accurate value).
-fn curvature_moment(model: &Model, x: f64) -> Observable {
-    let ei = model.beam.flexural_rigidity;
-    let beta = model.rayleigh.beta;
-    let eps = 1e-9 * model.beam.length;
-    let sides = [x - eps, x + eps].map(|x| model.beam.shape_functions(x));
+fn curvature_moment(model: &Model, x: f64) -> Functional {
+    let beam = &model.structure.beam;
+    let ei = beam.flexural_rigidity;
+    let beta = model.structure.rayleigh.beta;
+    let eps = 1e-9 * beam.length;
+    let sides = [x - eps, x + eps].map(|x| beam.shape_functions(x));
     let form = |factor: f64| {
         sides
             .iter()
             .flat_map(|s| (0..4).map(move |i| (s.first_dof + i, 0.5 * factor * s.curvature[i])))
             .collect()
     };
-    Observable {
-        name: "curvature".into(),
-        quantity: Quantity::BendingMoment { x },
+    Functional {
         displacement: form(ei),
         velocity: form(beta * ei),
-        acceleration: Vec::new(),
-        road: [(0.0, 0.0); 2],
+        ..Functional::default()
     }
 }
 
@@ -47,8 +44,8 @@ fn model(elements: usize) -> Model {
 fn the_free_ends_carry_no_moment() {
     for elements in [1, 4, 7] {
         let m = model(elements);
-        let l = m.beam.length;
-        let o = [0.0, l, l / 2.0].map(|x| m.bending_moment_at("", x));
+        let l = m.structure.beam.length;
+        let o = [0.0, l, l / 2.0].map(|x| m.structure.bending_moment(x));
         let r = rms(&m, &o);
         // At x = L nothing is beyond the section; at x = 0 everything is, and the model's
         // global moment balance (consistent mass, brace forces) makes the sum vanish.
@@ -66,12 +63,12 @@ fn the_free_ends_carry_no_moment() {
 fn equilibrium_moment_converges_fast_and_to_the_curvature_moment() {
     let fine = model(32);
     let coarse = model(4);
-    let l = fine.beam.length;
+    let l = fine.structure.beam.length;
     // The paper's #2 and #3 (nodes of both meshes), and a section between the braces.
     for x in [l / 4.0, l / 2.0, 0.6 * l] {
         let reference = rms(
             &fine,
-            &[fine.bending_moment_at("", x), curvature_moment(&fine, x)],
+            &[fine.structure.bending_moment(x), curvature_moment(&fine, x)],
         );
         // On the fine mesh the two recoveries agree: the reference is the converged moment.
         assert!(
@@ -85,7 +82,7 @@ fn equilibrium_moment_converges_fast_and_to_the_curvature_moment() {
         let both = rms(
             &coarse,
             &[
-                coarse.bending_moment_at("", x),
+                coarse.structure.bending_moment(x),
                 curvature_moment(&coarse, x),
             ],
         );

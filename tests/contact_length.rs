@@ -2,9 +2,7 @@
 //! the model.
 #![allow(clippy::unwrap_used)]
 
-use beamride::physics::Model;
-use beamride::physics::contact::{footprint, model_footprint};
-use beamride::physics::scenario::{ContactModel, Scenario, TyreData};
+use beamride::physics::{ContactModel, Model, Scenario, TyreData, footprint, structure_footprint};
 
 fn close(a: f64, b: f64, rel: f64) -> bool {
     (a - b).abs() <= rel * b.abs()
@@ -28,7 +26,7 @@ fn footprint_matches_a_hand_calculation() {
         count: 8,
         pressure: 2.5e5,
     };
-    let f = footprint(&tyre, 0.5, 0.577, 200e3, [120e3, 80e3]).unwrap();
+    let f = footprint(&tyre, 0.5, 0.577, 200e3, &[120e3, 80e3]).unwrap();
     assert!(close(f.eq11_argument, 0.01, 1e-12));
     assert!(close(f.mean_deflection, 2.500063e-5, 1e-6));
     for i in 0..2 {
@@ -55,19 +53,19 @@ fn footprint_matches_a_hand_calculation() {
 #[test]
 fn footprint_depends_on_the_loads_only_through_eq_11() {
     let tyre = TyreData::default();
-    let a = footprint(&tyre, 0.45, 0.577, 2.2e5, [1.2e5, 1.0e5]).unwrap();
-    let b = footprint(&tyre, 0.45, 0.577, 2.2e5, [0.5e5, 1.7e5]).unwrap();
+    let a = footprint(&tyre, 0.45, 0.577, 2.2e5, &[1.2e5, 1.0e5]).unwrap();
+    let b = footprint(&tyre, 0.45, 0.577, 2.2e5, &[0.5e5, 1.7e5]).unwrap();
     assert!(close(a.lengths[0], b.lengths[1], 1e-12));
     assert!(close(a.lengths[0], a.lengths[1], 1e-12));
     // A heavier vehicle on the same tyres flattens them more.
-    let heavy = footprint(&tyre, 0.45, 0.577, 4.4e5, [2.4e5, 2.0e5]).unwrap();
+    let heavy = footprint(&tyre, 0.45, 0.577, 4.4e5, &[2.4e5, 2.0e5]).unwrap();
     assert!(heavy.lengths[0] > a.lengths[0]);
     // More tyres share the weight: shorter footprints.
     let more = TyreData {
         count: 12,
         ..TyreData::default()
     };
-    let spread = footprint(&more, 0.45, 0.577, 2.2e5, [1.2e5, 1.0e5]).unwrap();
+    let spread = footprint(&more, 0.45, 0.577, 2.2e5, &[1.2e5, 1.0e5]).unwrap();
     assert!(spread.lengths[0] < a.lengths[0]);
 }
 
@@ -79,9 +77,9 @@ fn overloaded_tyres_are_refused() {
         count: 1,
         pressure: 1e4,
     };
-    let e = footprint(&tiny, 0.45, 0.577, 2.2e5, [1.2e5, 1.0e5]).unwrap_err();
+    let e = footprint(&tiny, 0.45, 0.577, 2.2e5, &[1.2e5, 1.0e5]).unwrap_err();
     assert!(e.to_string().contains("Eq. 11"), "{e}");
-    assert!(footprint(&TyreData::default(), 0.45, 0.577, 2.2e5, [0.0, 1.0e5]).is_err());
+    assert!(footprint(&TyreData::default(), 0.45, 0.577, 2.2e5, &[0.0, 1.0e5]).is_err());
 }
 
 /// With tyre data the model uses the derived footprint; the paper's truck on six 0.3 m tyres at
@@ -91,14 +89,14 @@ fn model_uses_the_derived_footprint() {
     let mut s = Scenario::default();
     s.contact.tyre = Some(TyreData::default());
     let model = Model::new(&s).unwrap();
-    let f = model_footprint(&model, &TyreData::default()).unwrap();
-    assert!(close(model.contact_length, f.lengths[0], 1e-12));
+    let f = structure_footprint(&model.structure, &s.contact, &TyreData::default()).unwrap();
+    assert!(close(model.contact_length(), f.lengths[0], 1e-12));
     assert!(
-        model.contact_length > 0.04 && model.contact_length < 0.07,
+        model.contact_length() > 0.04 && model.contact_length() < 0.07,
         "{}",
-        model.contact_length
+        model.contact_length()
     );
     // Point contact ignores the tyre data.
     s.contact.model = ContactModel::Point;
-    assert_eq!(Model::new(&s).unwrap().contact_length, 0.0);
+    assert_eq!(Model::new(&s).unwrap().contact_length(), 0.0);
 }

@@ -10,6 +10,10 @@
 //! between native and wasm). `meta.json` records the writer's SIMD level; the looser tolerance
 //! applies only when it differs from this machine's.
 //!
+//! The scenario each output echoes changed shape on purpose in that step (the two axles became
+//! the list `vehicle.axles`): the old echo is read back through the scenario reader, which still
+//! takes the two-axle form, and must then equal the new echo field for field.
+//!
 //! `BEAMRIDE_BLESS=1 cargo test --test golden` rewrites the fixtures (only ever on the commit
 //! before a step whose outputs must not change).
 #![allow(clippy::unwrap_used, clippy::expect_used)]
@@ -107,6 +111,46 @@ fn tol_for(path: &str, tol: f64) -> f64 {
     }
 }
 
+/// `value` without its `null`s (TOML has none: an absent field is `None`).
+fn without_nulls(value: &Value) -> Value {
+    match value {
+        Value::Object(m) => Value::Object(
+            m.iter()
+                .filter(|(_, v)| !v.is_null())
+                .map(|(k, v)| (k.clone(), without_nulls(v)))
+                .collect(),
+        ),
+        Value::Array(a) => Value::Array(a.iter().map(without_nulls).collect()),
+        other => other.clone(),
+    }
+}
+
+/// An echoed scenario of the fixtures as today's reader reads it, with the points `--point`
+/// added (they are part of the scenario now, and were not echoed before), echoed again.
+fn upgrade_scenario(old: &Value, points: &[f64]) -> Value {
+    let table: toml::Table = toml::Table::try_from(without_nulls(old)).unwrap();
+    let text = toml::to_string(&table).unwrap();
+    let mut scenario = beamride::physics::Scenario::parse_toml(&text).unwrap();
+    scenario.add_points(points);
+    serde_json::to_value(&scenario).unwrap()
+}
+
+/// The fixture with every echoed scenario upgraded (see the module comment).
+fn upgraded(mut old: Value, points: &[f64]) -> Value {
+    let upgrade = |v: &mut Value| {
+        if let Some(s) = v.get_mut("scenario")
+            && s.get("vehicle").is_some()
+        {
+            *s = upgrade_scenario(s, points);
+        }
+    };
+    upgrade(&mut old);
+    if let Some(state) = old.get_mut("state") {
+        upgrade(state);
+    }
+    old
+}
+
 /// Every value of `old` is in `new` and agrees; `new` may hold more keys.
 fn compare_json(old: &Value, new: &Value, path: &str, tol: f64, errors: &mut Vec<String>) {
     match (old, new) {
@@ -199,7 +243,14 @@ fn json_cases() -> Vec<JsonCase> {
         },
         JsonCase {
             name: "modes_seven_elements",
-            args: args(&["modes", "--json", "--elements", "7", "--brace-stiffness", "3e6"]),
+            args: args(&[
+                "modes",
+                "--json",
+                "--elements",
+                "7",
+                "--brace-stiffness",
+                "3e6",
+            ]),
         },
         JsonCase {
             name: "road_default",
@@ -252,19 +303,14 @@ struct FileCase {
 }
 
 fn file_cases() -> Vec<FileCase> {
-    let mut cases: Vec<FileCase> = [
-        "brace-stiffness",
-        "speed",
-        "grade",
-        "contact-length",
-    ]
-    .into_iter()
-    .map(|s| FileCase {
-        name: s,
-        args: args(&["study", s]),
-        file: false,
-    })
-    .collect();
+    let mut cases: Vec<FileCase> = ["brace-stiffness", "speed", "grade", "contact-length"]
+        .into_iter()
+        .map(|s| FileCase {
+            name: s,
+            args: args(&["study", s]),
+            file: false,
+        })
+        .collect();
     cases.push(FileCase {
         name: "speed-newmark",
         args: args(&[
@@ -319,15 +365,25 @@ fn json_outputs_are_unchanged() {
             std::fs::write(&path, serde_json::to_string_pretty(&new).unwrap()).unwrap();
             continue;
         }
-        let old: Value =
-            serde_json::from_str(&std::fs::read_to_string(&path).unwrap()).unwrap();
-        compare_json(&old, &new, case.name, tol, &mut errors);
+        let old: Value = serde_json::from_str(&std::fs::read_to_string(&path).unwrap()).unwrap();
+        let points: Vec<f64> = case
+            .args
+            .windows(2)
+            .filter(|w| w[0] == "--point")
+            .map(|w| w[1].parse().unwrap())
+            .collect();
+        compare_json(&upgraded(old, &points), &new, case.name, tol, &mut errors);
     }
     if blessing() {
         let meta = serde_json::json!({ "simd_level": simd_level() });
         std::fs::write(expected("meta.json"), meta.to_string()).unwrap();
     }
-    assert!(errors.is_empty(), "{} differences:\n{}", errors.len(), errors.join("\n"));
+    assert!(
+        errors.is_empty(),
+        "{} differences:\n{}",
+        errors.len(),
+        errors.join("\n")
+    );
 }
 
 #[test]
@@ -385,7 +441,12 @@ fn csv_outputs_are_unchanged() {
         }
         std::fs::remove_dir_all(&dir).ok();
     }
-    assert!(errors.is_empty(), "{} differences:\n{}", errors.len(), errors.join("\n"));
+    assert!(
+        errors.is_empty(),
+        "{} differences:\n{}",
+        errors.len(),
+        errors.join("\n")
+    );
 }
 
 /// The state the web page exports (`beamride_state()`), for the browser test's links.
@@ -412,9 +473,13 @@ fn app_exported_state_is_unchanged() {
             std::fs::write(&path, serde_json::to_string_pretty(&new).unwrap()).unwrap();
             continue;
         }
-        let old: Value =
-            serde_json::from_str(&std::fs::read_to_string(&path).unwrap()).unwrap();
-        compare_json(&old, &new, name, tol, &mut errors);
+        let old: Value = serde_json::from_str(&std::fs::read_to_string(&path).unwrap()).unwrap();
+        compare_json(&upgraded(old, &[]), &new, name, tol, &mut errors);
     }
-    assert!(errors.is_empty(), "{} differences:\n{}", errors.len(), errors.join("\n"));
+    assert!(
+        errors.is_empty(),
+        "{} differences:\n{}",
+        errors.len(),
+        errors.join("\n")
+    );
 }

@@ -1,12 +1,10 @@
 //! Newmark-β against the spectral solution, its time-step convergence, and limits.
 #![allow(clippy::unwrap_used, clippy::needless_range_loop)]
 
-use beamride::physics::integrator::{RunningStats, Simulation};
-use beamride::physics::observables::paper_points;
-use beamride::physics::report::{newmark_report_on, spectral_report};
-use beamride::physics::road::RoadProfile;
-use beamride::physics::spectral::{RoadInput, SpectralSolver};
-use beamride::physics::{Model, Scenario};
+use beamride::physics::{
+    Location, Model, Quantity, RoadClass, RoadProfile, RunningStats, Scenario, Simulation,
+    SpectralSolver, Weighting, newmark_report, newmark_report_on, spectral_report,
+};
 
 /// A scenario whose measured run covers exactly one period of the road.
 fn one_period(dt: f64, duration: f64) -> (Scenario, RoadProfile) {
@@ -19,54 +17,68 @@ fn one_period(dt: f64, duration: f64) -> (Scenario, RoadProfile) {
     (s, road)
 }
 
+/// The point quantities of the paper: displacement and its two rates.
+const MOTION: [Quantity; 3] = [
+    Quantity::Displacement,
+    Quantity::Velocity,
+    Quantity::Acceleration,
+];
+
+/// Their weightings on the deflection functional.
+const RATES: [Weighting; 3] = [
+    Weighting::None,
+    Weighting::Derivative(1),
+    Weighting::Derivative(2),
+];
+
 #[test]
 fn newmark_over_one_road_period_equals_the_exact_average_over_that_road() {
     // Over a whole period of a periodic road the time average of the squared steady response is
     // Σ|H(v·n_k)|²·A_k²/2 exactly, so the only difference left is the time discretisation.
     let (s, road) = one_period(1.0 / 2000.0, 100.0);
     let model = Model::new(&s).unwrap();
-    let solver = SpectralSolver::new(&model).unwrap();
-    let points = paper_points(s.beam.length);
-    let obs: Vec<_> = points
+    let structure = &model.structure;
+    let solver = SpectralSolver::new(structure).unwrap();
+    assert_eq!(model.points.len(), 3);
+    // Per point: w, ẇ, ẅ as the weighted deflection functional.
+    let motion: Vec<_> = model
+        .points
         .iter()
-        .map(|(n, x)| model.beam_deflection(n, *x))
+        .flat_map(|p| {
+            let w = structure.beam_deflection(p.x);
+            RATES.map(|k| w.clone().weighted(k))
+        })
         .collect();
-    let discrete = solver.discrete_variances(&RoadInput::of(&model), &obs, road.harmonics());
-    let report = newmark_report_on(&model, &road, &[]).unwrap();
+    let discrete = solver.discrete_variances(&model.input, &motion, road.harmonics());
+    let report = newmark_report_on(&model, &road).unwrap();
     // The bending moment comes from equilibrium, with a term in Z̈: the time run must agree too.
-    let moments: Vec<_> = points
+    let moments: Vec<_> = model
+        .points
         .iter()
-        .map(|(n, x)| model.bending_moment_at(n, *x))
+        .map(|p| structure.bending_moment(p.x))
         .collect();
-    let exact_moments =
-        solver.discrete_variances(&RoadInput::of(&model), &moments, road.harmonics());
-    for (p, d) in report.points.iter().zip(&exact_moments) {
-        let exact = d.rms()[0];
+    let exact_moments = solver.discrete_variances(&model.input, &moments, road.harmonics());
+    for (i, p) in model.points.iter().enumerate() {
+        let ours = report
+            .rms(Quantity::BendingMoment, Location::Point(i))
+            .unwrap();
+        let exact = exact_moments[i].sqrt();
         if p.name == "#1" {
-            assert_eq!(
-                (p.moment, exact),
-                (0.0, 0.0),
-                "the free end carries no moment"
-            );
+            assert_eq!((ours, exact), (0.0, 0.0), "the free end carries no moment");
             continue;
         }
-        let rel = (p.moment - exact).abs() / exact;
-        assert!(
-            rel < 2e-3,
-            "{} moment: {} vs {exact}: {rel:e}",
-            p.name,
-            p.moment
-        );
+        let rel = (ours - exact).abs() / exact;
+        assert!(rel < 2e-3, "{} moment: {ours} vs {exact}: {rel:e}", p.name);
     }
-    for (p, d) in report.points.iter().zip(&discrete) {
-        let exact = d.rms();
-        for (q, ours) in [p.disp, p.vel, p.acc].into_iter().enumerate() {
-            let rel = (ours - exact[q]).abs() / exact[q];
+    for (i, p) in model.points.iter().enumerate() {
+        for (q, quantity) in MOTION.into_iter().enumerate() {
+            let ours = report.rms(quantity, Location::Point(i)).unwrap();
+            let exact = discrete[3 * i + q].sqrt();
+            let rel = (ours - exact).abs() / exact;
             assert!(
                 rel < 2e-3,
-                "{} order {q}: {ours} vs {}: {rel:e}",
-                p.name,
-                exact[q]
+                "{} order {q}: {ours} vs {exact}: {rel:e}",
+                p.name
             );
         }
     }
@@ -78,16 +90,22 @@ fn a_long_newmark_run_converges_to_the_stationary_rms() {
     s.run.duration = 1000.0;
     s.run.time_step = Some(1.0 / 1000.0);
     let model = Model::new(&s).unwrap();
-    let spectral = spectral_report(&model, &[]).unwrap();
+    let spectral = spectral_report(&model).unwrap();
     let road = RoadProfile::generate(&s.road, s.run.speed * s.run.duration);
-    let newmark = newmark_report_on(&model, &road, &[]).unwrap();
-    for (a, b) in spectral.points.iter().zip(&newmark.points) {
-        for (x, y) in [(a.disp, b.disp), (a.vel, b.vel), (a.acc, b.acc)] {
+    let newmark = newmark_report_on(&model, &road).unwrap();
+    assert_eq!(spectral.points.len(), 3);
+    for (i, p) in spectral.points.iter().enumerate() {
+        for quantity in MOTION {
+            let at = Location::Point(i);
+            let (x, y) = (
+                spectral.rms(quantity, at).unwrap(),
+                newmark.rms(quantity, at).unwrap(),
+            );
             let rel = (x - y).abs() / x;
             assert!(
                 rel < 0.01,
-                "{}: spectral {x} vs Newmark {y}: {rel:e}",
-                a.name
+                "{} {quantity:?}: spectral {x} vs Newmark {y}: {rel:e}",
+                p.name
             );
         }
     }
@@ -98,7 +116,10 @@ fn halving_the_step_changes_little_and_converges_at_second_order() {
     let acc_at = |dt: f64| {
         let (s, road) = one_period(dt, 100.0);
         let model = Model::new(&s).unwrap();
-        newmark_report_on(&model, &road, &[]).unwrap().points[1].acc
+        newmark_report_on(&model, &road)
+            .unwrap()
+            .rms(Quantity::Acceleration, Location::Point(1))
+            .unwrap()
     };
     let a1 = acc_at(1.0 / 400.0);
     let a2 = acc_at(1.0 / 800.0);
@@ -118,7 +139,7 @@ fn halving_the_step_changes_little_and_converges_at_second_order() {
 fn a_locked_vehicle_follows_the_road() {
     // Very stiff tyres, suspension and braces: everything rides on the (footprint) road.
     let mut s = Scenario::default();
-    for axle in [&mut s.vehicle.front, &mut s.vehicle.rear] {
+    for axle in &mut s.vehicle.axles {
         axle.tyre_stiffness = 1e12;
         axle.suspension_stiffness = 1e12;
     }
@@ -128,19 +149,22 @@ fn a_locked_vehicle_follows_the_road() {
     s.run.speed = 2.0;
     let model = Model::new(&s).unwrap();
     let road = RoadProfile::generate(&s.road, 2000.0);
-    let mut sim = Simulation::new(&model, 0.01, &road, 0.0).unwrap();
+    let mut sim = Simulation::new(&model.structure, &model.input, 0.01, &road, 0.0).unwrap();
+    let d = model.structure.dofs;
+    let (p_front, p_rear) = (s.vehicle.axles[0].position, s.vehicle.axles[1].position);
     let mut worst: f64 = 0.0;
     let mut stats = RunningStats::default();
     for _ in 0..3000 {
         sim.step(&road);
-        let [front, rear] = sim.road_under_tyres();
+        let [front, rear] = sim.road_under_tyres() else {
+            panic!("two axles")
+        };
         let z = sim.displacement();
-        let d = model.dofs;
-        worst = worst.max((z[d.front_axle] - front.height).abs());
-        worst = worst.max((z[d.rear_axle] - rear.height).abs());
-        // The body's bounce is the road between the axles, interpolated linearly.
-        let a1 = s.vehicle.front.wheelbase_ratio;
-        let between = a1 * rear.height + (1.0 - a1) * front.height;
+        worst = worst.max((z[d.axle(0)] - front.height).abs());
+        worst = worst.max((z[d.axle(1)] - rear.height).abs());
+        // The body's bounce is the road between the axles, interpolated linearly to the centre
+        // of mass (0 on the axle positions' scale).
+        let between = (p_front * rear.height - p_rear * front.height) / (p_front - p_rear);
         worst = worst.max((z[d.body_bounce] - between).abs());
         stats.push(front.height);
     }
@@ -154,19 +178,19 @@ fn a_locked_vehicle_follows_the_road() {
 #[test]
 fn the_step_loop_reports_contact_loss_on_a_very_rough_road() {
     let mut s = Scenario::default();
-    s.road.grade = beamride::physics::RoadClass::H;
+    s.road.grade = RoadClass::H;
     s.run.speed = 25.0;
     s.run.duration = 30.0;
     let model = Model::new(&s).unwrap();
-    let report = beamride::physics::report::newmark_report(&model, &[]).unwrap();
+    let report = newmark_report(&model).unwrap();
     let sep = report.separation.unwrap();
     assert!(sep.any(), "grade H at 25 m/s must lift a tyre or a brace");
     // The spectral chance of separation agrees in kind: far from negligible.
-    let spectral = spectral_report(&model, &[]).unwrap();
+    let spectral = spectral_report(&model).unwrap();
+    assert_eq!(spectral.of(Quantity::TyreForce).count(), 2);
     assert!(
         spectral
-            .tyres
-            .iter()
-            .any(|t| t.separation_probability > 1e-3)
+            .of(Quantity::TyreForce)
+            .any(|t| t.sign_change_probability().unwrap() > 1e-3)
     );
 }

@@ -1,8 +1,7 @@
 //! Property tests: any valid scenario gives finite, non-negative results; invalid ones errors.
 #![allow(clippy::unwrap_used, clippy::needless_range_loop)]
 
-use beamride::physics::report::spectral_report;
-use beamride::physics::{ContactModel, Model, RoadClass, Scenario, ScenarioError};
+use beamride::physics::{ContactModel, Model, RoadClass, Scenario, ScenarioError, spectral_report};
 use proptest::prelude::*;
 
 fn scenario() -> impl Strategy<Value = Scenario> {
@@ -47,14 +46,14 @@ proptest! {
     fn valid_scenarios_give_finite_results(s in scenario()) {
         prop_assert!(s.validate().is_ok(), "{:?}", s.validate());
         let model = Model::new(&s).unwrap();
-        let report = spectral_report(&model, &[]).unwrap();
-        for p in &report.points {
-            for v in [p.disp, p.vel, p.acc, p.moment] {
-                prop_assert!(v.is_finite() && v >= 0.0, "{}: {v}", p.name);
-            }
+        let report = spectral_report(&model).unwrap();
+        prop_assert_eq!(report.points.len(), 3);
+        prop_assert_eq!(report.channels.len(), model.channels().len());
+        for c in &report.channels {
+            prop_assert!(c.rms.is_finite() && c.rms >= 0.0, "{}: {}", c.id, c.rms);
         }
         prop_assert!(report.relative_error.unwrap() <= 1e-3);
-        let freqs = model.modes().unwrap().frequencies_hz();
+        let freqs = model.structure.modes().unwrap().frequencies_hz();
         prop_assert!(freqs.iter().all(|f| f.is_finite() && *f > 0.0));
     }
 
@@ -69,14 +68,14 @@ proptest! {
             1 => { s.beam.flexural_rigidity = bad; "beam.flexural_rigidity" }
             2 => { s.braces.front.stiffness = bad; "braces.front.stiffness" }
             3 => { s.vehicle.body_mass = bad; "vehicle.body_mass" }
-            4 => { s.vehicle.rear.tyre_stiffness = bad; "vehicle.rear.tyre_stiffness" }
+            4 => { s.vehicle.axles[1].tyre_stiffness = bad; "vehicle.axles[1].tyre_stiffness" }
             5 => { s.run.speed = bad; "run.speed" }
             6 => { s.road.band_max = bad; "road.band_max" }
             _ => { s.contact.tyre_radius = bad; "contact.tyre_radius" }
         };
         let err = Model::new(&s).unwrap_err();
         let named = match &err {
-            ScenarioError::OutOfRange { field: f, .. } | ScenarioError::Inconsistent { field: f, .. } => *f,
+            ScenarioError::OutOfRange { field: f, .. } | ScenarioError::Inconsistent { field: f, .. } => f.as_str(),
             other => panic!("unexpected {other}"),
         };
         // A bad beam length also moves the brace range; either field names the problem.

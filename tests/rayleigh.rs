@@ -1,9 +1,9 @@
 //! Rayleigh damping: ζ = 0.02 at the two modes it is fitted to.
 #![allow(clippy::unwrap_used, clippy::needless_range_loop)]
 
-use beamride::physics::modal::{ComplexModes, undamped_modes};
-use beamride::physics::rayleigh::{Rayleigh, beam_on_fixed_braces};
-use beamride::physics::{Model, Scenario};
+use beamride::physics::{
+    ComplexModes, Model, Rayleigh, Scenario, beam_on_fixed_braces, undamped_modes,
+};
 
 #[test]
 fn fitted_modes_get_exactly_the_target_damping_ratio() {
@@ -11,7 +11,8 @@ fn fitted_modes_get_exactly_the_target_damping_ratio() {
         let mut s = Scenario::default();
         s.set_brace_stiffness(k);
         let model = Model::new(&s).unwrap();
-        let r = model.rayleigh;
+        let structure = &model.structure;
+        let r = structure.rayleigh;
         let zeta = s.beam.damping_ratio;
         assert!((r.damping_ratio(r.omega1) - zeta).abs() < 1e-12);
         assert!((r.damping_ratio(r.omega2) - zeta).abs() < 1e-12);
@@ -23,8 +24,8 @@ fn fitted_modes_get_exactly_the_target_damping_ratio() {
         // The damped modes of the beam on fixed braces with C = αM + βK have, mode by mode,
         // the ratio ζ(ω) of the Rayleigh curve: checks the fit, the modal analysis and the
         // complex eigen-solver together.
-        let mb = model.beam.mass_matrix();
-        let ksub = beam_on_fixed_braces(&model.beam, &model.braces);
+        let mb = structure.beam.mass_matrix();
+        let ksub = beam_on_fixed_braces(&structure.beam, &structure.braces);
         let c = &mb * r.alpha + &ksub * r.beta;
         let undamped = undamped_modes(&mb, &ksub).unwrap();
         assert!((undamped.angular_frequencies[0] - r.omega1).abs() < 1e-9 * r.omega1);

@@ -3,9 +3,7 @@
 
 use std::f64::consts::PI;
 
-use beamride::physics::contact::footprint_filter;
-use beamride::physics::road::{RoadClass, RoadProfile};
-use beamride::physics::scenario::RoadParams;
+use beamride::physics::{RoadClass, RoadParams, RoadProfile, footprint_filter};
 
 fn road(seed: u64) -> RoadProfile {
     RoadProfile::generate(

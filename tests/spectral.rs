@@ -4,45 +4,43 @@
 
 use std::f64::consts::PI;
 
-use beamride::physics::contact::footprint_filter;
-use beamride::physics::observables::{Observable, paper_points};
-use beamride::physics::road::RoadClass;
-use beamride::physics::spectral::{DEFAULT_TOLERANCE, RoadInput, SpectralSolver};
-use beamride::physics::{ContactModel, Model, Scenario};
+use beamride::physics::{
+    ContactModel, DEFAULT_TOLERANCE, Functional, Model, RoadClass, RoadProfile, Scenario,
+    SpectralSolver, Weighting, footprint_filter,
+};
 use nalgebra::{DMatrix, DVector};
 use num_complex::Complex64;
 
 /// `∫ g(Z(ω), ω)·Sr(f) df` over the band, with `Z` from solving `(K − ω²M + iωC)·Z = F` densely
-/// at each of many log-spaced frequencies, integrated by the trapezoid rule in `ln f`.
+/// at each of many log-spaced frequencies, integrated by the trapezoid rule in `ln f`. Each axle
+/// meets the road its distance ahead of the last axle (from the scenario's axle positions) over
+/// `v` earlier.
 fn dense_integral<const K: usize>(
     model: &Model,
     points: usize,
     g: impl Fn(&DVector<Complex64>, f64) -> [f64; K],
 ) -> [f64; K] {
-    let input = RoadInput::of(model);
+    let input = &model.input;
+    let structure = &model.structure;
     let (f_lo, f_hi) = input.frequency_band();
-    let n = model.dofs.total;
-    let tyres = model.vehicle.tyres();
-    let axles = model.vehicle.axle_dofs();
-    let wheelbase = model.vehicle.params.wheelbase;
+    let n = structure.dofs.total;
+    let axles = &model.scenario.vehicle.axles;
+    let last = axles[axles.len() - 1].position;
     let to_c = |m: &DMatrix<f64>| m.map(|v| Complex64::new(v, 0.0));
     let (m, c, k) = (
-        to_c(&model.mass),
-        to_c(&model.damping),
-        to_c(&model.stiffness),
+        to_c(&structure.mass),
+        to_c(&structure.damping),
+        to_c(&structure.stiffness),
     );
     let density = |f: f64| -> [f64; K] {
         let w = 2.0 * PI * f;
         let iw = Complex64::new(0.0, w);
         let a = &k - &m * Complex64::new(w * w, 0.0) + &c * iw;
         let filter = footprint_filter(f / input.speed, input.contact_length);
-        let u = [
-            Complex64::from_polar(filter, w * wheelbase / input.speed),
-            Complex64::new(filter, 0.0),
-        ];
         let mut rhs = DVector::from_element(n, Complex64::new(0.0, 0.0));
-        for i in 0..2 {
-            rhs[axles[i]] = (tyres[i].0 + iw * tyres[i].1) * u[i];
+        for (i, axle) in axles.iter().enumerate() {
+            let u = Complex64::from_polar(filter, w * (axle.position - last) / input.speed);
+            rhs[structure.dofs.axle(i)] = (axle.tyre_stiffness + iw * axle.tyre_damping) * u;
         }
         let z = a.lu().solve(&rhs).unwrap();
         g(&z, w).map(|v| v * input.time_psd(f) * f)
@@ -62,7 +60,7 @@ fn dense_integral<const K: usize>(
 
 /// σ² of the deflection at `x` and of its two rates, densely.
 fn dense_reference(model: &Model, x: f64, points: usize) -> [f64; 3] {
-    let shape = model.beam.shape_functions(x);
+    let shape = model.structure.beam.shape_functions(x);
     dense_integral(model, points, |z, w| {
         let y: Complex64 = (0..4)
             .map(|i| z[shape.first_dof + i] * shape.value[i])
@@ -72,9 +70,10 @@ fn dense_reference(model: &Model, x: f64, points: usize) -> [f64; 3] {
     })
 }
 
-/// σ² of an observable without road terms, `cᵀZ + iω·dᵀZ − ω²·eᵀZ`, densely.
-fn dense_observable(model: &Model, o: &Observable, points: usize) -> f64 {
-    assert_eq!(o.road, [(0.0, 0.0); 2]);
+/// σ² of a functional without road terms or weighting, `cᵀZ + iω·dᵀZ − ω²·eᵀZ`, densely.
+fn dense_functional(model: &Model, o: &Functional, points: usize) -> f64 {
+    assert!(o.road.iter().all(|&(e, g)| e == 0.0 && g == 0.0));
+    assert_eq!(o.weighting, Weighting::None);
     let form = |f: &[(usize, f64)], z: &DVector<Complex64>| -> Complex64 {
         f.iter().map(|&(j, c)| z[j] * c).sum()
     };
@@ -85,44 +84,59 @@ fn dense_observable(model: &Model, o: &Observable, points: usize) -> f64 {
     })[0]
 }
 
+/// Deflection, velocity and acceleration at `x`: the deflection functional and its weightings.
+fn motion_at(model: &Model, x: f64) -> [Functional; 3] {
+    let w = model.structure.beam_deflection(x);
+    [
+        Weighting::None,
+        Weighting::Derivative(1),
+        Weighting::Derivative(2),
+    ]
+    .map(|k| w.clone().weighted(k))
+}
+
+/// Every channel's functional.
+fn channel_functionals(model: &Model) -> Vec<Functional> {
+    model.channels().into_iter().map(|c| c.functional).collect()
+}
+
 #[test]
 fn the_bending_moment_matches_a_dense_solve() {
     // The moment is taken from equilibrium, with coefficients on Z, Ż and Z̈: this checks the
     // modal solver's acceleration path against the dense solve.
     let model = Model::new(&Scenario::default()).unwrap();
-    let solver = SpectralSolver::new(&model).unwrap();
-    let l = model.beam.length;
-    let observables: Vec<_> = [l / 4.0, l / 2.0, 0.7 * l]
+    let solver = SpectralSolver::new(&model.structure).unwrap();
+    let l = model.structure.beam.length;
+    let xs = [l / 4.0, l / 2.0, 0.7 * l];
+    let functionals: Vec<_> = xs
         .iter()
-        .map(|&x| model.bending_moment_at("", x))
+        .map(|&x| model.structure.bending_moment(x))
         .collect();
-    let result = solver.variances(&RoadInput::of(&model), &observables, DEFAULT_TOLERANCE);
-    for (o, v) in observables.iter().zip(&result.variances) {
-        let reference = dense_observable(&model, o, 60_000);
-        let rel = (v.value[0] - reference).abs() / reference;
-        assert!(
-            rel < 2e-4,
-            "{:?}: {} vs {reference}: {rel:e}",
-            o.quantity,
-            v.value[0]
-        );
+    assert!(functionals.iter().all(|f| !f.acceleration.is_empty()));
+    let result = solver.variances(&model.input, &functionals, DEFAULT_TOLERANCE);
+    assert_eq!(result.variances.len(), functionals.len());
+    for ((o, v), x) in functionals.iter().zip(&result.variances).zip(xs) {
+        let reference = dense_functional(&model, o, 60_000);
+        let rel = (v - reference).abs() / reference;
+        assert!(rel < 2e-4, "moment at {x}: {v} vs {reference}: {rel:e}");
     }
 }
 
 fn check_against_dense(s: &Scenario) {
     let model = Model::new(s).unwrap();
-    let solver = SpectralSolver::new(&model).unwrap();
-    let points = paper_points(s.beam.length);
-    let observables: Vec<_> = points
+    let solver = SpectralSolver::new(&model.structure).unwrap();
+    assert_eq!(model.points.len(), 3);
+    let functionals: Vec<_> = model
+        .points
         .iter()
-        .map(|(n, x)| model.beam_deflection(n, *x))
+        .flat_map(|p| motion_at(&model, p.x))
         .collect();
-    let result = solver.variances(&RoadInput::of(&model), &observables, DEFAULT_TOLERANCE);
+    let result = solver.variances(&model.input, &functionals, DEFAULT_TOLERANCE);
     assert!(result.relative_error <= DEFAULT_TOLERANCE);
-    for (i, (_, x)) in points.iter().enumerate() {
-        let reference = dense_reference(&model, *x, 60_000);
+    for (i, p) in model.points.iter().enumerate() {
+        let reference = dense_reference(&model, p.x, 60_000);
         for q in 0..3 {
-            let ours = result.variances[i].value[q];
+            let ours = result.variances[3 * i + q];
             let rel = (ours - reference[q]).abs() / reference[q];
             // 0.1 % on the RMS is the bar; the variances agree far better.
             assert!(
@@ -156,29 +170,28 @@ fn modal_superposition_matches_a_dense_solve_with_stiff_light_braces_and_point_c
 #[test]
 fn rms_scales_with_the_square_root_of_the_roughness() {
     let model = Model::new(&Scenario::default()).unwrap();
-    let solver = SpectralSolver::new(&model).unwrap();
-    let obs = model.standard_observables(&paper_points(model.beam.length));
-    let base = RoadInput::of(&model);
-    let rms = |g: RoadClass| -> Vec<[f64; 3]> {
+    let solver = SpectralSolver::new(&model.structure).unwrap();
+    let functionals = channel_functionals(&model);
+    let base = model.input;
+    let rms = |g: RoadClass| -> Vec<f64> {
         solver
-            .variances(&base.with_grade(g), &obs, DEFAULT_TOLERANCE)
-            .variances
-            .iter()
-            .map(|v| v.rms())
-            .collect()
+            .variances(&base.with_grade(g), &functionals, DEFAULT_TOLERANCE)
+            .rms()
     };
     let reference = rms(RoadClass::A);
+    assert_eq!(reference.len(), functionals.len());
+    assert!(reference.iter().filter(|a| **a > 0.0).count() > functionals.len() / 2);
     for (k, g) in RoadClass::ALL.iter().enumerate().skip(1) {
         let r = rms(*g);
         for (a, b) in reference.iter().zip(&r) {
-            for q in 0..3 {
-                if a[q] > 0.0 {
-                    let ratio = b[q] / a[q];
-                    assert!(
-                        (ratio - 2f64.powi(k as i32)).abs() < 1e-9 * ratio,
-                        "{g}: {ratio}"
-                    );
-                }
+            if *a > 0.0 {
+                let ratio = b / a;
+                assert!(
+                    (ratio - 2f64.powi(k as i32)).abs() < 1e-9 * ratio,
+                    "{g}: {ratio}"
+                );
+            } else {
+                assert_eq!(*b, 0.0);
             }
         }
     }
@@ -191,12 +204,11 @@ fn a_longer_footprint_filters_the_acceleration_more() {
         let mut s = Scenario::default();
         s.contact.length = lc;
         let model = Model::new(&s).unwrap();
-        let solver = SpectralSolver::new(&model).unwrap();
-        let obs = [model.beam_deflection("#2", s.beam.length / 4.0)];
+        let solver = SpectralSolver::new(&model.structure).unwrap();
+        let [_, _, acceleration] = motion_at(&model, s.beam.length / 4.0);
         let acc = solver
-            .variances(&RoadInput::of(&model), &obs, DEFAULT_TOLERANCE)
-            .variances[0]
-            .rms()[2];
+            .variances(&model.input, &[acceleration], DEFAULT_TOLERANCE)
+            .rms()[0];
         assert!(acc < previous, "lc {lc}: {acc} !< {previous}");
         previous = acc;
     }
@@ -204,21 +216,18 @@ fn a_longer_footprint_filters_the_acceleration_more() {
 
 #[test]
 fn the_discrete_sum_on_a_long_road_tends_to_the_integral() {
-    use beamride::physics::road::RoadProfile;
     let s = Scenario::default();
     let model = Model::new(&s).unwrap();
-    let solver = SpectralSolver::new(&model).unwrap();
-    let obs = model.standard_observables(&paper_points(s.beam.length));
-    let input = RoadInput::of(&model);
-    let exact = solver.variances(&input, &obs, 1e-6).variances;
+    let solver = SpectralSolver::new(&model.structure).unwrap();
+    let functionals = channel_functionals(&model);
+    let exact = solver.variances(&model.input, &functionals, 1e-6).variances;
     let road = RoadProfile::generate(&s.road, 20_000.0);
-    let discrete = solver.discrete_variances(&input, &obs, road.harmonics());
+    let discrete = solver.discrete_variances(&model.input, &functionals, road.harmonics());
+    assert_eq!(discrete.len(), exact.len());
     for (e, d) in exact.iter().zip(&discrete) {
-        for q in 0..3 {
-            if e.value[q] > 0.0 {
-                let rel = (d.value[q] - e.value[q]).abs() / e.value[q];
-                assert!(rel < 5e-3, "{rel:e}");
-            }
+        if *e > 0.0 {
+            let rel = (d - e).abs() / e;
+            assert!(rel < 5e-3, "{rel:e}");
         }
     }
 }

@@ -1,9 +1,7 @@
 //! Static equilibrium under gravity.
 #![allow(clippy::unwrap_used, clippy::needless_range_loop)]
 
-use beamride::physics::scenario::GRAVITY;
-use beamride::physics::statics::Statics;
-use beamride::physics::{Model, Scenario};
+use beamride::physics::{GRAVITY, Model, Scenario, Statics};
 
 #[test]
 fn tyre_loads_carry_the_total_weight_and_braces_the_moment_balance() {
@@ -11,9 +9,11 @@ fn tyre_loads_carry_the_total_weight_and_braces_the_moment_balance() {
         let mut s = Scenario::default();
         s.set_brace_stiffness(k);
         let model = Model::new(&s).unwrap();
-        let st = Statics::solve(&model).unwrap();
-        let total = model.total_weight(GRAVITY);
-        let tyres = st.tyre_loads[0] + st.tyre_loads[1];
+        let structure = &model.structure;
+        let st = Statics::solve(structure).unwrap();
+        let total = structure.total_weight(GRAVITY);
+        assert_eq!(st.tyre_loads.len(), 2);
+        let tyres: f64 = st.tyre_loads.iter().sum();
         assert!((tyres - total).abs() < 1e-8 * total, "{tyres} vs {total}");
         // Two braces are a statically determinate support of the beam: Eq. 5 as corrected.
         let b = &s.beam;
@@ -32,16 +32,29 @@ fn tyre_loads_carry_the_total_weight_and_braces_the_moment_balance() {
             st.brace_loads[1]
         );
         // The suspensions carry everything above the axles.
-        let sprung = total - (s.vehicle.front.mass + s.vehicle.rear.mass) * GRAVITY;
-        let susp = st.suspension_loads[0] + st.suspension_loads[1];
+        let unsprung: f64 = s.vehicle.axles.iter().map(|a| a.mass).sum();
+        let sprung = total - unsprung * GRAVITY;
+        let susp: f64 = st.suspension_loads.iter().sum();
         assert!((susp - sprung).abs() < 1e-8 * total);
-        // Moment balance of the sprung part about the body's centre of mass.
-        let v = &model.vehicle;
-        let moment = st.suspension_loads[0] * v.front_axle_offset()
-            - st.suspension_loads[1] * v.rear_axle_offset()
-            - st.brace_loads[0] * model.braces[0].body_offset
-            - st.brace_loads[1] * model.braces[1].body_offset;
+        // Moment balance of the sprung part about the body's centre of mass: the suspensions
+        // push the body up at the axles (signed positions, ahead positive), the braces push it
+        // down at their attachments.
+        let moment: f64 = st
+            .suspension_loads
+            .iter()
+            .zip(&s.vehicle.axles)
+            .map(|(f, a)| f * a.position)
+            .sum::<f64>()
+            - st.brace_loads
+                .iter()
+                .zip(&structure.braces)
+                .map(|(f, b)| f * b.body_offset)
+                .sum::<f64>();
         assert!(moment.abs() < 1e-7 * total, "moment {moment}");
+        // The front suspension is ahead of the centre of mass, the rear one behind, the braces
+        // likewise: the balance is not trivially zero.
+        let arm = s.vehicle.wheelbase();
+        assert!(st.suspension_loads[0] * s.vehicle.axles[0].position > 0.1 * total * arm);
     }
 }
 
@@ -51,7 +64,7 @@ fn stiffer_braces_compress_less() {
         let mut s = Scenario::default();
         s.set_brace_stiffness(k);
         let model = Model::new(&s).unwrap();
-        let st = Statics::solve(&model).unwrap();
+        let st = Statics::solve(&model.structure).unwrap();
         // Brace 2 elongation: static compression / k.
         st.brace_loads[1] / k
     };

@@ -3,33 +3,43 @@
 
 use std::f64::consts::PI;
 
-use beamride::physics::Model;
-use beamride::physics::contact::footprint_filter;
-use beamride::physics::integrator::Simulation;
-use beamride::physics::modal::undamped_modes;
-use beamride::physics::rayleigh::Rayleigh;
-use beamride::physics::report::{Method, Report};
-use beamride::physics::road::{REFERENCE_FREQUENCY, RoadClass, RoadProfile};
-use beamride::physics::scenario::{Obstacle, Scenario};
-use beamride::physics::statics::Statics;
-use beamride::physics::studies::{Study, Sweep, run_study, study_row};
+use beamride::physics::studies::{run_study, study_row};
+use beamride::physics::{
+    ContactModel, GRAVITY, Location, Method, Model, Obstacle, Quantity, REFERENCE_FREQUENCY,
+    Rayleigh, Report, RoadClass, RoadProfile, Scenario, Shared, Simulation, Spacing, Statics,
+    Study, Sweep, footprint_filter, undamped_modes,
+};
 use nalgebra::DMatrix;
 use num_complex::Complex64;
 
-/// Every RMS a report carries, in a fixed order, except the bending moment at the beam's free
+/// Whether channel `c` of `r` is the bending moment at a free end of the beam, exactly 0
+/// whatever the input.
+fn free_end_moment(r: &Report, c: &beamride::physics::ChannelValue) -> bool {
+    let length = Scenario::default().beam.length;
+    match (c.quantity, c.location) {
+        (Quantity::BendingMoment, Location::Point(i)) => {
+            let x = r.points[i].x;
+            x == 0.0 || x == length
+        }
+        _ => false,
+    }
+}
+
+/// Every RMS a report carries, in channel order, except the bending moment at the beam's free
 /// ends, which is exactly 0 whatever the input (checked here).
 fn all_rms(r: &Report) -> Vec<f64> {
-    let length = Scenario::default().beam.length;
     let mut v = Vec::new();
-    for p in &r.points {
-        v.extend([p.disp, p.vel, p.acc]);
-        if p.x == 0.0 || p.x == length {
-            assert_eq!(p.moment, 0.0, "moment at the free end {}", p.name);
+    for c in &r.channels {
+        if free_end_moment(r, c) {
+            assert_eq!(c.rms, 0.0, "moment at the free end {}", c.label);
         } else {
-            v.push(p.moment);
+            v.push(c.rms);
         }
     }
-    v.extend(r.braces.iter().chain(&r.tyres).map(|f| f.rms));
+    // The paper's channels and those added since are all there: 3 points × (displacement,
+    // velocity, acceleration, moment, relative displacement) less the free end, 2 braces,
+    // 2 tyres.
+    assert_eq!(v.len(), 3 * 5 - 1 + 2 + 2);
     v
 }
 
@@ -58,14 +68,21 @@ fn grade_study_doubles_every_rms_per_grade() {
                 assert!((y / x - 2.0).abs() < 1e-9, "{method:?}: {y} / {x} ≠ 2");
             }
             // Peaks of a time run scale the same way.
-            for (p, q) in pair[0].report.points.iter().zip(&pair[1].report.points) {
-                if let (Some(a), Some(b)) = (p.max_disp, q.max_disp) {
-                    assert!((b / a - 2.0).abs() < 1e-9);
+            let (r0, r1) = (&pair[0].report, &pair[1].report);
+            for (p, q) in r0.channels.iter().zip(&r1.channels) {
+                assert_eq!(p.id, q.id);
+                assert_eq!(p.peak.is_some(), method == Method::Newmark);
+                if let (Some(a), Some(b)) = (p.peak, q.peak)
+                    && !free_end_moment(r0, p)
+                {
+                    assert!((b / a - 2.0).abs() < 1e-9, "{} peak: {b} / {a} ≠ 2", p.id);
                 }
             }
             // The margins shrink: contact loss grows more likely on a rougher road.
-            for (f, g) in pair[0].report.tyres.iter().zip(&pair[1].report.tyres) {
-                assert!(g.separation_probability >= f.separation_probability);
+            for (f, g) in r0.of(Quantity::TyreForce).zip(r1.of(Quantity::TyreForce)) {
+                assert!(
+                    g.sign_change_probability().unwrap() >= f.sign_change_probability().unwrap()
+                );
             }
         }
     }
@@ -100,8 +117,9 @@ fn contact_length_study_falls_where_the_filter_falls() {
     }
     // lc = 0 is point contact.
     let mut point = base.clone();
-    point.contact.model = beamride::physics::ContactModel::Point;
-    let p = study_row(Study::Speed, &point, 10.0, Method::Spectral, None).unwrap();
+    point.contact.model = ContactModel::Point;
+    let shared = Shared::new(&point, Method::Spectral).unwrap();
+    let p = study_row(Study::Speed, &shared, 10.0, Method::Spectral).unwrap();
     for (x, y) in all_rms(&p.report).iter().zip(all_rms(&rows[0].report)) {
         assert!((x / y - 1.0).abs() < 1e-6);
     }
@@ -130,35 +148,34 @@ fn direct_variances(
     points: &[f64],
 ) -> Vec<[f64; 2]> {
     let s = &model.scenario;
+    let structure = &model.structure;
     let (m, c, k) = (
-        t.transpose() * &model.mass * t,
+        t.transpose() * &structure.mass * t,
         t.transpose() * damping * t,
-        t.transpose() * &model.stiffness * t,
+        t.transpose() * &structure.stiffness * t,
     );
     let v = s.run.speed;
     let (f0, f1) = (v * s.road.band_min, v * s.road.band_max);
     let steps = 6000;
     let h = (f1.ln() - f0.ln()) / steps as f64;
-    let axles = model.vehicle.axle_dofs();
-    let tyres = model.vehicle.tyres();
+    let axles = &s.vehicle.axles;
+    let last = axles[axles.len() - 1].position;
     let shapes: Vec<_> = points
         .iter()
-        .map(|&x| model.beam.shape_functions(x))
+        .map(|&x| structure.beam.shape_functions(x))
         .collect();
     let mut out = vec![[0.0; 2]; points.len()];
     let c64 = |x: f64| Complex64::new(x, 0.0);
     for i in 0..=steps {
         let f = (f0.ln() + h * i as f64).exp();
         let w = 2.0 * PI * f;
-        let filter = footprint_filter(f / v, model.contact_length);
-        let u = [
-            Complex64::from_polar(filter, w * s.vehicle.wheelbase / v),
-            c64(filter),
-        ];
-        let mut p = nalgebra::DVector::<Complex64>::zeros(model.dofs.total);
-        for wheel in 0..2 {
-            p[axles[wheel]] =
-                (c64(tyres[wheel].0) + Complex64::new(0.0, w * tyres[wheel].1)) * u[wheel];
+        let filter = footprint_filter(f / v, model.contact_length());
+        let mut p = nalgebra::DVector::<Complex64>::zeros(structure.dofs.total);
+        for (i, axle) in axles.iter().enumerate() {
+            // An axle `lead` ahead of the last one meets the road lead/v earlier.
+            let u = Complex64::from_polar(filter, w * (axle.position - last) / v);
+            p[structure.dofs.axle(i)] =
+                (c64(axle.tyre_stiffness) + Complex64::new(0.0, w * axle.tyre_damping)) * u;
         }
         let dynamic =
             k.map(c64) - m.map(|x| c64(w * w * x)) + c.map(|x| Complex64::new(0.0, w * x));
@@ -193,47 +210,57 @@ fn direct_variances(
 fn brace_stiffness_study_tends_to_the_rigid_brace_limit() {
     let base = Scenario::default();
     let model = Model::new(&base).unwrap();
+    let structure = &model.structure;
+    let points: Vec<f64> = model.points.iter().map(|p| p.x).collect();
     let l = base.beam.length;
-    let points = [l, l / 4.0, l / 2.0];
-    let n = model.dofs.total;
-    let nb = model.dofs.beam;
+    assert_eq!(points, [l, l / 4.0, l / 2.0]);
+    let n = structure.dofs.total;
+    let nb = structure.dofs.beam;
+    let shared = Shared::new(&base, Method::Spectral).unwrap();
+    // Displacement and acceleration RMS at each point of a row.
+    let motion = |r: &Report| -> Vec<[f64; 2]> {
+        (0..points.len())
+            .map(|i| {
+                [Quantity::Displacement, Quantity::Acceleration]
+                    .map(|q| r.rms(q, Location::Point(i)).unwrap())
+            })
+            .collect()
+    };
 
     // The direct solver reproduces the spectral solver on the spring model (k = 1e8).
     let identity = DMatrix::<f64>::identity(n, n);
-    let direct = direct_variances(&model, &identity, &model.damping, &points);
-    let spectral = study_row(Study::BraceStiffness, &base, 1e8, Method::Spectral, None).unwrap();
-    for (d, p) in direct.iter().zip(&spectral.report.points) {
+    let direct = direct_variances(&model, &identity, &structure.damping, &points);
+    let spectral = study_row(Study::BraceStiffness, &shared, 1e8, Method::Spectral).unwrap();
+    for (d, [disp, acc]) in direct.iter().zip(motion(&spectral.report)) {
         assert!(
-            (d[0].sqrt() / p.disp - 1.0).abs() < 2e-3,
-            "{} vs {}",
+            (d[0].sqrt() / disp - 1.0).abs() < 2e-3,
+            "{} vs {disp}",
             d[0].sqrt(),
-            p.disp
         );
         assert!(
-            (d[1].sqrt() / p.acc - 1.0).abs() < 2e-3,
-            "{} vs {}",
+            (d[1].sqrt() / acc - 1.0).abs() < 2e-3,
+            "{} vs {acc}",
             d[1].sqrt(),
-            p.acc
         );
     }
 
     // The rigid-brace model.
     let mut constraint = DMatrix::zeros(2, n);
-    for (row, b) in model.braces.iter().enumerate() {
+    for (row, b) in structure.braces.iter().enumerate() {
         for &(j, a) in &b.elongation {
             constraint[(row, j)] += a;
         }
     }
     let t = null_space(&constraint);
     // Rayleigh damping of the beam on rigid supports at l1, l2.
-    let (mb, kb) = (model.beam.mass_matrix(), model.beam.stiffness());
+    let (mb, kb) = (structure.beam.mass_matrix(), structure.beam.stiffness());
     let tb = null_space(&constraint.view((0, 0), (2, nb)).into_owned());
     let pinned =
         undamped_modes(&(tb.transpose() * &mb * &tb), &(tb.transpose() * &kb * &tb)).unwrap();
     let w = &pinned.angular_frequencies;
     let rigid = Rayleigh::fit(w[0], w[1], base.beam.damping_ratio);
-    let mut damping = model.damping.clone();
-    let old = &model.rayleigh;
+    let mut damping = structure.damping.clone();
+    let old = &structure.rayleigh;
     let beam_damping = |r: &Rayleigh| &mb * r.alpha + &kb * r.beta;
     let change = beam_damping(&rigid) - beam_damping(old);
     let mut block = damping.view_mut((0, 0), (nb, nb));
@@ -242,16 +269,14 @@ fn brace_stiffness_study_tends_to_the_rigid_brace_limit() {
 
     let mut last_error = f64::INFINITY;
     for k in [1e8, 1e9, 1e10, 1e11] {
-        let row = study_row(Study::BraceStiffness, &base, k, Method::Spectral, None).unwrap();
-        let error = row
-            .report
-            .points
+        let row = study_row(Study::BraceStiffness, &shared, k, Method::Spectral).unwrap();
+        let error = motion(&row.report)
             .iter()
             .zip(&limit)
-            .map(|(p, r)| {
-                (p.disp / r[0].sqrt() - 1.0)
+            .map(|([disp, acc], r)| {
+                (disp / r[0].sqrt() - 1.0)
                     .abs()
-                    .max((p.acc / r[1].sqrt() - 1.0).abs())
+                    .max((acc / r[1].sqrt() - 1.0).abs())
             })
             .fold(0.0, f64::max);
         assert!(error < last_error, "k = {k:e}: error {error} did not fall");
@@ -262,8 +287,8 @@ fn brace_stiffness_study_tends_to_the_rigid_brace_limit() {
         "at 1e11 N/m still {last_error} from the rigid limit"
     );
     // Soft braces are far from it (the sweep is not trivially flat).
-    let soft = study_row(Study::BraceStiffness, &base, 1e5, Method::Spectral, None).unwrap();
-    assert!((soft.report.points[0].acc / limit[0][1].sqrt() - 1.0).abs() > 0.1);
+    let soft = study_row(Study::BraceStiffness, &shared, 1e5, Method::Spectral).unwrap();
+    assert!((motion(&soft.report)[0][1] / limit[0][1].sqrt() - 1.0).abs() > 0.1);
 }
 
 /// The braces carry the beam's weight and the tyres the whole weight; the margins are the
@@ -272,24 +297,40 @@ fn brace_stiffness_study_tends_to_the_rigid_brace_limit() {
 fn static_loads_and_margins_are_consistent() {
     let s = Scenario::default();
     let model = Model::new(&s).unwrap();
-    let st = Statics::solve(&model).unwrap();
-    let g = beamride::physics::scenario::GRAVITY;
-    let beam_weight = model.beam.mass() * g;
-    assert!(((st.brace_loads[0] + st.brace_loads[1]) / beam_weight - 1.0).abs() < 1e-9);
-    assert!(((st.tyre_loads[0] + st.tyre_loads[1]) / model.total_weight(g) - 1.0).abs() < 1e-9);
-    let r = study_row(Study::Grade, &s, 7.0, Method::Spectral, None).unwrap();
-    for f in r.report.braces.iter().chain(&r.report.tyres) {
-        let expected = 0.5 * libm::erfc(f.static_load / (f.rms * std::f64::consts::SQRT_2));
-        assert!((f.separation_probability - expected).abs() <= 1e-12 + 1e-9 * expected);
-        assert!(f.separation_probability > 0.0 && f.separation_probability < 0.5);
+    let structure = &model.structure;
+    let st = Statics::solve(structure).unwrap();
+    let beam_weight = structure.beam.mass() * GRAVITY;
+    let braces: f64 = st.brace_loads.iter().sum();
+    let tyres: f64 = st.tyre_loads.iter().sum();
+    assert!((braces / beam_weight - 1.0).abs() < 1e-9);
+    assert!((tyres / structure.total_weight(GRAVITY) - 1.0).abs() < 1e-9);
+    let shared = Shared::new(&s, Method::Spectral).unwrap();
+    let r = study_row(Study::Grade, &shared, 7.0, Method::Spectral).unwrap();
+    let forces: Vec<_> = r
+        .report
+        .of(Quantity::BraceForce)
+        .chain(r.report.of(Quantity::TyreForce))
+        .collect();
+    assert_eq!(forces.len(), 4);
+    for (f, load) in forces
+        .iter()
+        .zip(st.brace_loads.iter().chain(&st.tyre_loads))
+    {
+        let static_load = f.static_value.unwrap();
+        assert_eq!(static_load, *load, "{}", f.id);
+        let p = f.sign_change_probability().unwrap();
+        let expected = 0.5 * libm::erfc(static_load / (f.rms * std::f64::consts::SQRT_2));
+        assert!((p - expected).abs() <= 1e-12 + 1e-9 * expected);
+        assert!(p > 0.0 && p < 0.5);
     }
 }
 
 /// Histories of the beam's displacement and acceleration at #1 and the front tyre force over
 /// `road`.
 fn history(model: &Model, road: &RoadProfile, steps: usize, dt: f64) -> Vec<[f64; 3]> {
-    let mut sim = Simulation::new(model, dt, road, -20.0).unwrap();
-    let sh = model.beam.shape_functions(model.beam.length);
+    let structure = &model.structure;
+    let mut sim = Simulation::new(structure, &model.input, dt, road, -20.0).unwrap();
+    let sh = structure.beam.shape_functions(structure.beam.length);
     (0..steps)
         .map(|_| {
             sim.step(road);
@@ -348,8 +389,8 @@ fn obstacle_response_is_the_linear_superposition() {
             );
         }
         // Quiet until the front wheel's footprint reaches the bump (rear wheel starts at −20 m).
-        let t_front =
-            (bump.position + 20.0 - s.vehicle.wheelbase - 0.5 * model.contact_length) / s.run.speed;
+        let t_front = (bump.position + 20.0 - s.vehicle.wheelbase() - 0.5 * model.contact_length())
+            / s.run.speed;
         let before = (t_front / dt) as usize - 1;
         assert!(alone_a[..before].iter().all(|x| x[c] == 0.0));
     }
@@ -368,16 +409,24 @@ fn time_run_rows_carry_peaks_in_order() {
         from: 1e7,
         to: 1e9,
         steps: 3,
-        spacing: beamride::physics::studies::Spacing::Geometric,
+        spacing: Spacing::Geometric,
     };
     let rows = run_study(Study::BraceStiffness, &base, &sweep, Method::Newmark).unwrap();
     assert_eq!(rows.len(), 3);
     assert!((rows[1].value / 1e8 - 1.0).abs() < 1e-12);
     for r in &rows {
-        for p in &r.report.points {
-            let m = p.max_disp.unwrap();
-            assert!(m >= p.disp, "a peak below the RMS");
+        let report = &r.report;
+        assert_eq!(report.method, Method::Newmark);
+        assert_eq!(report.of(Quantity::Displacement).count(), 3);
+        for c in &report.channels {
+            let peak = c.peak.unwrap();
+            assert!(peak >= c.rms, "{}: a peak below the RMS", c.id);
         }
-        assert!(r.report.tyres.iter().all(|f| f.peak.unwrap() > f.rms));
+        assert_eq!(report.of(Quantity::TyreForce).count(), 2);
+        assert!(
+            report
+                .of(Quantity::TyreForce)
+                .all(|f| f.peak.unwrap() > f.rms)
+        );
     }
 }

@@ -3,8 +3,7 @@
 
 use egui::{Slider, Ui};
 
-use crate::physics::scenario::{MAX_ELEMENTS, Obstacle};
-use crate::physics::{ContactModel, RoadClass, Scenario};
+use crate::physics::{ContactModel, MAX_ELEMENTS, Obstacle, RoadClass, Scenario};
 
 use super::live::Live;
 use super::state::State;
@@ -38,7 +37,7 @@ pub fn next_seed(seed: u64) -> u64 {
 /// Where to put an obstacle so the truck meets it soon: 3 s (at least 15 m) ahead of the front
 /// wheel.
 pub fn obstacle_ahead(live: &Live, speed: f64) -> f64 {
-    let front = live.sim.wheel_positions()[0];
+    let front = live.sim().axle_position(0);
     (front + (3.0 * speed).max(15.0)).round()
 }
 
@@ -230,7 +229,7 @@ fn road_ui(ui: &mut Ui, s: &mut Scenario, live: &Live) {
             s.road.seed = next_seed(s.road.seed);
         }
     });
-    let road = live.road.summary();
+    let road = live.road().summary();
     ui.weak(format!(
         "{:.0} m of road, repeating; RMS height {:.1} mm; digest {}",
         road.period_m,

@@ -30,19 +30,34 @@ const SAMPLES_PER_ELEMENT: usize = 16;
 /// The world window the scene shows, m: `x` from, `x` to, `y` from, `y` to.
 pub const WORLD: [f64; 4] = [-6.4, 5.6, -0.7, 3.2];
 
-/// Colours of the observation points #1, #2, #3 (also used by the plots).
-pub const POINT_COLOURS: [Color32; 3] = [
-    Color32::from_rgb(220, 50, 47),
-    Color32::from_rgb(38, 139, 210),
-    Color32::from_rgb(133, 153, 0),
-];
+/// The colour of observation point `i` (0-based) in the scene and the plots: the shared
+/// [`crate::palette`], so the CLI's figures show a point in the same colour.
+pub fn point_colour(i: usize) -> Color32 {
+    let (r, g, b) = crate::palette::point_colour(i);
+    Color32::from_rgb(r, g, b)
+}
+
+/// How the text names axle (or brace) `i` of `count`, front first: `front`, `rear`, and
+/// `axle 2` … between them.
+pub fn axle_name(i: usize, count: usize) -> String {
+    if i == 0 {
+        "front".to_owned()
+    } else if i + 1 == count {
+        "rear".to_owned()
+    } else {
+        format!("axle {}", i + 1)
+    }
+}
 
 /// Where the beam's left end sits ahead of the body's centre of mass, m: the braces' beam points
-/// are placed over their body points on average (the two distances may differ; the braces lean).
+/// are placed over their body points on average (the distances may differ; the braces lean).
 pub fn beam_offset(model: &Model) -> f64 {
-    let b = &model.braces;
-    0.5 * ((b[0].body_offset - b[0].brace.beam_position)
-        + (b[1].body_offset - b[1].brace.beam_position))
+    let b = &model.structure.braces;
+    let sum: f64 = b
+        .iter()
+        .map(|b| b.body_offset - b.brace.beam_position)
+        .sum();
+    sum / b.len().max(1) as f64
 }
 
 /// `screen_from_world` for a screen rectangle: equal scale on both axes, the world window
@@ -115,19 +130,33 @@ pub fn damper(painter: &Painter, a: Pos2, b: Pos2, half_width: f32, stroke: Stro
 }
 
 /// What moves: the dynamic displacement `Z` (m, rad), the road height under each tyre (m), and
-/// whether each tyre is off the road and each brace slack.
+/// whether each tyre is off the road and each brace slack. Missing entries count as 0 (or
+/// false).
 pub struct Pose<'a> {
     /// `Z` about static equilibrium.
     pub z: &'a [f64],
-    /// Road (footprint average) under the front and rear tyre, m.
-    pub road_under: [f64; 2],
-    /// Tyre off the road (front, rear).
-    pub tyre_off: [bool; 2],
-    /// Brace in tension (front, rear).
-    pub brace_slack: [bool; 2],
+    /// Road (footprint average) under each axle's tyre, front first, m.
+    pub road_under: Vec<f64>,
+    /// Each axle's tyre off the road, front first.
+    pub tyre_off: Vec<bool>,
+    /// Each brace in tension, front first.
+    pub brace_slack: Vec<bool>,
 }
 
-/// Draws the half-car, braces and beam of `model` in `pose`, vertical motions times `ex`.
+impl Pose<'_> {
+    /// `z` with the road flat under every tyre, everything in contact.
+    pub fn at_rest(z: &[f64]) -> Pose<'_> {
+        Pose {
+            z,
+            road_under: Vec::new(),
+            tyre_off: Vec::new(),
+            brace_slack: Vec::new(),
+        }
+    }
+}
+
+/// Draws the vehicle (every axle), braces and beam of `model` in `pose`, vertical motions times
+/// `ex`, with the observation points in their colours.
 pub fn vehicle(
     painter: &Painter,
     screen_from_world: &RectTransform,
@@ -137,21 +166,25 @@ pub fn vehicle(
 ) {
     let to = |x: f64, y: f64| screen_from_world.transform_pos(world(x, y));
     let px_per_m = screen_from_world.scale().x.abs();
-    let dofs = &model.dofs;
+    let structure = &model.structure;
+    let dofs = &structure.dofs;
     let z = |i: usize| pose.z.get(i).copied().unwrap_or(0.0);
     let (yv, th) = (z(dofs.body_bounce), z(dofs.body_pitch));
     let body_at = |d: f64| ex * (yv + d * th);
     let r = axle_height(model);
-    let axles = [
-        model.vehicle.front_axle_offset(),
-        -model.vehicle.rear_axle_offset(),
-    ];
-    let axle_y = [z(dofs.front_axle), z(dofs.rear_axle)];
+    // Each axle's position ahead of the centre of mass, front first.
+    let axles: Vec<f64> = structure
+        .vehicle
+        .axles()
+        .iter()
+        .map(|a| a.position)
+        .collect();
     let ink = Color32::from_gray(40);
     let thin = Stroke::new(1.5, ink);
 
     // Body: deck and cab, following bounce and pitch.
-    let rear_end = axles[1] - REAR_OVERHANG;
+    let rearmost = axles.last().copied().unwrap_or(0.0);
+    let rear_end = rearmost - REAR_OVERHANG;
     let deck_front = CAB.0 - 0.05;
     // A polygon of the body, its corners as (distance ahead of the centre of mass, height).
     let body_polygon = |corners: &[(f64, f64)], fill: Color32, stroke: Stroke| {
@@ -195,13 +228,12 @@ pub fn vehicle(
     );
 
     // Wheels, tyre springs, footprints, suspension.
-    let lc = model.contact_length;
-    for w in 0..2 {
-        let x = axles[w];
-        let centre_y = r + ex * axle_y[w];
-        let road_y = ex * pose.road_under[w];
+    let lc = model.contact_length();
+    for (w, &x) in axles.iter().enumerate() {
+        let centre_y = r + ex * z(dofs.axle(w));
+        let road_y = ex * pose.road_under.get(w).copied().unwrap_or(0.0);
         let centre = to(x, centre_y);
-        let tyre_colour = if pose.tyre_off[w] {
+        let tyre_colour = if pose.tyre_off.get(w).copied().unwrap_or(false) {
             Color32::from_rgb(230, 40, 40)
         } else {
             ink
@@ -256,7 +288,7 @@ pub fn vehicle(
     }
 
     // Beam: the Hermite deflection curve.
-    let beam = &model.beam;
+    let beam = &structure.beam;
     let offset = beam_offset(model);
     let nb = dofs.beam;
     let zb = &pose.z[..nb.min(pose.z.len())];
@@ -294,12 +326,12 @@ pub fn vehicle(
     painter.add(Shape::line(bottom, edge));
 
     // Braces: springs from the deck to the beam.
-    for (i, b) in model.braces.iter().enumerate() {
+    for (i, b) in structure.braces.iter().enumerate() {
         let d = b.body_offset;
         let xb = b.brace.beam_position;
         let from = to(d, BODY_TOP + body_at(d));
         let onto = to(xb + offset, BEAM_BOTTOM + ex * w_at(xb));
-        let colour = if pose.brace_slack[i] {
+        let colour = if pose.brace_slack.get(i).copied().unwrap_or(false) {
             Color32::from_rgb(230, 40, 40)
         } else {
             Color32::from_rgb(30, 90, 200)
@@ -324,17 +356,17 @@ pub fn vehicle(
     }
 
     // Observation points.
-    let names = ["#1", "#2", "#3"];
-    let xs = [beam.length, beam.length / 4.0, beam.length / 2.0];
-    for (k, &x) in xs.iter().enumerate() {
+    for (k, point) in model.points.iter().enumerate() {
+        let x = point.x;
+        let colour = point_colour(k);
         let p = to(x + offset, BEAM_BOTTOM + BEAM_DEPTH * 0.5 + ex * w_at(x));
-        painter.circle(p, 5.0, POINT_COLOURS[k], Stroke::new(1.5, Color32::WHITE));
+        painter.circle(p, 5.0, colour, Stroke::new(1.5, Color32::WHITE));
         painter.text(
             p + vec2(0.0, -0.1 * px_per_m - 6.0),
             egui::Align2::CENTER_BOTTOM,
-            names[k],
+            &point.name,
             egui::FontId::proportional(13.0),
-            POINT_COLOURS[k],
+            colour,
         );
     }
 }

@@ -2,13 +2,21 @@
 //!
 //! Only the fields that differ from the paper's defaults are written. Short keys name the
 //! fields the side panel edits (see [`ALIASES`]); every other field of the scenario is written
-//! and read by its dotted TOML name (`vehicle.front.tyre_stiffness=4e6`), so the fragment holds
-//! the whole scenario. A fragment is read by laying its values over the defaults and validating
-//! the result with [`Scenario::validate`]: a malformed one yields an error naming the culprit.
+//! and read by its dotted TOML name, so the fragment holds the whole scenario. An entry of a
+//! list of tables is named by its index: `vehicle.axles.0.tyre_stiffness=4e6` is the front
+//! axle's tyre, `points.3.x=1.5` the fourth observation point's position.
+//!
+//! A fragment is read by laying its values over the defaults ([`Scenario::parse_toml`], list
+//! entries one by one) and validating the result with [`Scenario::validate`]: a malformed one
+//! yields an error naming the culprit. A list in a link keeps at least the default's entries
+//! (`vehicle.axles.0.mass=2000` changes the front axle and keeps the rear one); an index past
+//! them adds an entry, which must then be given in full. The two-axle keys of earlier links
+//! (`vehicle.front.tyre_stiffness=4e6`, `vehicle.wheelbase=4.5`) are still read.
 
-use crate::physics::{Scenario, ScenarioError};
+use crate::physics::{MAX_AXLES, MAX_POINTS, Scenario, ScenarioError};
 
 use super::state::{Playback, PlotTab, State};
+use super::views::plot_view_keys;
 
 /// Short fragment keys and the scenario field each stands for.
 pub const ALIASES: [(&str, &str); 10] = [
@@ -62,7 +70,8 @@ fn leaf_text(v: &toml::Value) -> Option<String> {
     }
 }
 
-/// Flattens a TOML table into `(dotted key, value)` leaves.
+/// Flattens a TOML table into `(dotted key, value)` leaves, descending into tables and into
+/// lists of tables (an entry's index is a segment: `vehicle.axles.0.mass`).
 fn flatten(prefix: &str, table: &toml::Table, out: &mut Vec<(String, toml::Value)>) {
     for (k, v) in table {
         let key = if prefix.is_empty() {
@@ -72,6 +81,13 @@ fn flatten(prefix: &str, table: &toml::Table, out: &mut Vec<(String, toml::Value
         };
         match v {
             toml::Value::Table(t) => flatten(&key, t, out),
+            toml::Value::Array(items) if items.iter().all(toml::Value::is_table) => {
+                for (i, item) in items.iter().enumerate() {
+                    if let toml::Value::Table(t) = item {
+                        flatten(&format!("{key}.{i}"), t, out);
+                    }
+                }
+            }
             other => out.push((key, other.clone())),
         }
     }
@@ -155,9 +171,13 @@ pub fn to_fragment(state: &State) -> String {
         if both && key == "braces.rear.stiffness" {
             continue;
         }
-        let Some(text) = leaf_text(&value) else {
+        let Some(mut text) = leaf_text(&value) else {
             continue;
         };
+        if value.is_str() && !matches!(value_of(&text), toml::Value::String(_)) {
+            // A text that would read back as a number (a point named `3`): quoted.
+            text = format!("\"{text}\"");
+        }
         let name = if both && key == "braces.front.stiffness" {
             BOTH_BRACES
         } else {
@@ -179,9 +199,12 @@ pub fn to_fragment(state: &State) -> String {
     parts.join("&")
 }
 
-/// A TOML value from fragment text: an integer, a float, else a string.
+/// A TOML value from fragment text: an integer, a float, else a string (a text in double
+/// quotes is always a string, without them).
 fn value_of(text: &str) -> toml::Value {
-    if let Ok(i) = text.parse::<i64>() {
+    if let Some(quoted) = text.strip_prefix('"').and_then(|t| t.strip_suffix('"')) {
+        toml::Value::String(quoted.to_owned())
+    } else if let Ok(i) = text.parse::<i64>() {
         toml::Value::Integer(i)
     } else if let Ok(f) = text.parse::<f64>() {
         toml::Value::Float(f)
@@ -190,23 +213,205 @@ fn value_of(text: &str) -> toml::Value {
     }
 }
 
-fn insert(table: &mut toml::Table, dotted: &str, value: toml::Value) -> Result<(), String> {
-    let mut parts = dotted.split('.').peekable();
-    let mut t = table;
-    while let Some(p) = parts.next() {
-        if parts.peek().is_none() {
-            t.insert(p.to_owned(), value);
-            return Ok(());
-        }
-        let entry = t
-            .entry(p.to_owned())
-            .or_insert_with(|| toml::Value::Table(toml::Table::new()));
-        t = match entry {
-            toml::Value::Table(sub) => sub,
-            _ => return Err(format!("'{dotted}' conflicts with another entry")),
-        };
+/// Most entries a list in a link may have: more than any list of the scenario may hold, few
+/// enough that a link cannot make the page build a huge table.
+const MAX_LIST_ENTRIES: usize = if MAX_POINTS > MAX_AXLES {
+    MAX_POINTS
+} else {
+    MAX_AXLES
+};
+
+/// The list index a key segment stands for, if it is one (digits only).
+fn index_of(segment: &str) -> Option<usize> {
+    if segment.is_empty() || !segment.bytes().all(|b| b.is_ascii_digit()) {
+        return None;
     }
-    Err("empty key".to_owned())
+    // Digits that overflow are an index too large for any list.
+    Some(segment.parse().unwrap_or(usize::MAX))
+}
+
+/// Sets the leaf `dotted` of `table` to `value`, creating the tables and lists of tables on the
+/// way: a numeric segment is an index into a list of tables, which is padded with empty tables
+/// up to it (an empty table leaves the default entry as it is).
+fn insert(table: &mut toml::Table, dotted: &str, value: toml::Value) -> Result<(), String> {
+    let parts: Vec<&str> = dotted.split('.').collect();
+    if parts.iter().any(|p| p.is_empty()) {
+        return Err(format!("'{dotted}' has an empty part"));
+    }
+    insert_parts(table, &parts, value, dotted)
+}
+
+fn insert_parts(
+    t: &mut toml::Table,
+    parts: &[&str],
+    value: toml::Value,
+    dotted: &str,
+) -> Result<(), String> {
+    let conflict = || format!("'{dotted}' conflicts with another entry");
+    let Some((&first, rest)) = parts.split_first() else {
+        return Err("empty key".to_owned());
+    };
+    if index_of(first).is_some() {
+        return Err(format!(
+            "'{dotted}': the list index {first} must follow the name of a list"
+        ));
+    }
+    let Some((&next, after)) = rest.split_first() else {
+        t.insert(first.to_owned(), value);
+        return Ok(());
+    };
+    let Some(i) = index_of(next) else {
+        let entry = t
+            .entry(first.to_owned())
+            .or_insert_with(|| toml::Value::Table(toml::Table::new()));
+        let toml::Value::Table(sub) = entry else {
+            return Err(conflict());
+        };
+        return insert_parts(sub, rest, value, dotted);
+    };
+    if i >= MAX_LIST_ENTRIES {
+        return Err(format!(
+            "'{dotted}': list index {next} is too large (at most {})",
+            MAX_LIST_ENTRIES - 1
+        ));
+    }
+    if after.is_empty() {
+        return Err(format!(
+            "'{dotted}' is a whole list entry: name one of its fields, e.g. '{dotted}.x'"
+        ));
+    }
+    let entry = t
+        .entry(first.to_owned())
+        .or_insert_with(|| toml::Value::Array(Vec::new()));
+    let toml::Value::Array(list) = entry else {
+        return Err(conflict());
+    };
+    while list.len() <= i {
+        list.push(toml::Value::Table(toml::Table::new()));
+    }
+    let toml::Value::Table(sub) = &mut list[i] else {
+        return Err(conflict());
+    };
+    insert_parts(sub, after, value, dotted)
+}
+
+/// Checks that `dotted` has the shape of the defaults where they know it: an index exactly
+/// after the name of a list (`vehicle.axles.0.mass`), none after a table's name.
+fn check_shape(defaults: &toml::Table, dotted: &str) -> Result<(), String> {
+    let parts: Vec<&str> = dotted.split('.').collect();
+    if parts.iter().any(|p| p.is_empty()) {
+        return Err(format!("'{dotted}' has an empty part"));
+    }
+    let mut t = defaults;
+    let mut k = 0;
+    while k + 1 < parts.len() {
+        let (name, next) = (parts[k], parts[k + 1]);
+        let prefix = parts[..=k].join(".");
+        match t.get(name) {
+            Some(toml::Value::Table(sub)) => {
+                if index_of(next).is_some() {
+                    return Err(format!(
+                        "'{prefix}' is not a list: '{dotted}' cannot index it"
+                    ));
+                }
+                t = sub;
+                k += 1;
+            }
+            Some(toml::Value::Array(items)) => {
+                if index_of(next).is_none() {
+                    let rest = parts[k + 1..].join(".");
+                    return Err(format!(
+                        "'{prefix}' is a list: name an entry by its index, e.g. '{prefix}.0.{rest}'"
+                    ));
+                }
+                // The fields of an entry are those of the first default entry, if there is one.
+                match items.first() {
+                    Some(toml::Value::Table(first)) => {
+                        t = first;
+                        k += 2;
+                    }
+                    _ => return Ok(()),
+                }
+            }
+            // A leaf, or a name the defaults do not have (an old two-axle key, an unknown
+            // field): the scenario's reading judges it.
+            _ => return Ok(()),
+        }
+    }
+    Ok(())
+}
+
+/// Pads every list of tables of `user` that is shorter than the same list of `defaults` with
+/// empty tables, so that it keeps the default's entries when laid over them.
+fn pad_lists(user: &mut toml::Table, defaults: &toml::Table) {
+    for (key, value) in user.iter_mut() {
+        match (value, defaults.get(key)) {
+            (toml::Value::Table(u), Some(toml::Value::Table(d))) => pad_lists(u, d),
+            (toml::Value::Array(u), Some(toml::Value::Array(d))) => {
+                for (ui, di) in u.iter_mut().zip(d) {
+                    if let (toml::Value::Table(ut), toml::Value::Table(dt)) = (ui, di) {
+                        pad_lists(ut, dt);
+                    }
+                }
+                while u.len() < d.len() && d[u.len()].is_table() {
+                    u.push(toml::Value::Table(toml::Table::new()));
+                }
+            }
+            _ => {}
+        }
+    }
+}
+
+/// For a TOML message about a field inside a list of tables (`… in `points.x``), the field
+/// as a link names it, with the index of the entry at fault (`points.1.x`): the first entry
+/// that, the list cut after it, makes the scenario unreadable.
+fn list_entry_at_fault(table: &toml::Table, message: &str) -> Option<String> {
+    let path = message.rsplit_once("in `")?.1.split('`').next()?;
+    let parts: Vec<&str> = path.split('.').collect();
+    // The list: the first prefix of the path that is a list in the link's table.
+    let mut t = table;
+    let mut depth = None;
+    for (k, part) in parts.iter().enumerate() {
+        match t.get(*part)? {
+            toml::Value::Table(sub) => t = sub,
+            toml::Value::Array(items) => {
+                depth = Some((k, items.len()));
+                break;
+            }
+            _ => return None,
+        }
+    }
+    let (k, len) = depth?;
+    let readable = |entries: usize| {
+        let mut cut = table.clone();
+        cut_list(&mut cut, &parts[..=k], entries);
+        toml::to_string(&cut).is_ok_and(|text| Scenario::parse_toml(&text).is_ok())
+    };
+    let i = (0..len).find(|&i| !readable(i + 1))?;
+    let mut named = parts[..=k].join(".");
+    named.push_str(&format!(".{i}"));
+    for part in &parts[k + 1..] {
+        named.push('.');
+        named.push_str(part);
+    }
+    Some(named)
+}
+
+/// Keeps the first `entries` entries of the list at `path` of `table`.
+fn cut_list(table: &mut toml::Table, path: &[&str], entries: usize) {
+    let Some((last, init)) = path.split_last() else {
+        return;
+    };
+    let mut t = table;
+    for part in init {
+        match t.get_mut(*part) {
+            Some(toml::Value::Table(sub)) => t = sub,
+            _ => return,
+        }
+    }
+    if let Some(toml::Value::Array(items)) = t.get_mut(*last) {
+        items.truncate(entries);
+    }
 }
 
 fn playback_value(key: &str, text: &str, lo: f64, hi: f64) -> Result<f64, FragmentError> {
@@ -225,6 +430,7 @@ pub fn from_fragment(fragment: &str) -> Result<State, FragmentError> {
     let fragment = fragment.strip_prefix('#').unwrap_or(fragment);
     let mut state = State::default();
     let mut table = toml::Table::new();
+    let defaults = toml::Table::try_from(Scenario::default()).unwrap_or_default();
     for entry in fragment.split('&').filter(|e| !e.is_empty()) {
         let bad = |why: &str| FragmentError::Entry(entry.to_owned(), why.to_owned());
         let (key, raw) = entry
@@ -235,10 +441,9 @@ pub fn from_fragment(fragment: &str) -> Result<State, FragmentError> {
             RATE => state.playback.rate = playback_value(key, &text, 0.01, 10.0)?,
             EXAGGERATION => state.playback.exaggeration = playback_value(key, &text, 0.1, 1e4)?,
             TAB => {
-                state.tab = PlotTab::ALL
-                    .into_iter()
-                    .find(|t| t.key() == text)
-                    .ok_or_else(|| bad("expected time, psd, design, speed or modes"))?;
+                state.tab = PlotTab::of_key(&text).ok_or_else(|| {
+                    bad(&format!("expected one of {}", plot_view_keys().join(", ")))
+                })?;
             }
             BOTH_BRACES => {
                 let v = value_of(&text);
@@ -251,24 +456,135 @@ pub fn from_fragment(fragment: &str) -> Result<State, FragmentError> {
                     None if key.contains('.') => key.to_owned(),
                     None => return Err(bad("unknown key")),
                 };
+                check_shape(&defaults, &full).map_err(|e| bad(&e))?;
                 insert(&mut table, &full, value_of(&text)).map_err(|e| bad(&e))?;
             }
         }
     }
     let invalid = |e: ScenarioError| FragmentError::Scenario(fragment.to_owned(), e);
+    pad_lists(&mut table, &defaults);
     let text = toml::to_string(&table).map_err(|e| invalid(ScenarioError::Parse(e.to_string())))?;
-    // TOML's messages quote the offending line; one line is enough here.
+    // TOML's messages quote the offending line; one line is enough here. Inside a list they
+    // name the list but not the entry: that is added.
     let scenario = Scenario::parse_toml(&text).map_err(|e| match e {
-        ScenarioError::Parse(m) => invalid(ScenarioError::Parse(
-            m.lines()
+        ScenarioError::Parse(m) => {
+            let mut m = m
+                .lines()
                 .filter(|l| !l.trim().is_empty() && !l.contains('|'))
                 .collect::<Vec<_>>()
-                .join(" "),
-        )),
+                .join(" ");
+            if let Some(entry) = list_entry_at_fault(&table, &m) {
+                m.push_str(&format!(" (at {entry}"));
+                if m.contains("missing field") {
+                    m.push_str("; an entry past the default ones must be given in full");
+                }
+                m.push(')');
+            }
+            invalid(ScenarioError::Parse(m))
+        }
         other => invalid(other),
     })?;
     scenario.validate().map_err(invalid)?;
     state.separate_braces = scenario.braces.front.stiffness != scenario.braces.rear.stiffness;
     state.scenario = scenario;
     Ok(state)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::physics::PointParams;
+
+    fn error(fragment: &str) -> String {
+        match from_fragment(fragment) {
+            Ok(_) => panic!("{fragment} was accepted"),
+            Err(e) => e.to_string(),
+        }
+    }
+
+    #[test]
+    fn list_entries_are_written_by_index_and_read_back() {
+        let mut state = State::default();
+        state.scenario.vehicle.axles[0].tyre_stiffness = 4.1e6;
+        let frag = to_fragment(&state);
+        assert_eq!(frag, "vehicle.axles.0.tyre_stiffness=4.1e6");
+        assert_eq!(from_fragment(&frag).ok(), Some(state.clone()));
+
+        // A third axle and points named as a number or with spaces.
+        let mut third = state.scenario.vehicle.axles[1].clone();
+        third.position = -3.0;
+        state.scenario.vehicle.axles.push(third);
+        state.scenario.points = vec![
+            PointParams {
+                name: "3".into(),
+                x: 1.0,
+            },
+            PointParams {
+                name: String::new(),
+                x: 2.5,
+            },
+            PointParams {
+                name: "mid beam & co".into(),
+                x: 4.0,
+            },
+        ];
+        let frag = to_fragment(&state);
+        assert_eq!(from_fragment(&frag).ok(), Some(state), "{frag}");
+    }
+
+    #[test]
+    fn old_two_axle_keys_still_read() {
+        let Ok(state) = from_fragment("#vehicle.front.tyre_stiffness=4e6&seed=7") else {
+            panic!("an old link reads");
+        };
+        let axles = &state.scenario.vehicle.axles;
+        assert_eq!(axles.len(), 2);
+        assert_eq!(axles[0].tyre_stiffness, 4e6);
+        assert_eq!(axles[1], Scenario::default().vehicle.axles[1]);
+        assert_eq!(
+            to_fragment(&state),
+            "seed=7&vehicle.axles.0.tyre_stiffness=4e6"
+        );
+    }
+
+    #[test]
+    fn bad_list_entries_are_named() {
+        for (bad, named) in [
+            ("#vehicle.axles.2.mass=1", "at vehicle.axles.2"),
+            ("#points.1.x=2", "at points.0"),
+            ("#points.0.x=abc", "at points.0.x"),
+            ("#vehicle.axles.x.mass=1", "'vehicle.axles' is a list"),
+            ("#braces.0.stiffness=1", "'braces' is not a list"),
+            ("#vehicle.axles.0=1", "whole list entry"),
+            ("#vehicle.axles.99.mass=1", "too large"),
+            ("#vehicle.axles..mass=1", "empty part"),
+            ("#0.x=1", "must follow the name of a list"),
+            (
+                "#vehicle.axles.0.tyre_stiffness=-1",
+                "vehicle.axles[0].tyre_stiffness",
+            ),
+            ("#tab=nope", "time, psd, design, speed, modes"),
+        ] {
+            let message = error(bad);
+            assert!(message.contains(named), "{bad}: {message}");
+            assert!(
+                message.contains(bad.trim_start_matches('#')),
+                "{bad}: {message}"
+            );
+        }
+    }
+
+    #[test]
+    fn tab_keys_round_trip() {
+        for key in plot_view_keys() {
+            let Some(tab) = PlotTab::of_key(key) else {
+                panic!("{key}");
+            };
+            let state = State {
+                tab,
+                ..State::default()
+            };
+            assert_eq!(from_fragment(&to_fragment(&state)).ok(), Some(state));
+        }
+    }
 }

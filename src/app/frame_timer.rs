@@ -6,7 +6,7 @@ use web_time::Instant;
 /// Frames the statistics cover.
 const WINDOW: usize = 120;
 
-/// Frame-time statistics over the last [`WINDOW`] frames.
+/// Frame-time statistics over the last `WINDOW` (120) frames.
 #[derive(Debug)]
 pub struct FrameTimer {
     started: Option<Instant>,

@@ -2,24 +2,20 @@
 //! Newmark simulation of one scenario, kept up to date as the user edits it.
 //!
 //! [`Live::apply`] rebuilds only what an edit needs: the road is regenerated only when its seed
-//! or band change (grade and obstacle are cheap), the spectral solver only when `M`, `K` or `C`
-//! change (a speed, grade or footprint edit reuses it), and the simulation carries its motion over
-//! a model change ([`Simulation::continue_from`]) unless the number of DOFs changed. Stepping
-//! ([`Live::advance`]) allocates nothing: the history is a preallocated ring buffer.
+//! or band change (grade and obstacle are cheap), the structure and its spectral solver only
+//! when the structure changes ([`Scenario::same_structure`]: a speed, grade or footprint edit
+//! reuses them), and the simulation carries its motion over a structure change
+//! ([`Simulation::continue_from`]) unless the number of DOFs changed.
+//!
+//! The running statistics are kept per channel of the model ([`Model::channels`]), in channel
+//! order, next to the spectral report's values of the same channels. Stepping
+//! ([`Live::advance`]) allocates nothing: the channel values and statistics are preallocated
+//! and the history is a preallocated ring buffer.
 
-use crate::physics::beam::ShapeFunctions;
-use crate::physics::integrator::{RunningStats, Simulation};
-use crate::physics::modal::Modes;
-use crate::physics::observables::paper_points;
-use crate::physics::report::{Report, spectral_report_with};
-use crate::physics::{Model, RoadInput, RoadProfile, Scenario, ScenarioError, SpectralSolver};
-
-/// The paper's observation points #1, #2, #3.
-pub const POINTS: usize = 3;
-
-/// Channels of the time history: road under the front and rear tyre, then the deflection of
-/// #1, #2, #3 (all m, dynamic, absolute).
-pub const CHANNELS: usize = 2 + POINTS;
+use crate::physics::{
+    Channel, Location, Model, Modes, Quantity, Report, RoadProfile, RoadSample, RunningStats,
+    Scenario, ScenarioError, Simulation, SpectralSolver, spectral_report_with,
+};
 
 /// Samples kept in the time history.
 const HISTORY_CAPACITY: usize = 2048;
@@ -30,33 +26,51 @@ const HISTORY_INTERVAL: f64 = 1.0 / 200.0;
 /// Frequencies of the response PSD curve.
 const PSD_SAMPLES: usize = 400;
 
-/// A fixed-size ring buffer of time samples.
+/// A fixed-size ring buffer of time samples. Each sample holds the road under each axle (front
+/// first), then the deflection of each observation point (all m, dynamic, absolute).
 #[derive(Clone, Debug)]
 pub struct History {
+    axles: usize,
+    points: usize,
     time: Vec<f64>,
-    values: Vec<[f64; CHANNELS]>,
+    /// `HISTORY_CAPACITY` samples of `axles + points` values each.
+    values: Vec<f64>,
     /// Index of the oldest sample.
     head: usize,
     len: usize,
 }
 
-impl Default for History {
-    fn default() -> Self {
+impl History {
+    /// An empty history of `axles` roads and `points` deflections per sample.
+    pub fn new(axles: usize, points: usize) -> Self {
         Self {
+            axles,
+            points,
             time: vec![0.0; HISTORY_CAPACITY],
-            values: vec![[0.0; CHANNELS]; HISTORY_CAPACITY],
+            values: vec![0.0; HISTORY_CAPACITY * (axles + points)],
             head: 0,
             len: 0,
         }
     }
-}
 
-impl History {
-    fn push(&mut self, t: f64, v: [f64; CHANNELS]) {
+    fn width(&self) -> usize {
+        self.axles + self.points
+    }
+
+    /// Appends a sample: the road under each axle and the points' deflections.
+    fn push(&mut self, t: f64, road: &[RoadSample], deflections: impl Iterator<Item = f64>) {
         let cap = self.time.len();
+        let width = self.width();
         let slot = (self.head + self.len) % cap;
         self.time[slot] = t;
-        self.values[slot] = v;
+        let values = &mut self.values[slot * width..(slot + 1) * width];
+        let (roads, points) = values.split_at_mut(self.axles);
+        for (v, r) in roads.iter_mut().zip(road) {
+            *v = r.height;
+        }
+        for (v, d) in points.iter_mut().zip(deflections) {
+            *v = d;
+        }
         if self.len < cap {
             self.len += 1;
         } else {
@@ -80,113 +94,146 @@ impl History {
         self.len == 0
     }
 
-    /// The samples oldest first: `(t, values)`.
-    pub fn iter(&self) -> impl Iterator<Item = (f64, &[f64; CHANNELS])> + '_ {
+    /// Number of axles whose road is recorded.
+    pub fn axles(&self) -> usize {
+        self.axles
+    }
+
+    /// Number of points whose deflection is recorded.
+    pub fn points(&self) -> usize {
+        self.points
+    }
+
+    /// The samples oldest first: `(t, values)`, the values as described on [`History`].
+    pub fn iter(&self) -> impl Iterator<Item = (f64, &[f64])> + '_ {
         let cap = self.time.len();
+        let width = self.width();
         (0..self.len).map(move |i| {
             let j = (self.head + i) % cap;
-            (self.time[j], &self.values[j])
+            (self.time[j], &self.values[j * width..(j + 1) * width])
         })
     }
 
-    /// The newest time, s.
-    pub fn last_time(&self) -> Option<f64> {
-        (self.len > 0).then(|| self.time[(self.head + self.len - 1) % self.time.len()])
+    /// The road under axle `i` (0 front), oldest first: `(t, height in m)`.
+    pub fn road(&self, axle: usize) -> impl Iterator<Item = (f64, f64)> + '_ {
+        self.iter().map(move |(t, v)| (t, v[axle]))
+    }
+
+    /// The deflection of observation point `i`, oldest first: `(t, deflection in m)`.
+    pub fn deflection(&self, point: usize) -> impl Iterator<Item = (f64, f64)> + '_ {
+        let column = self.axles + point;
+        self.iter().map(move |(t, v)| (t, v[column]))
     }
 }
 
-/// The response PSD of the deflection at #1, #2, #3, m²/Hz, on a log-spaced frequency grid.
+/// The response PSD of the deflection at each observation point, m²/Hz, on a log-spaced
+/// frequency grid.
 #[derive(Clone, Debug, Default)]
 pub struct PsdCurves {
     /// Frequencies, Hz.
     pub frequencies: Vec<f64>,
-    /// One curve per point.
-    pub deflection: [Vec<f64>; POINTS],
+    /// One curve per observation point, in the model's order.
+    pub deflection: Vec<Vec<f64>>,
 }
 
 /// Everything computed from the current scenario.
 pub struct Live {
     /// The scenario all of this is for.
-    pub scenario: Scenario,
+    scenario: Scenario,
     /// Its model.
-    pub model: Model,
-    /// Its spectral solver.
-    pub solver: SpectralSolver,
-    /// Its stationary report (the exact RMS).
-    pub report: Report,
+    model: Model,
+    /// The spectral solver of its structure.
+    solver: SpectralSolver,
+    /// Its stationary report (the exact RMS of every channel).
+    report: Report,
+    /// The model's channels, in report order.
+    channels: Vec<Channel>,
+    /// For each observation point, the index in `channels` of its displacement.
+    point_displacement: Vec<usize>,
     /// Undamped modes of the whole system.
-    pub modes: Modes,
+    modes: Modes,
     /// Damped natural frequency (Hz) and damping ratio of each oscillating mode.
-    pub damped: Vec<(f64, f64)>,
-    /// Response PSD at the three points.
-    pub psd: PsdCurves,
+    damped: Vec<(f64, f64)>,
+    /// Response PSD at the points.
+    psd: PsdCurves,
     /// The road realisation.
-    pub road: RoadProfile,
+    road: RoadProfile,
     /// The running simulation.
-    pub sim: Simulation,
+    sim: Simulation,
     /// Time step of the simulation, s.
-    pub dt: f64,
-    /// Shape functions of #1, #2, #3.
-    pub shapes: [ShapeFunctions; POINTS],
-    /// Positions of #1, #2, #3 on the beam, m.
-    pub point_x: [f64; POINTS],
-    /// Running statistics since the last change: per point displacement, velocity,
-    /// acceleration.
-    pub stats: [RunningStats; 3 * POINTS],
+    dt: f64,
+    /// Each channel's value after the last step.
+    values: Vec<f64>,
+    /// Running statistics of each channel since the last change.
+    stats: Vec<RunningStats>,
     /// Simulated time at the last change, s.
-    pub stats_since: f64,
+    stats_since: f64,
     /// Road and beam time history.
-    pub history: History,
+    history: History,
     /// Increments on every applied change.
-    pub revision: u64,
-    /// Increments whenever `M`, `K` or `C` changed (the solver was rebuilt).
-    pub model_revision: u64,
+    revision: u64,
+    /// Increments whenever the structure changed (the solver was rebuilt).
+    model_revision: u64,
     /// Simulation steps taken in the last [`Live::advance`].
-    pub last_steps: usize,
+    last_steps: usize,
     accumulator: f64,
     history_every: u64,
     steps_since_sample: u64,
 }
 
-fn point_data(model: &Model) -> ([ShapeFunctions; POINTS], [f64; POINTS]) {
-    let pts = paper_points(model.beam.length);
-    let x = [pts[0].1, pts[1].1, pts[2].1];
-    (x.map(|x| model.beam.shape_functions(x)), x)
-}
-
-fn psd_curves(model: &Model, solver: &SpectralSolver, x: &[f64; POINTS]) -> PsdCurves {
-    let input = RoadInput::of(model);
+fn psd_curves(model: &Model, solver: &SpectralSolver) -> PsdCurves {
+    let input = &model.input;
     let (f0, f1) = input.frequency_band();
     let ratio = (f1 / f0).ln();
     let frequencies: Vec<f64> = (0..PSD_SAMPLES)
         .map(|i| f0 * (ratio * i as f64 / (PSD_SAMPLES - 1) as f64).exp())
         .collect();
-    let names = ["#1", "#2", "#3"];
-    let deflection = [0, 1, 2].map(|i| {
-        let o = model.beam_deflection(names[i], x[i]);
-        solver.response_psd(&input, &o, &frequencies)
-    });
+    let deflection = model
+        .points
+        .iter()
+        .map(|p| {
+            let w = model.structure.beam_deflection(p.x);
+            solver.response_psd(input, &w, &frequencies)
+        })
+        .collect();
     PsdCurves {
         frequencies,
         deflection,
     }
 }
 
+/// The index in `channels` of each point's displacement.
+fn point_displacements(channels: &[Channel], points: usize) -> Vec<usize> {
+    (0..points)
+        .filter_map(|i| {
+            channels.iter().position(|c| {
+                c.quantity == Quantity::Displacement && c.location == Location::Point(i)
+            })
+        })
+        .collect()
+}
+
 impl Live {
     /// Builds everything for `scenario`, the truck's rear wheel at road coordinate 0.
     pub fn new(scenario: &Scenario) -> Result<Self, ScenarioError> {
         let model = Model::new(scenario)?;
-        let solver = SpectralSolver::new(&model)?;
-        let report = spectral_report_with(&model, &solver, &[])?;
-        let modes = model.modes()?;
+        let solver = SpectralSolver::new(&model.structure)?;
+        let report = spectral_report_with(&model, &solver)?;
+        let modes = model.structure.modes()?;
         let damped = solver.modes().damped_frequencies();
         let road = RoadProfile::generate(&scenario.road, 0.0);
         let dt = scenario.time_step();
-        let sim = Simulation::new(&model, dt, &road, 0.0)?;
-        let (shapes, point_x) = point_data(&model);
-        let psd = psd_curves(&model, &solver, &point_x);
+        let sim = Simulation::new(&model.structure, &model.input, dt, &road, 0.0)?;
+        let psd = psd_curves(&model, &solver);
+        let channels = model.channels();
+        let point_displacement = point_displacements(&channels, model.points.len());
+        let history = History::new(model.structure.axle_count(), point_displacement.len());
         Ok(Self {
             scenario: scenario.clone(),
+            values: vec![0.0; channels.len()],
+            stats: vec![RunningStats::default(); channels.len()],
+            channels,
+            point_displacement,
             model,
             solver,
             report,
@@ -196,11 +243,8 @@ impl Live {
             road,
             sim,
             dt,
-            shapes,
-            point_x,
-            stats: [RunningStats::default(); 3 * POINTS],
             stats_since: 0.0,
-            history: History::default(),
+            history,
             revision: 0,
             model_revision: 0,
             last_steps: 0,
@@ -215,38 +259,37 @@ impl Live {
         if *scenario == self.scenario {
             return Ok(());
         }
-        let model = Model::new(scenario)?;
-        let same_matrices = model.mass == self.model.mass
-            && model.stiffness == self.model.stiffness
-            && model.damping == self.model.damping;
-        let new_solver = if same_matrices {
+        let same_structure = scenario.same_structure(&self.scenario);
+        let model = if same_structure {
+            Model::with_structure(scenario, self.model.structure.clone())?
+        } else {
+            Model::new(scenario)?
+        };
+        let new_solver = if same_structure {
             None
         } else {
-            Some(SpectralSolver::new(&model)?)
+            Some(SpectralSolver::new(&model.structure)?)
         };
         let solver = new_solver.as_ref().unwrap_or(&self.solver);
-        let report = spectral_report_with(&model, solver, &[])?;
-        let modes = if same_matrices {
+        let report = spectral_report_with(&model, solver)?;
+        let modes = if same_structure {
             None
         } else {
-            Some(model.modes()?)
+            Some(model.structure.modes()?)
         };
         let new_road = (!self.road.matches(&scenario.road, 0.0))
             .then(|| RoadProfile::generate(&scenario.road, 0.0));
         let dt = scenario.time_step();
         let road = new_road.as_ref().unwrap_or(&self.road);
-        let new_sim = if same_matrices && dt == self.dt {
+        let new_sim = if same_structure && dt == self.dt {
             None
         } else {
-            let rear = self.sim.wheel_positions()[1];
-            let mut sim = Simulation::new(&model, dt, road, rear)?;
-            if !sim.continue_from(&self.sim) {
-                self.history.clear();
-            }
-            Some(sim)
+            let rear = self.sim.rear_position();
+            let mut sim = Simulation::new(&model.structure, &model.input, dt, road, rear)?;
+            let continued = sim.continue_from(&self.sim);
+            Some((sim, continued))
         };
-        let (shapes, point_x) = point_data(&model);
-        let psd = psd_curves(&model, solver, &point_x);
+        let psd = psd_curves(&model, solver);
 
         // Nothing failed: commit.
         if let Some(solver) = new_solver {
@@ -263,15 +306,24 @@ impl Live {
         self.road
             .set_grade_and_obstacle(scenario.road.grade, scenario.road.obstacle.clone());
         match new_sim {
-            Some(sim) => self.sim = sim,
-            None => self.sim.set_input(scenario.run.speed, model.contact_length),
+            Some((sim, continued)) => {
+                if !continued {
+                    self.history.clear();
+                }
+                self.sim = sim;
+            }
+            None => self.sim.set_input(&model.input),
         }
         self.dt = dt;
         self.history_every = history_every(dt);
+        self.channels = model.channels();
+        self.point_displacement = point_displacements(&self.channels, model.points.len());
+        let (axles, points) = (model.structure.axle_count(), self.point_displacement.len());
+        if self.history.axles() != axles || self.history.points() != points {
+            self.history = History::new(axles, points);
+        }
         self.report = report;
         self.psd = psd;
-        self.shapes = shapes;
-        self.point_x = point_x;
         self.model = model;
         self.scenario = scenario.clone();
         self.revision += 1;
@@ -281,14 +333,19 @@ impl Live {
 
     /// Restarts the running RMS (and the contact-loss counters) from now.
     pub fn reset_statistics(&mut self) {
-        self.stats = [RunningStats::default(); 3 * POINTS];
+        let n = self.channels.len();
+        self.stats.clear();
+        self.stats.resize(n, RunningStats::default());
+        self.values.clear();
+        self.values.resize(n, 0.0);
         self.stats_since = self.sim.time();
         self.sim.reset_separation();
     }
 
     /// Puts the truck back at the start of the road, at rest.
     pub fn restart(&mut self) -> Result<(), ScenarioError> {
-        self.sim = Simulation::new(&self.model, self.dt, &self.road, 0.0)?;
+        let m = &self.model;
+        self.sim = Simulation::new(&m.structure, &m.input, self.dt, &self.road, 0.0)?;
         self.history.clear();
         self.accumulator = 0.0;
         self.reset_statistics();
@@ -315,29 +372,123 @@ impl Live {
         steps
     }
 
+    /// Records a frame in which the simulation did not advance (paused): no steps, and the
+    /// time still owed to the simulation is kept.
+    pub fn idle(&mut self) {
+        self.last_steps = 0;
+    }
+
     fn step(&mut self) {
         self.sim.step(&self.road);
-        let mut sample = [0.0; CHANNELS];
-        let road = self.sim.road_under_tyres();
-        sample[0] = road[0].height;
-        sample[1] = road[1].height;
-        for (i, sh) in self.shapes.iter().enumerate() {
-            let [d, v, a] = self.sim.beam_point(sh);
-            self.stats[3 * i].push(d);
-            self.stats[3 * i + 1].push(v);
-            self.stats[3 * i + 2].push(a);
-            sample[2 + i] = d;
+        for ((value, stats), channel) in self
+            .values
+            .iter_mut()
+            .zip(self.stats.iter_mut())
+            .zip(&self.channels)
+        {
+            *value = self.sim.observe(&channel.functional);
+            stats.push(*value);
         }
         self.steps_since_sample += 1;
         if self.steps_since_sample >= self.history_every {
             self.steps_since_sample = 0;
-            self.history.push(self.sim.time(), sample);
+            let values = &self.values;
+            self.history.push(
+                self.sim.time(),
+                self.sim.road_under_tyres(),
+                self.point_displacement.iter().map(|&k| values[k]),
+            );
         }
     }
 
-    /// Running time-domain RMS since the last change: `[disp, vel, acc]` of point `i`.
-    pub fn running_rms(&self, i: usize) -> [f64; 3] {
-        [0, 1, 2].map(|q| self.stats[3 * i + q].rms())
+    /// The scenario shown.
+    pub fn scenario(&self) -> &Scenario {
+        &self.scenario
+    }
+
+    /// Its model (structure, road input, observation points).
+    pub fn model(&self) -> &Model {
+        &self.model
+    }
+
+    /// The spectral solver of its structure.
+    pub fn solver(&self) -> &SpectralSolver {
+        &self.solver
+    }
+
+    /// Its stationary report: the exact RMS of every channel.
+    pub fn report(&self) -> &Report {
+        &self.report
+    }
+
+    /// The model's channels, in report order (that of [`Report::channels`] and
+    /// [`Live::running_stats`]).
+    pub fn channels(&self) -> &[Channel] {
+        &self.channels
+    }
+
+    /// Undamped modes of the whole system.
+    pub fn modes(&self) -> &Modes {
+        &self.modes
+    }
+
+    /// Damped natural frequency (Hz) and damping ratio of each oscillating mode, ascending.
+    pub fn damped(&self) -> &[(f64, f64)] {
+        &self.damped
+    }
+
+    /// Response PSD of the deflection at each point.
+    pub fn psd(&self) -> &PsdCurves {
+        &self.psd
+    }
+
+    /// The road realisation.
+    pub fn road(&self) -> &RoadProfile {
+        &self.road
+    }
+
+    /// The running simulation.
+    pub fn sim(&self) -> &Simulation {
+        &self.sim
+    }
+
+    /// Time step of the simulation, s.
+    pub fn dt(&self) -> f64 {
+        self.dt
+    }
+
+    /// Road and beam time history.
+    pub fn history(&self) -> &History {
+        &self.history
+    }
+
+    /// Increments on every applied change.
+    pub fn revision(&self) -> u64 {
+        self.revision
+    }
+
+    /// Increments whenever the structure changed (the solver was rebuilt).
+    pub fn model_revision(&self) -> u64 {
+        self.model_revision
+    }
+
+    /// Simulation steps taken in the last [`Live::advance`].
+    pub fn last_steps(&self) -> usize {
+        self.last_steps
+    }
+
+    /// Running statistics of each channel since the last change, in channel order.
+    pub fn running_stats(&self) -> &[RunningStats] {
+        &self.stats
+    }
+
+    /// Running time-domain RMS since the last change of `quantity` at `location` (as
+    /// [`Report::rms`] gives the exact one).
+    pub fn running_rms(&self, quantity: Quantity, location: Location) -> Option<f64> {
+        self.channels
+            .iter()
+            .position(|c| c.quantity == quantity && c.location == location)
+            .map(|k| self.stats[k].rms())
     }
 
     /// Simulated seconds the running RMS covers.
@@ -345,17 +496,17 @@ impl Live {
         self.sim.time() - self.stats_since
     }
 
-    /// Whether each tyre (front, rear) is off the road right now.
-    pub fn tyre_off_road(&self) -> [bool; 2] {
+    /// Whether each axle's tyre (front first) is off the road right now.
+    pub fn tyre_off_road(&self) -> Vec<bool> {
         let (s, d) = (self.sim.static_tyre_loads(), self.sim.tyre_forces());
-        [s[0] + d[0] < 0.0, s[1] + d[1] < 0.0]
+        s.iter().zip(d).map(|(s, d)| s + d < 0.0).collect()
     }
 
-    /// Whether each brace (front, rear) is in tension (slack, for a brace that can only push)
+    /// Whether each brace (front first) is in tension (slack, for a brace that can only push)
     /// right now.
-    pub fn brace_slack(&self) -> [bool; 2] {
+    pub fn brace_slack(&self) -> Vec<bool> {
         let (s, d) = (self.sim.static_brace_loads(), self.sim.brace_forces());
-        [s[0] + d[0] < 0.0, s[1] + d[1] < 0.0]
+        s.iter().zip(d).map(|(s, d)| s + d < 0.0).collect()
     }
 
     /// The road's summary as `beamride road --json` prints it, character for character.
@@ -363,23 +514,76 @@ impl Live {
         serde_json::to_string(&self.road.summary()).unwrap_or_default()
     }
 
-    /// The scenario and its stationary RMS in the shape `beamride rms --json` prints.
+    /// The scenario and its stationary report in the one JSON form ([`Report::to_json`]), the
+    /// one `beamride rms --json` prints.
     pub fn state_json(&self) -> serde_json::Value {
-        let r = &self.report;
-        serde_json::json!({
-            "scenario": self.scenario,
-            "method": r.method,
-            "points": r.points,
-            "braces": r.braces,
-            "tyres": r.tyres,
-            "contact_length": r.contact_length,
-            "relative_error": r.relative_error,
-            "time_step": r.time_step,
-            "separation": r.separation,
-        })
+        self.report.to_json(&self.scenario)
     }
 }
 
 fn history_every(dt: f64) -> u64 {
     ((HISTORY_INTERVAL / dt).round() as u64).max(1)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn history_keeps_the_newest_samples_per_column() {
+        let mut h = History::new(2, 3);
+        let road = [
+            RoadSample {
+                height: 1.0,
+                slope: 0.0,
+            },
+            RoadSample {
+                height: 2.0,
+                slope: 0.0,
+            },
+        ];
+        for k in 0..HISTORY_CAPACITY + 5 {
+            let t = k as f64;
+            h.push(t, &road, [t, 10.0 * t, 100.0 * t].into_iter());
+        }
+        assert_eq!(h.len(), HISTORY_CAPACITY);
+        let (t0, v0) = h.iter().next().unwrap_or((0.0, &[]));
+        assert_eq!(t0, 5.0);
+        assert_eq!(v0, [1.0, 2.0, 5.0, 50.0, 500.0]);
+        assert_eq!(h.road(1).last(), Some(((HISTORY_CAPACITY + 4) as f64, 2.0)));
+        let last = (HISTORY_CAPACITY + 4) as f64;
+        assert_eq!(h.deflection(2).last(), Some((last, 100.0 * last)));
+        h.clear();
+        assert!(h.is_empty());
+    }
+
+    #[test]
+    fn running_statistics_follow_the_channels() {
+        let Ok(mut live) = Live::new(&Scenario::default()) else {
+            panic!("the default scenario builds");
+        };
+        assert_eq!(live.running_stats().len(), live.report().channels.len());
+        live.advance(0.5, 10_000);
+        assert!(live.running_seconds() > 0.4);
+        for (c, s) in live.channels().iter().zip(live.running_stats()) {
+            assert!(s.count > 0 && s.rms().is_finite(), "{}", c.id);
+        }
+        let rel = live.running_rms(Quantity::RelativeDisplacement, Location::Point(0));
+        assert!(rel.is_some_and(|r| r > 0.0), "{rel:?}");
+        // A road-input edit keeps the structure and the solver.
+        let mut s = live.scenario().clone();
+        s.run.speed = 20.0;
+        assert!(live.apply(&s).is_ok());
+        assert_eq!(live.model_revision(), 0);
+        assert!(live.running_stats().iter().all(|s| s.count == 0));
+        // Another point changes the channels, the statistics and the history with them.
+        s.add_points(&[1.0]);
+        assert!(live.apply(&s).is_ok());
+        assert_eq!(live.model().points.len(), 4);
+        assert_eq!(live.running_stats().len(), live.channels().len());
+        assert_eq!(live.history().points(), 4);
+        assert_eq!(live.psd().deflection.len(), 4);
+        live.advance(0.1, 10_000);
+        assert!(!live.history().is_empty());
+    }
 }

@@ -3,14 +3,18 @@
 //! - [`state`]: the one serialisable [`State`] (scenario + playback);
 //! - [`live`]: the physics built from it and kept up to date ([`Live`]), the running simulation;
 //! - [`fragment`]: the state in a URL fragment; [`sharing`]: links and TOML save/load;
-//! - views, one per file, each with a `ui` method: [`controls`], [`scene`] (drawn through
-//!   [`draw`]), [`readouts`], [`time_plot`], [`psd_plot`], [`design_chart`], [`speed_chart`],
-//!   [`modes_view`];
-//! - [`sweep`]: parameter sweeps spread over frames, drawn by [`sweep_chart`]; [`frame_timer`]: the frame-time readout;
+//! - the panels, one per file, each with a `ui` method: [`controls`], [`scene`] (drawn through
+//!   [`draw`]), [`readouts`];
+//! - the plot tabs, each a [`view::View`] registered in [`views::plot_views`]: [`time_plot`],
+//!   [`psd_plot`], [`design_chart`] and [`speed_chart`] (both a [`sweep_chart`]), [`modes_view`];
+//! - [`sweep`]: parameter sweeps (`physics::studies`) spread over frames; [`quantity`]: picking
+//!   a [`crate::physics::Quantity`]; [`frame_timer`]: the frame-time readout;
 //! - `web` (wasm only): entry point, exported state functions, browser file and URL access.
 //!
 //! The app never does physics itself: it edits a scenario and calls [`crate::physics`].
 
+#[cfg(target_arch = "wasm32")]
+pub mod browser;
 pub mod controls;
 pub mod design_chart;
 pub mod draw;
@@ -28,10 +32,12 @@ pub mod state;
 pub mod sweep;
 pub mod sweep_chart;
 pub mod time_plot;
+pub mod view;
+pub mod views;
 #[cfg(target_arch = "wasm32")]
 pub mod web;
 
-use std::cell::RefCell;
+use std::cell::{Cell, RefCell};
 
 use web_time::{Duration, Instant};
 
@@ -39,6 +45,7 @@ use crate::physics::Scenario;
 
 pub use live::Live;
 pub use state::{PlotTab, State};
+pub use view::{View, ViewFrame};
 
 /// Largest wall-clock step fed to the simulation per frame, s (a stalled tab does not make the
 /// truck jump).
@@ -50,7 +57,41 @@ const SWEEP_BUDGET: Duration = Duration::from_micros(1500);
 
 thread_local! {
     static EXPORTED: RefCell<Exported> = const { RefCell::new(Exported::EMPTY) };
-    static FRAME_TIME: std::cell::Cell<[f64; 7]> = const { std::cell::Cell::new([0.0; 7]) };
+    static FRAME_TIME: Cell<FrameTimes> = const { Cell::new(FrameTimes::ZERO) };
+}
+
+/// The frame-time readout the page can read (see [`exported_frame_time`]).
+#[derive(Clone, Copy, Debug, PartialEq, serde::Serialize)]
+struct FrameTimes {
+    /// Smoothed (mean) app frame time, ms.
+    #[serde(rename = "frame_ms")]
+    mean_ms: f64,
+    /// Median app frame time, ms.
+    #[serde(rename = "median_frame_ms")]
+    median_ms: f64,
+    /// Worst app frame time of the window, ms.
+    #[serde(rename = "worst_frame_ms")]
+    worst_ms: f64,
+    /// Simulation time per frame, ms.
+    simulation_ms: f64,
+    /// Sweep time per frame, ms.
+    sweeps_ms: f64,
+    /// Simulation steps of the last frame.
+    steps: usize,
+    /// Frames the statistics cover.
+    frames: usize,
+}
+
+impl FrameTimes {
+    const ZERO: Self = Self {
+        mean_ms: 0.0,
+        median_ms: 0.0,
+        worst_ms: 0.0,
+        simulation_ms: 0.0,
+        sweeps_ms: 0.0,
+        steps: 0,
+        frames: 0,
+    };
 }
 
 /// What the page can read of the app (see `web.rs`).
@@ -74,17 +115,7 @@ impl Exported {
 /// The frame-time readout as JSON: smoothed and worst app frame time, simulation time per
 /// frame (ms) and the steps of the last frame.
 pub fn exported_frame_time() -> String {
-    let [mean, median, worst, sim, sweeps, steps, frames] = FRAME_TIME.with(std::cell::Cell::get);
-    serde_json::json!({
-        "frame_ms": mean,
-        "median_frame_ms": median,
-        "worst_frame_ms": worst,
-        "simulation_ms": sim,
-        "sweeps_ms": sweeps,
-        "steps": steps,
-        "frames": frames,
-    })
-    .to_string()
+    serde_json::to_string(&FRAME_TIME.with(Cell::get)).unwrap_or_default()
 }
 
 /// The current scenario and its stationary RMS as JSON, in the shape of `beamride rms --json`
@@ -115,11 +146,8 @@ pub struct BeamrideApp {
     controls: controls::Controls,
     scene: scene::Scene,
     readouts: readouts::Readouts,
-    time_plot: time_plot::TimePlot,
-    psd_plot: psd_plot::PsdPlot,
-    design_chart: design_chart::DesignChart,
-    speed_chart: speed_chart::SpeedChart,
-    modes_view: modes_view::ModesView,
+    /// The plot tabs ([`views::plot_views`]); `state.tab` names the one shown.
+    views: Vec<Box<dyn View>>,
     sharing: sharing::Sharing,
     /// The frame-time readout.
     pub timer: frame_timer::FrameTimer,
@@ -160,11 +188,7 @@ impl BeamrideApp {
             controls: controls::Controls,
             scene: scene::Scene,
             readouts: readouts::Readouts,
-            time_plot: time_plot::TimePlot,
-            psd_plot: psd_plot::PsdPlot::default(),
-            design_chart: design_chart::DesignChart::default(),
-            speed_chart: speed_chart::SpeedChart::default(),
-            modes_view: modes_view::ModesView::default(),
+            views: views::plot_views(),
             sharing: sharing::Sharing::default(),
             timer: frame_timer::FrameTimer::default(),
             exported_revision: None,
@@ -208,10 +232,10 @@ impl BeamrideApp {
         if s.braces.front.stiffness != s.braces.rear.stiffness {
             self.state.separate_braces = true;
         }
-        if *s != self.live.scenario {
+        if s != self.live.scenario() {
             if let Err(e) = self.live.apply(s) {
                 self.message = Some(format!("that setting was not applied: {e}"));
-                self.state.scenario = self.live.scenario.clone();
+                self.state.scenario = self.live.scenario().clone();
             } else {
                 self.sharing.toml_text.clear();
             }
@@ -220,13 +244,13 @@ impl BeamrideApp {
     }
 
     fn export(&mut self) {
-        if self.exported_revision == Some(self.live.revision) {
+        if self.exported_revision == Some(self.live.revision()) {
             return;
         }
-        self.exported_revision = Some(self.live.revision);
+        self.exported_revision = Some(self.live.revision());
         let exported = Exported {
             state: self.live.state_json().to_string(),
-            toml: self.live.scenario.to_toml(),
+            toml: self.live.scenario().to_toml(),
             road: self.live.road_json(),
         };
         EXPORTED.with(|e| *e.borrow_mut() = exported);
@@ -242,27 +266,26 @@ impl BeamrideApp {
             self.live
                 .advance(wall_dt * self.state.playback.rate, MAX_STEPS_PER_FRAME);
         } else {
-            self.live.last_steps = 0;
+            self.live.idle();
         }
         self.timer.simulation_took(start.elapsed().as_secs_f64());
         let start = Instant::now();
-        match self.state.tab {
-            PlotTab::DesignChart => self.design_chart.advance(&self.live, SWEEP_BUDGET),
-            PlotTab::SpeedChart => self.speed_chart.advance(&self.live, SWEEP_BUDGET),
-            _ => {}
-        }
+        let shown = self.shown_view();
+        self.views[shown].advance(&self.live, SWEEP_BUDGET);
         self.timer.sweep_took(start.elapsed().as_secs_f64());
+    }
+
+    /// Index in `views` of the tab shown: the one `state.tab` names, else the first.
+    fn shown_view(&self) -> usize {
+        self.views
+            .iter()
+            .position(|v| v.key() == self.state.tab.key())
+            .unwrap_or(0)
     }
 
     /// Whether anything still moves (so another frame is wanted).
     pub fn animating(&self) -> bool {
-        self.state.playback.playing
-            || match self.state.tab {
-                PlotTab::DesignChart => !self.design_chart.done(),
-                PlotTab::SpeedChart => !self.speed_chart.done(),
-                PlotTab::Modes => true,
-                _ => false,
-            }
+        self.state.playback.playing || self.views[self.shown_view()].animating()
     }
 
     fn handle(&mut self, request: sharing::SharingRequest) {
@@ -338,7 +361,7 @@ impl BeamrideApp {
                     1e3 * t.worst(),
                     t.frames(),
                     1e3 * t.simulation(),
-                    self.live.last_steps
+                    self.live.last_steps()
                 ))
                 .on_hover_text(
                     "Time of the app's own work per frame: simulation steps, charts and building \
@@ -364,21 +387,22 @@ impl BeamrideApp {
         let scene_height = fitted.min(0.6 * total).max(200.0);
         self.scene
             .ui(ui, &self.live, &self.state.playback, scene_height);
+        let shown = self.shown_view();
         ui.horizontal(|ui| {
-            for tab in PlotTab::ALL {
-                ui.selectable_value(&mut self.state.tab, tab, tab.label());
+            for (i, view) in self.views.iter().enumerate() {
+                if ui.selectable_label(i == shown, view.name()).clicked()
+                    && let Some(tab) = PlotTab::of_key(view.key())
+                {
+                    self.state.tab = tab;
+                }
             }
         });
-        let height = ui.available_height();
-        match self.state.tab {
-            PlotTab::TimeHistories => self.time_plot.ui(ui, &self.live, height),
-            PlotTab::Psd => self.psd_plot.ui(ui, &self.live, height),
-            PlotTab::DesignChart => self.design_chart.ui(ui, &self.live, height),
-            PlotTab::SpeedChart => self.speed_chart.ui(ui, &self.live, height),
-            PlotTab::Modes => self
-                .modes_view
-                .ui(ui, &self.live, self.animation_time, height),
-        }
+        let frame = ViewFrame {
+            height: ui.available_height(),
+            animation_time: self.animation_time,
+        };
+        let shown = self.shown_view();
+        self.views[shown].ui(ui, &self.live, &frame);
     }
 
     /// One frame: advance, show, apply the edits made. `wall_dt` is the frame's duration, s.
@@ -393,15 +417,15 @@ impl BeamrideApp {
         self.timer.end();
         let t = &self.timer;
         FRAME_TIME.with(|f| {
-            f.set([
-                1e3 * t.mean(),
-                1e3 * t.median(),
-                1e3 * t.worst(),
-                1e3 * t.simulation(),
-                1e3 * t.sweeps(),
-                self.live.last_steps as f64,
-                t.frames() as f64,
-            ]);
+            f.set(FrameTimes {
+                mean_ms: 1e3 * t.mean(),
+                median_ms: 1e3 * t.median(),
+                worst_ms: 1e3 * t.worst(),
+                simulation_ms: 1e3 * t.simulation(),
+                sweeps_ms: 1e3 * t.sweeps(),
+                steps: self.live.last_steps(),
+                frames: t.frames(),
+            });
         });
         if self.animating() {
             ui.ctx().request_repaint();
@@ -411,7 +435,7 @@ impl BeamrideApp {
     #[cfg(target_arch = "wasm32")]
     fn sync_hash(&mut self) {
         // A fragment typed into the address bar wins; then ours follows the state.
-        if let Some(hash) = web::read_hash()
+        if let Some(hash) = browser::read_hash()
             && hash != self.hash_seen
             && hash != self.hash_written
         {
@@ -425,7 +449,7 @@ impl BeamrideApp {
         self.hash_state = Some(self.state.clone());
         let ours = fragment::to_fragment(&self.state);
         if ours != self.hash_written {
-            web::write_hash(&ours);
+            browser::write_hash(&ours);
             self.hash_written = ours.clone();
             self.hash_seen = ours;
         }
@@ -466,4 +490,59 @@ pub fn run_native(fragment: Option<String>, toml: Option<String>) -> eframe::Res
             Ok(Box::new(app))
         }),
     )
+}
+
+#[cfg(test)]
+mod tests {
+    use egui_kittest::Harness;
+    use egui_kittest::kittest::Queryable;
+
+    use super::readouts::value_text;
+    use super::*;
+    use crate::physics::{Location, Quantity};
+
+    /// A truck of three axles and a beam of five points: every view draws it, and the
+    /// readouts show every point's channels, the relative displacement included.
+    #[test]
+    fn every_view_draws_three_axles_and_five_points() {
+        let mut state = State::default();
+        let mut middle = state.scenario.vehicle.axles[1].clone();
+        middle.position = -1.0;
+        state.scenario.vehicle.axles.insert(1, middle);
+        state.scenario.add_points(&[1.0, 6.0]);
+        let app = BeamrideApp::new(state);
+        assert!(app.message.is_none(), "{:?}", app.message);
+        let mut h = Harness::builder()
+            .with_size(egui::vec2(1600.0, 1200.0))
+            .build_ui_state(|ui, app: &mut BeamrideApp| app.frame(ui, 1.0 / 60.0), app);
+        for key in views::plot_view_keys() {
+            let Some(tab) = PlotTab::of_key(key) else {
+                panic!("{key}");
+            };
+            h.state_mut().state.tab = tab;
+            h.run_steps(3);
+        }
+        let live = &h.state().live;
+        assert_eq!(live.history().axles(), 3);
+        assert_eq!(live.history().points(), 5);
+        assert!(!live.history().is_empty());
+        assert!(h.state().message.is_none());
+        h.get_by_label_contains("x=6 (6.00 m)");
+        let rows = h.query_all_by_label("  displacement relative to the truck bed [mm]");
+        assert_eq!(rows.count(), 5, "one row per point");
+        let live = &h.state().live;
+        for i in 0..5 {
+            let at = Location::Point(i);
+            let rel = live.report().rms(Quantity::RelativeDisplacement, at);
+            let Some(rel) = rel else {
+                panic!("point {i} has no relative displacement");
+            };
+            let text = value_text(Quantity::RelativeDisplacement, rel);
+            let shown = h.query_all_by_label(&text).next().is_some();
+            assert!(shown, "{text} of point {i}");
+        }
+        for tyre in 0..3 {
+            h.get_by_label(&format!("tyre {} force", tyre + 1));
+        }
+    }
 }

@@ -4,6 +4,7 @@ use egui::{Color32, Sense, vec2};
 
 use super::draw::{self, Pose};
 use super::live::Live;
+use super::view::{View, ViewFrame};
 
 /// Drawn size of a mode's largest vertical motion, m.
 const MODE_AMPLITUDE: f64 = 0.25;
@@ -17,10 +18,24 @@ pub struct ModesView {
     shape: Vec<f64>,
 }
 
-impl ModesView {
-    /// Shows the selected mode at time `time` (s).
-    pub fn ui(&mut self, ui: &mut egui::Ui, live: &Live, time: f64, height: f32) {
-        let modes = &live.modes;
+impl View for ModesView {
+    fn key(&self) -> &'static str {
+        "modes"
+    }
+
+    fn name(&self) -> &'static str {
+        "Mode shapes"
+    }
+
+    /// Whether it moves: always (the mode is animated).
+    fn animating(&self) -> bool {
+        true
+    }
+
+    /// Shows the selected mode at the frame's animation time.
+    fn ui(&mut self, ui: &mut egui::Ui, live: &Live, frame: &ViewFrame) {
+        let (time, height) = (frame.animation_time, frame.height);
+        let modes = live.modes();
         let freqs = modes.frequencies_hz();
         let n = freqs.len();
         if n == 0 {
@@ -28,6 +43,13 @@ impl ModesView {
             return;
         }
         self.mode = self.mode.min(n - 1);
+        // The unknown that moves most, named in the label (a mode picked in this frame is named
+        // from the next one on; the view animates anyway).
+        let dofs = &live.model().structure.dofs;
+        let largest = largest_translation(modes.shapes.column(self.mode).as_slice(), dofs)
+            .0
+            .and_then(|i| dofs.names().into_iter().nth(i))
+            .unwrap_or_default();
         ui.horizontal(|ui| {
             let label = ui.label("mode");
             egui::ComboBox::from_id_salt("mode_select")
@@ -47,25 +69,18 @@ impl ModesView {
             }
             ui.label(format!(
                 "undamped, animated at {SHOWN_FREQUENCY} Hz instead of {:.2} Hz; largest motion \
-                 drawn {:.0} cm",
+                 ({largest}) drawn {:.0} cm",
                 freqs[self.mode],
                 100.0 * MODE_AMPLITUDE
-            ));
+            ))
+            .on_hover_text(
+                "In brackets the unknown that moves most: w (beam deflection at a node), yv \
+                 (body bounce), y1, y2, … (the axles, front first)",
+            );
         });
         let col = modes.shapes.column(self.mode);
         // Scale by the largest translation (beam deflections, bounce, axles; not rotations).
-        let dofs = &live.model.dofs;
-        let translation = |i: usize| {
-            (i < dofs.beam && i.is_multiple_of(2))
-                || i == dofs.body_bounce
-                || i == dofs.front_axle
-                || i == dofs.rear_axle
-        };
-        let biggest = (0..col.len())
-            .filter(|&i| translation(i))
-            .map(|i| col[i].abs())
-            .fold(0.0, f64::max)
-            .max(1e-300);
+        let biggest = largest_translation(col.as_slice(), dofs).1.max(1e-300);
         let phase = (2.0 * std::f64::consts::PI * SHOWN_FREQUENCY * time).sin();
         let factor = MODE_AMPLITUDE * phase / biggest;
         self.shape.clear();
@@ -81,12 +96,26 @@ impl ModesView {
             [to(-20.0, 0.0), to(20.0, 0.0)],
             egui::Stroke::new(2.0, Color32::from_gray(90)),
         );
-        let pose = Pose {
-            z: &self.shape,
-            road_under: [0.0, 0.0],
-            tyre_off: [false; 2],
-            brace_slack: [false; 2],
-        };
-        draw::vehicle(&painter, &screen_from_world, &live.model, &pose, 1.0);
+        let pose = Pose::at_rest(&self.shape);
+        draw::vehicle(&painter, &screen_from_world, live.model(), &pose, 1.0);
     }
+}
+
+/// The translation (beam deflection, body bounce, axle; not a rotation) of `shape` largest in
+/// size, and that size.
+fn largest_translation(shape: &[f64], dofs: &crate::physics::Dofs) -> (Option<usize>, f64) {
+    let translation = |i: usize| {
+        (i < dofs.beam && i.is_multiple_of(2))
+            || i == dofs.body_bounce
+            || dofs.axle_dofs().any(|a| a == i)
+    };
+    (0..shape.len())
+        .filter(|&i| translation(i))
+        .map(|i| (i, shape[i].abs()))
+        .fold(
+            (None, 0.0),
+            |(k, m), (i, v)| {
+                if v > m { (Some(i), v) } else { (k, m) }
+            },
+        )
 }

@@ -1,62 +1,65 @@
-//! The RMS quantity a chart shows.
+//! Picking the quantity a chart shows. The quantities, their names and units are physics'
+//! [`Quantity`]; here are only the app's selector and axis texts built from them.
 
-use serde::{Deserialize, Serialize};
+pub use crate::physics::Quantity;
 
-/// Displacement, velocity or acceleration.
-#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
-pub enum Quantity {
-    /// RMS displacement, shown in mm.
-    #[default]
-    Displacement,
-    /// RMS velocity, m/s.
-    Velocity,
-    /// RMS acceleration, m/s².
-    Acceleration,
+/// The quantities of a beam point, in report order (what the sweep charts can show).
+pub fn point_quantities() -> impl Iterator<Item = Quantity> {
+    Quantity::ALL.into_iter().filter(|q| q.at_point())
 }
 
-impl Quantity {
-    /// All three.
-    pub const ALL: [Self; 3] = [Self::Displacement, Self::Velocity, Self::Acceleration];
+/// The quantities the deflection PSD can be shown as (the deflection and its time derivatives).
+pub const PSD_QUANTITIES: [Quantity; 3] = [
+    Quantity::Displacement,
+    Quantity::Velocity,
+    Quantity::Acceleration,
+];
 
-    /// Index into `[disp, vel, acc]`.
-    pub fn index(self) -> usize {
-        self as usize
+/// How many time derivatives of the deflection `quantity` is (0 for any other quantity).
+pub fn derivative_order(quantity: Quantity) -> i32 {
+    match quantity {
+        Quantity::Velocity => 1,
+        Quantity::Acceleration => 2,
+        _ => 0,
     }
+}
 
-    /// Factor from SI to the shown unit.
-    pub fn scale(self) -> f64 {
-        match self {
-            Self::Displacement => 1e3,
-            _ => 1.0,
+/// The unit a reader is shown, `mm` for displacements (see [`Quantity::display`]).
+pub fn display_unit(quantity: Quantity) -> &'static str {
+    quantity.display().1
+}
+
+/// `name [unit]`, in the unit shown.
+pub fn heading(quantity: Quantity) -> String {
+    format!("{} [{}]", quantity.name(), display_unit(quantity))
+}
+
+/// Axis label of an RMS value, `RMS displacement [mm]`.
+pub fn rms_label(quantity: Quantity) -> String {
+    format!("RMS {}", heading(quantity))
+}
+
+/// The unit of a one-sided PSD of `quantity` in SI units: `m²/Hz`, `(m/s)²/Hz`.
+pub fn psd_unit(quantity: Quantity) -> String {
+    let unit = quantity.unit();
+    if unit.contains('/') {
+        format!("({unit})²/Hz")
+    } else {
+        format!("{unit}²/Hz")
+    }
+}
+
+/// A row of radio buttons choosing one of `choices`.
+pub fn select(
+    ui: &mut egui::Ui,
+    quantity: &mut Quantity,
+    choices: impl IntoIterator<Item = Quantity>,
+) {
+    ui.horizontal_wrapped(|ui| {
+        for q in choices {
+            ui.radio_value(quantity, q, q.name());
         }
-    }
-
-    /// Axis label with unit.
-    pub fn label(self) -> &'static str {
-        match self {
-            Self::Displacement => "RMS displacement [mm]",
-            Self::Velocity => "RMS velocity [m/s]",
-            Self::Acceleration => "RMS acceleration [m/s²]",
-        }
-    }
-
-    /// Short name.
-    pub fn name(self) -> &'static str {
-        match self {
-            Self::Displacement => "displacement",
-            Self::Velocity => "velocity",
-            Self::Acceleration => "acceleration",
-        }
-    }
-
-    /// A selector row.
-    pub fn ui(&mut self, ui: &mut egui::Ui) {
-        ui.horizontal(|ui| {
-            for q in Self::ALL {
-                ui.radio_value(self, q, q.name());
-            }
-        });
-    }
+    });
 }
 
 /// Formats a log10 axis value as a power of ten.
@@ -66,5 +69,20 @@ pub fn power_of_ten(log: f64) -> String {
         format!("1e{}", log.round())
     } else {
         format!("{v:.2e}")
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn labels_are_the_ones_shown_before() {
+        assert_eq!(rms_label(Quantity::Displacement), "RMS displacement [mm]");
+        assert_eq!(rms_label(Quantity::Velocity), "RMS velocity [m/s]");
+        assert_eq!(rms_label(Quantity::Acceleration), "RMS acceleration [m/s²]");
+        assert_eq!(psd_unit(Quantity::Displacement), "m²/Hz");
+        assert_eq!(psd_unit(Quantity::Velocity), "(m/s)²/Hz");
+        assert_eq!(psd_unit(Quantity::Acceleration), "(m/s²)²/Hz");
     }
 }

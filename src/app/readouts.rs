@@ -1,22 +1,42 @@
-//! Live readouts: the RMS table (running time-domain value since the last change next to the
-//! exact stationary value), natural frequencies and static loads.
+//! Live readouts: every channel of the model, the running time-domain RMS since the last change
+//! next to the exact stationary value of the spectral report; the static loads with the chance
+//! they change sign; the natural frequencies.
+//!
+//! Labels and units come from the channels and their [`Quantity`] (displacements in mm).
 
 use egui::{Color32, RichText, Ui};
 
-use super::draw::POINT_COLOURS;
-use super::live::{Live, POINTS};
+use crate::physics::{Location, Quantity};
+
+use super::draw::point_colour;
+use super::live::Live;
+use super::quantity::heading;
+
+/// How the readouts write a value of `quantity` given in SI units, in the unit shown
+/// ([`Quantity::display`]: mm for displacements).
+pub fn value_text(quantity: Quantity, si: f64) -> String {
+    let v = quantity.display().0 * si;
+    match quantity {
+        Quantity::Displacement | Quantity::RelativeDisplacement => format!("{v:.4}"),
+        Quantity::Velocity => format!("{v:.5}"),
+        Quantity::Acceleration => format!("{v:.4}"),
+        Quantity::BendingMoment | Quantity::BraceForce | Quantity::TyreForce => {
+            format!("{v:.0}")
+        }
+    }
+}
 
 /// How the table writes an RMS displacement (m → mm).
 pub fn disp_text(m: f64) -> String {
-    format!("{:.4}", 1e3 * m)
+    value_text(Quantity::Displacement, m)
 }
 /// How the table writes an RMS velocity, m/s.
 pub fn vel_text(v: f64) -> String {
-    format!("{v:.5}")
+    value_text(Quantity::Velocity, v)
 }
 /// How the table writes an RMS acceleration, m/s².
 pub fn acc_text(a: f64) -> String {
-    format!("{a:.4}")
+    value_text(Quantity::Acceleration, a)
 }
 
 /// The readouts panel.
@@ -26,6 +46,8 @@ pub struct Readouts;
 impl Readouts {
     /// Shows the readouts of `live`.
     pub fn ui(&mut self, ui: &mut Ui, live: &Live) {
+        let report = live.report();
+        let running = live.running_stats();
         ui.heading("RMS at the beam points");
         ui.label(format!(
             "time run: Newmark over the last {:.1} s (since the last change); exact: \
@@ -38,35 +60,40 @@ impl Readouts {
         );
         egui::Grid::new("rms_table")
             .striped(true)
-            .num_columns(7)
+            .num_columns(3)
             .show(ui, |ui| {
                 ui.label("");
-                for h in ["disp [mm]", "vel [m/s]", "acc [m/s²]"] {
-                    ui.label(RichText::new(h).strong());
-                    ui.label("");
-                }
+                ui.label(RichText::new("time run").italics());
+                ui.label(RichText::new("exact").italics());
                 ui.end_row();
-                ui.label("point");
-                for _ in 0..3 {
-                    ui.label(RichText::new("time run").italics());
-                    ui.label(RichText::new("exact").italics());
-                }
-                ui.end_row();
-                for (i, p) in live.report.points.iter().take(POINTS).enumerate() {
-                    let run = live.running_rms(i);
+                for (i, p) in report.points.iter().enumerate() {
                     ui.label(
-                        RichText::new(format!("{} ({:.2} m)", p.name, p.x)).color(POINT_COLOURS[i]),
+                        RichText::new(format!("{} ({:.2} m)", p.name, p.x))
+                            .color(point_colour(i))
+                            .strong(),
                     );
-                    ui.label(disp_text(run[0]));
-                    ui.label(RichText::new(disp_text(p.disp)).strong());
-                    ui.label(vel_text(run[1]));
-                    ui.label(RichText::new(vel_text(p.vel)).strong());
-                    ui.label(acc_text(run[2]));
-                    ui.label(RichText::new(acc_text(p.acc)).strong());
                     ui.end_row();
+                    let at_point = report
+                        .channels
+                        .iter()
+                        .zip(running)
+                        .filter(|(c, _)| c.location == Location::Point(i));
+                    for (c, run) in at_point {
+                        let q = c.quantity;
+                        let row = ui.label(format!("  {}", heading(q)));
+                        if q == Quantity::RelativeDisplacement {
+                            row.on_hover_text(
+                                "The beam's deflection relative to the truck bed under the \
+                                 point: the bending a viewer riding on the truck sees",
+                            );
+                        }
+                        ui.label(value_text(q, run.rms()));
+                        ui.label(RichText::new(value_text(q, c.rms)).strong());
+                        ui.end_row();
+                    }
                 }
             });
-        if let Some(e) = live.report.relative_error {
+        if let Some(e) = report.relative_error {
             ui.small(format!(
                 "spectral integration: estimated relative error {e:.1e}"
             ));
@@ -76,10 +103,11 @@ impl Readouts {
         ui.heading("Static loads");
         egui::Grid::new("static_loads")
             .striped(true)
-            .num_columns(4)
+            .num_columns(5)
             .show(ui, |ui| {
                 ui.label("");
                 ui.label(RichText::new("static [N]").strong());
+                ui.label(RichText::new("time run [N]").italics());
                 ui.label(RichText::new("RMS [N]").strong());
                 ui.label(RichText::new("P(sign change)").strong())
                     .on_hover_text(
@@ -87,36 +115,64 @@ impl Readouts {
                          response): a tyre leaving the road, a brace going into tension",
                     );
                 ui.end_row();
-                for f in live.report.braces.iter().chain(&live.report.tyres) {
-                    ui.label(&f.name);
-                    ui.label(format!("{:.0}", f.static_load));
-                    ui.label(format!("{:.0}", f.rms));
-                    let colour = if f.separation_probability > 1e-3 {
-                        Color32::from_rgb(200, 30, 30)
-                    } else {
-                        ui.visuals().text_color()
-                    };
+                let forces = report
+                    .channels
+                    .iter()
+                    .zip(running)
+                    .filter(|(c, _)| !c.quantity.at_point());
+                for (c, run) in forces {
+                    ui.label(&c.label);
                     ui.label(
-                        RichText::new(format!("{:.1e}", f.separation_probability)).color(colour),
+                        c.static_value
+                            .map_or_else(String::new, |s| format!("{s:.0}")),
                     );
+                    ui.label(value_text(c.quantity, run.rms()));
+                    ui.label(value_text(c.quantity, c.rms));
+                    match c.sign_change_probability() {
+                        Some(p) => {
+                            let colour = if p > 1e-3 {
+                                Color32::from_rgb(200, 30, 30)
+                            } else {
+                                ui.visuals().text_color()
+                            };
+                            ui.label(RichText::new(format!("{p:.1e}")).color(colour));
+                        }
+                        None => {
+                            ui.label("");
+                        }
+                    }
                     ui.end_row();
                 }
             });
         ui.label(format!(
             "footprint length used: {:.3} m; time step {:.2} ms",
-            live.report.contact_length,
-            1e3 * live.dt
+            report.contact_length,
+            1e3 * live.dt()
         ));
         ui.add_space(6.0);
 
         ui.heading("Natural frequencies");
         ui.label("damped, of the whole beam-vehicle system [Hz] (damping ratio)");
         let text: Vec<String> = live
-            .damped
+            .damped()
             .iter()
             .take(12)
             .map(|(f, z)| format!("{f:.2} ({z:.3})"))
             .collect();
         ui.label(text.join(",  "));
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn values_are_written_as_before() {
+        assert_eq!(disp_text(0.018093700878703507), "18.0937");
+        assert_eq!(vel_text(0.15622023442792113), "0.15622");
+        assert_eq!(acc_text(1.727184143193057), "1.7272");
+        assert_eq!(value_text(Quantity::BraceForce, 1578.28), "1578");
+        assert_eq!(value_text(Quantity::RelativeDisplacement, 1e-3), "1.0000");
     }
 }

@@ -29,8 +29,17 @@ impl Scene {
         painter.rect_filled(rect, 0.0, Color32::from_rgb(225, 236, 246));
 
         // The road: x in the window is measured from the body's centre of mass, which is at road
-        // coordinate s_rear + a2·S.
-        let s_cm = live.sim.wheel_positions()[1] + live.model.vehicle.rear_axle_offset();
+        // coordinate s_rear − p_rear (the rear axle's position ahead of it is negative).
+        let sim = live.sim();
+        let model = live.model();
+        let rear_axle = model
+            .structure
+            .vehicle
+            .axles()
+            .last()
+            .map_or(0.0, |a| a.position);
+        let s_cm = sim.rear_position() - rear_axle;
+        let road = live.road();
         let x_from = f64::from(world_from_screen.transform_pos(rect.left_top()).x);
         let x_to = f64::from(world_from_screen.transform_pos(rect.right_top()).x);
         let to = |x: f64, y: f64| screen_from_world.transform_pos(draw::world(x, y));
@@ -40,7 +49,7 @@ impl Scene {
         let mut surface = Vec::with_capacity(ROAD_SAMPLES + 1);
         for i in 0..=ROAD_SAMPLES {
             let x = x_from + (x_to - x_from) * i as f64 / ROAD_SAMPLES as f64;
-            let h = ex * live.road.point(s_cm + x).height;
+            let h = ex * road.point(s_cm + x).height;
             let top = to(x, h);
             surface.push(top);
             mesh.colored_vertex(top, soil);
@@ -62,7 +71,7 @@ impl Scene {
         for m in first..=last {
             let s = m as f64 * MARK_SPACING;
             let x = s - s_cm;
-            let h = ex * live.road.point(s).height;
+            let h = ex * road.point(s).height;
             painter.line_segment(
                 [to(x, h - 0.05), to(x, h - 0.25)],
                 Stroke::new(1.5, Color32::from_gray(245)),
@@ -75,7 +84,7 @@ impl Scene {
                 Color32::from_gray(245),
             );
         }
-        if let Some(o) = live.road.obstacle() {
+        if let Some(o) = road.obstacle() {
             let x = o.position + 0.5 * o.length - s_cm;
             if (x_from..=x_to).contains(&x) {
                 painter.text(
@@ -88,27 +97,26 @@ impl Scene {
             }
         }
 
-        let road = live.sim.road_under_tyres();
         let pose = Pose {
-            z: live.sim.displacement(),
-            road_under: [road[0].height, road[1].height],
+            z: sim.displacement(),
+            road_under: sim.road_under_tyres().iter().map(|r| r.height).collect(),
             tyre_off: live.tyre_off_road(),
             brace_slack: live.brace_slack(),
         };
-        draw::vehicle(&painter, &screen_from_world, &live.model, &pose, ex);
+        draw::vehicle(&painter, &screen_from_world, model, &pose, ex);
         draw::scale_bars(&painter, &screen_from_world, rect, ex);
 
         // Status line and warnings.
-        let sim = &live.sim;
+        let scenario = live.scenario();
         painter.text(
             rect.left_top() + vec2(10.0, 8.0),
             egui::Align2::LEFT_TOP,
             format!(
                 "t = {:.1} s   rear wheel at {:.1} m   {} m/s   grade {}   {}",
                 sim.time(),
-                sim.wheel_positions()[1],
-                live.scenario.run.speed,
-                live.scenario.road.grade,
+                sim.rear_position(),
+                scenario.run.speed,
+                scenario.road.grade,
                 if playback.playing {
                     format!("playing ×{:.2}", playback.rate)
                 } else {
@@ -119,25 +127,34 @@ impl Scene {
             Color32::from_gray(30),
         );
         let mut warnings = Vec::new();
-        let tyre = pose.tyre_off;
-        let brace = pose.brace_slack;
-        for (i, name) in ["front", "rear"].iter().enumerate() {
-            if tyre[i] {
-                warnings.push(format!("WARNING: {name} tyre has left the road"));
-            }
-            if brace[i] {
-                warnings.push(format!("WARNING: {name} brace is slack (in tension)"));
-            }
+        let (axles, braces) = (pose.tyre_off.len(), pose.brace_slack.len());
+        for (i, _) in pose.tyre_off.iter().enumerate().filter(|(_, off)| **off) {
+            let name = draw::axle_name(i, axles);
+            warnings.push(format!("WARNING: {name} tyre has left the road"));
+        }
+        for (i, _) in pose
+            .brace_slack
+            .iter()
+            .enumerate()
+            .filter(|(_, slack)| **slack)
+        {
+            let name = draw::axle_name(i, braces);
+            warnings.push(format!("WARNING: {name} brace is slack (in tension)"));
         }
         let sep = sim.separation();
         if warnings.is_empty() && sep.any() {
+            let steps = |counts: &[u64]| {
+                counts
+                    .iter()
+                    .map(u64::to_string)
+                    .collect::<Vec<_>>()
+                    .join(" / ")
+            };
             warnings.push(format!(
-                "WARNING: since the last change: tyre off the road {} / {} steps, brace slack {} / {} \
-                 steps (front / rear); the linear model assumes they hold",
-                sep.tyre_loss_steps[0],
-                sep.tyre_loss_steps[1],
-                sep.brace_tension_steps[0],
-                sep.brace_tension_steps[1]
+                "WARNING: since the last change: tyre off the road {} steps, brace slack {} \
+                 steps (front to rear); the linear model assumes they hold",
+                steps(&sep.tyre_loss_steps),
+                steps(&sep.brace_tension_steps)
             ));
         }
         for (k, w) in warnings.iter().enumerate() {

@@ -137,7 +137,7 @@ impl Sharing {
                 .on_hover_text("Download the scenario as TOML (the CLI reads it with --scenario)")
                 .clicked()
             {
-                match super::web::download("beamride-scenario.toml", toml) {
+                match super::browser::download("beamride-scenario.toml", toml) {
                     Ok(()) => self.note = "scenario downloaded".to_owned(),
                     Err(e) => request = Some(SharingRequest::Failed(e)),
                 }
@@ -146,12 +146,12 @@ impl Sharing {
                 .button("Load TOML…")
                 .on_hover_text("Open a scenario TOML file")
                 .clicked()
-                && let Err(e) = super::web::pick_file()
+                && let Err(e) = super::browser::pick_file()
             {
                 request = Some(SharingRequest::Failed(e));
             }
         });
-        if let Some(text) = super::web::take_picked() {
+        if let Some(text) = super::browser::take_picked() {
             request = Some(match scenario_from_toml(&text) {
                 Ok(s) => {
                     self.note = "scenario loaded".to_owned();
@@ -206,7 +206,7 @@ impl Sharing {
 
 #[cfg(target_arch = "wasm32")]
 fn link_for(fragment: &str) -> String {
-    format!("{}#{fragment}", super::web::page_address())
+    format!("{}#{fragment}", super::browser::page_address())
 }
 
 #[cfg(not(target_arch = "wasm32"))]

@@ -29,52 +29,29 @@ impl Default for Playback {
     }
 }
 
-/// Which plot the lower half of the window shows.
-#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
-pub enum PlotTab {
-    /// Road and beam time histories.
-    #[default]
-    TimeHistories,
-    /// Response PSD with the natural frequencies.
-    Psd,
-    /// RMS over brace stiffness.
-    DesignChart,
-    /// RMS over speed.
-    SpeedChart,
-    /// Animated mode shapes.
-    Modes,
+/// Which plot the lower half of the window shows: the key of one of the registered views
+/// ([`super::views::plot_views`]), as it appears in a link (`tab=psd`).
+#[derive(Clone, Debug, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(transparent)]
+pub struct PlotTab(String);
+
+impl Default for PlotTab {
+    fn default() -> Self {
+        Self(super::views::DEFAULT_VIEW.to_owned())
+    }
 }
 
 impl PlotTab {
-    /// Every tab in display order.
-    pub const ALL: [Self; 5] = [
-        Self::TimeHistories,
-        Self::Psd,
-        Self::DesignChart,
-        Self::SpeedChart,
-        Self::Modes,
-    ];
-
-    /// The tab's name in a link.
-    pub fn key(self) -> &'static str {
-        match self {
-            Self::TimeHistories => "time",
-            Self::Psd => "psd",
-            Self::DesignChart => "design",
-            Self::SpeedChart => "speed",
-            Self::Modes => "modes",
-        }
+    /// The tab of the view with key `key`, if a view has that key.
+    pub fn of_key(key: &str) -> Option<Self> {
+        super::views::plot_view_keys()
+            .contains(&key)
+            .then(|| Self(key.to_owned()))
     }
 
-    /// Tab label.
-    pub fn label(self) -> &'static str {
-        match self {
-            Self::TimeHistories => "Time histories",
-            Self::Psd => "Response PSD",
-            Self::DesignChart => "Brace stiffness chart",
-            Self::SpeedChart => "Speed chart",
-            Self::Modes => "Mode shapes",
-        }
+    /// The tab's name in a link.
+    pub fn key(&self) -> &str {
+        &self.0
     }
 }
 

@@ -1,87 +1,134 @@
-//! Parameter sweeps computed a few points per frame, so a chart that needs dozens of solver runs
-//! never stalls a frame: [`Sweep::advance`] works until its time budget is spent and picks up
-//! where it stopped on the next frame. Old values stay on the chart until new ones replace them.
+//! Parameter sweeps computed a few rows per frame, so a chart that needs dozens of solver runs
+//! never stalls a frame: [`StudySweep::advance`] works until its time budget is spent and picks
+//! up where it stopped on the next frame. Old values stay on the chart until new ones replace
+//! them.
+//!
+//! A sweep is one of the paper's studies ([`Study`]) from `physics::studies`: its values come
+//! from [`Study::sweep`], each row from [`study_row`] (the full report at that value), and the
+//! rows share one [`Shared`] (the base structure and its spectral solver), built once per sweep
+//! key: a speed sweep reuses the solver for every row, a stiffness sweep builds one per row.
 
 use web_time::{Duration, Instant};
 
-use crate::physics::observables::paper_points;
-use crate::physics::report::spectral_report_with;
-use crate::physics::spectral::DEFAULT_TOLERANCE;
-use crate::physics::{Model, RoadInput, Scenario, SpectralSolver};
+use crate::physics::studies::{Shared, Study, StudyRow, study_row};
+use crate::physics::{Method, Report, Scenario};
 
-use super::live::{Live, POINTS};
+use super::live::Live;
 
-/// RMS `[disp, vel, acc]` at #1, #2, #3.
-pub type PointRmsRow = [[f64; 3]; POINTS];
-
-/// Lowest and highest brace stiffness of the design chart, N/m.
+/// Lowest and highest brace stiffness of the design chart (and its slider), N/m.
 pub const STIFFNESS_RANGE: (f64, f64) = (1e5, 1e10);
-/// Lowest and highest speed of the speed chart, m/s.
+/// Values of the design chart's sweep (spaced geometrically).
+pub const STIFFNESS_STEPS: usize = 51;
+/// Lowest and highest speed of the speed chart (and the speed slider), m/s.
 pub const SPEED_RANGE: (f64, f64) = (0.5, 40.0);
+/// Values of the speed chart's sweep (spaced linearly).
+pub const SPEED_STEPS: usize = 80;
 
-/// One sweep over a parameter.
+/// One study swept over a range for the live scenario.
 #[derive(Clone, Debug)]
-pub struct Sweep {
-    /// Parameter values.
-    pub xs: Vec<f64>,
-    /// Result at each, once computed (`None` also when that point has no valid model).
-    pub rows: Vec<Option<PointRmsRow>>,
-    /// Which points are up to date for the current key.
+pub struct StudySweep {
+    study: Study,
+    /// The swept values.
+    xs: Vec<f64>,
+    /// The row at each value, once computed (`None` also when that value has no valid model).
+    rows: Vec<Option<StudyRow>>,
+    /// Which rows are up to date for the current key.
     fresh: Vec<bool>,
-    /// The scenario (with the swept parameter normalised) the fresh values are for.
+    /// The scenario (with the swept value set to the first one) the fresh rows are for.
     key: Option<Scenario>,
+    /// What the rows of the current key share (`None` when the scenario cannot be built).
+    shared: Option<Shared>,
     next: usize,
 }
 
-impl Sweep {
-    /// A sweep over `n` values from `lo` to `hi`, log-spaced or linear.
-    pub fn new(lo: f64, hi: f64, n: usize, log: bool) -> Self {
-        let xs = (0..n)
-            .map(|i| {
-                let t = i as f64 / (n - 1).max(1) as f64;
-                if log {
-                    lo * (hi / lo).powf(t)
-                } else {
-                    lo + (hi - lo) * t
-                }
-            })
-            .collect();
+impl StudySweep {
+    /// A sweep of `study` over `steps` values from `from` to `to`, spaced as the study is
+    /// ([`Study::sweep`]); no values if the range is not one the study accepts.
+    pub fn new(study: Study, from: f64, to: f64, steps: usize) -> Self {
+        let xs = study
+            .sweep(from, to, steps)
+            .map(|s| s.values())
+            .unwrap_or_default();
+        let n = xs.len();
         Self {
+            study,
             xs,
             rows: vec![None; n],
             fresh: vec![false; n],
             key: None,
+            shared: None,
             next: 0,
         }
     }
 
-    /// Fraction of points up to date.
+    /// The design chart's sweep: both braces from 1e5 to 1e10 N/m.
+    pub fn brace_stiffness() -> Self {
+        Self::new(
+            Study::BraceStiffness,
+            STIFFNESS_RANGE.0,
+            STIFFNESS_RANGE.1,
+            STIFFNESS_STEPS,
+        )
+    }
+
+    /// The speed chart's sweep: 0.5 to 40 m/s.
+    pub fn speed() -> Self {
+        Self::new(Study::Speed, SPEED_RANGE.0, SPEED_RANGE.1, SPEED_STEPS)
+    }
+
+    /// The study swept.
+    pub fn study(&self) -> Study {
+        self.study
+    }
+
+    /// The swept values.
+    pub fn values(&self) -> &[f64] {
+        &self.xs
+    }
+
+    /// Each swept value with its report, once computed (possibly for an earlier key).
+    pub fn rows(&self) -> impl Iterator<Item = (f64, Option<&Report>)> + '_ {
+        self.xs
+            .iter()
+            .zip(&self.rows)
+            .map(|(&x, r)| (x, r.as_ref().map(|r| &r.report)))
+    }
+
+    /// Fraction of rows up to date.
     pub fn progress(&self) -> f64 {
         self.fresh.iter().filter(|&&f| f).count() as f64 / self.xs.len().max(1) as f64
     }
 
-    /// Whether every point is up to date.
+    /// Whether every row is up to date.
     pub fn done(&self) -> bool {
         self.fresh.iter().all(|&f| f)
     }
 
-    /// Restarts when `key` differs from the one computed for; then computes points with
-    /// `compute` until `budget` is spent (at least one point per call).
-    fn advance_with(
-        &mut self,
-        key: &Scenario,
-        budget: Duration,
-        mut compute: impl FnMut(f64) -> Option<PointRmsRow>,
-    ) {
-        if self.key.as_ref() != Some(key) {
-            self.key = Some(key.clone());
-            self.fresh.iter_mut().for_each(|f| *f = false);
-            self.next = 0;
-        }
+    /// The key of `scenario`: it with the swept value set to the first one, so that moving the
+    /// swept value itself (the speed slider under the speed chart) keeps the rows.
+    fn key_of(&self, scenario: &Scenario) -> Scenario {
+        self.xs
+            .first()
+            .and_then(|&x| self.study.apply(scenario, x).ok())
+            .unwrap_or_else(|| scenario.clone())
+    }
+
+    /// Restarts when the live scenario's key differs from the one computed for; then computes
+    /// rows until `budget` is spent (at least one row per call).
+    pub fn advance(&mut self, live: &Live, budget: Duration) {
         let start = Instant::now();
+        let key = self.key_of(live.scenario());
+        if self.key.as_ref() != Some(&key) {
+            self.key = Some(key);
+            self.fresh.fill(false);
+            self.next = 0;
+            self.shared = Shared::new(live.scenario(), Method::Spectral).ok();
+        }
         while self.next < self.xs.len() {
             let i = self.next;
-            self.rows[i] = compute(self.xs[i]);
+            self.rows[i] = self.shared.as_ref().and_then(|shared| {
+                study_row(self.study, shared, self.xs[i], Method::Spectral).ok()
+            });
             self.fresh[i] = true;
             self.next += 1;
             if start.elapsed() >= budget {
@@ -91,67 +138,56 @@ impl Sweep {
     }
 }
 
-fn rows_of(report: &crate::physics::Report) -> Option<PointRmsRow> {
-    let p = &report.points;
-    (p.len() >= POINTS).then(|| [0, 1, 2].map(|i| [p[i].disp, p[i].vel, p[i].acc]))
-}
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::physics::{Location, Quantity, Spacing, spectral_report};
 
-/// The brace-stiffness design chart: both braces set to each stiffness in turn, everything else
-/// as in the live scenario. A full model and solver per point.
-#[derive(Clone, Debug)]
-pub struct StiffnessSweep(pub Sweep);
-
-impl Default for StiffnessSweep {
-    fn default() -> Self {
-        Self(Sweep::new(STIFFNESS_RANGE.0, STIFFNESS_RANGE.1, 51, true))
+    #[test]
+    fn ranges_and_counts_are_the_apps() {
+        let s = StudySweep::brace_stiffness();
+        assert_eq!(s.values().len(), 51);
+        assert!((s.values()[0] / 1e5 - 1.0).abs() < 1e-12);
+        assert!((s.values()[50] / 1e10 - 1.0).abs() < 1e-12);
+        assert!(
+            (s.values()[10] / 1e6 - 1.0).abs() < 1e-12,
+            "geometric: {}",
+            s.values()[10]
+        );
+        let v = StudySweep::speed();
+        assert_eq!(v.values().len(), 80);
+        assert_eq!((v.values()[0], v.values()[79]), (0.5, 40.0));
+        assert_eq!(Study::Speed.default_sweep().spacing, Spacing::Linear);
     }
-}
 
-impl StiffnessSweep {
-    /// Computes points within `budget`.
-    pub fn advance(&mut self, live: &Live, budget: Duration) {
-        let mut key = live.scenario.clone();
-        key.set_brace_stiffness(1.0);
-        let base = live.scenario.clone();
-        self.0.advance_with(&key, budget, |k| {
-            let mut s = base.clone();
-            s.set_brace_stiffness(k);
-            let model = Model::new(&s).ok()?;
-            let solver = SpectralSolver::new(&model).ok()?;
-            let report = spectral_report_with(&model, &solver, &[]).ok()?;
-            rows_of(&report)
-        });
-    }
-}
-
-/// The speed chart: the live model at each speed. Only the road input changes, so the live
-/// solver is reused.
-#[derive(Clone, Debug)]
-pub struct SpeedSweep(pub Sweep);
-
-impl Default for SpeedSweep {
-    fn default() -> Self {
-        Self(Sweep::new(SPEED_RANGE.0, SPEED_RANGE.1, 80, false))
-    }
-}
-
-impl SpeedSweep {
-    /// Computes points within `budget`.
-    pub fn advance(&mut self, live: &Live, budget: Duration) {
-        let mut key = live.scenario.clone();
-        key.run.speed = 1.0;
-        let model = &live.model;
-        let points = paper_points(model.beam.length);
-        let observables: Vec<_> = points
-            .iter()
-            .map(|(name, x)| model.beam_deflection(name, *x))
-            .collect();
-        let input = RoadInput::of(model);
-        self.0.advance_with(&key, budget, |v| {
-            let at = RoadInput { speed: v, ..input };
-            let result = live.solver.variances(&at, &observables, DEFAULT_TOLERANCE);
-            let rms = |i: usize| result.variances.get(i).map(|var| var.rms());
-            Some([rms(0)?, rms(1)?, rms(2)?])
-        });
+    #[test]
+    fn a_speed_row_is_the_report_at_that_speed() {
+        let Ok(live) = Live::new(&Scenario::default()) else {
+            panic!("the default scenario builds");
+        };
+        let mut sweep = StudySweep::new(Study::Speed, 5.0, 25.0, 3);
+        while !sweep.done() {
+            sweep.advance(&live, Duration::from_secs(10));
+        }
+        let mut s = Scenario::default();
+        s.run.speed = 15.0;
+        let Ok(model) = crate::physics::Model::new(&s) else {
+            panic!("builds");
+        };
+        let Ok(expected) = spectral_report(&model) else {
+            panic!("reports");
+        };
+        let rows: Vec<_> = sweep.rows().collect();
+        let Some(row) = rows[1].1 else {
+            panic!("row computed");
+        };
+        let at = |r: &Report| r.rms(Quantity::Acceleration, Location::Point(1));
+        assert_eq!(at(row), at(&expected));
+        // Moving the swept value itself keeps the rows; another edit restarts them.
+        let mut live_s = Scenario::default();
+        live_s.run.speed = 30.0;
+        assert_eq!(sweep.key_of(&live_s), sweep.key_of(&Scenario::default()));
+        live_s.road.grade = crate::physics::RoadClass::D;
+        assert_ne!(sweep.key_of(&live_s), sweep.key_of(&Scenario::default()));
     }
 }

@@ -1,80 +1,128 @@
-//! What the design chart and the speed chart share: a [`Sweep`] of RMS at #1, #2, #3 drawn
-//! against its parameter, with the quantity picker, the progress of the sweep, a line at the
-//! current value and the current exact values as points.
+//! What the design chart and the speed chart share: a [`StudySweep`] of the RMS at each
+//! observation point drawn against the swept value, with the quantity picker, the progress of
+//! the sweep, a line at the current value and the current exact values as points.
 
 use egui_plot::{Legend, Line, Plot, Points, VLine};
+use web_time::Duration;
 
-use super::draw::POINT_COLOURS;
+use crate::physics::{Location, Scenario};
+
+use super::draw::point_colour;
 use super::live::Live;
-use super::quantity::{Quantity, power_of_ten};
-use super::sweep::Sweep;
+use super::quantity::{Quantity, point_quantities, power_of_ten, rms_label, select};
+use super::sweep::StudySweep;
+use super::view::{View, ViewFrame};
 
-/// How a sweep chart names and places its parameter.
-pub struct SweepAxis {
+/// How a sweep chart is named and what its current value is.
+#[derive(Clone, Copy, Debug)]
+pub struct SweepChartSpec {
+    /// Key in a link (`tab=<key>`).
+    pub key: &'static str,
+    /// Tab label.
+    pub name: &'static str,
     /// egui id of the plot.
     pub id: &'static str,
     /// Text before the quantity picker.
     pub title: &'static str,
-    /// x-axis label, with unit.
-    pub label: &'static str,
     /// Legend name of the line at the current value.
     pub now: &'static str,
-    /// Whether the parameter is drawn on a log scale (its x is `log10` of the value).
-    pub log: bool,
+    /// The swept value of a scenario (where the line goes).
+    pub value: fn(&Scenario) -> f64,
 }
 
-impl SweepAxis {
+/// A chart of a sweep.
+#[derive(Debug)]
+pub struct SweepChart {
+    spec: SweepChartSpec,
+    sweep: StudySweep,
+    quantity: Quantity,
+}
+
+impl SweepChart {
+    /// The chart `spec` of `sweep`, showing displacements first.
+    pub fn new(spec: SweepChartSpec, sweep: StudySweep) -> Self {
+        Self {
+            spec,
+            sweep,
+            quantity: Quantity::Displacement,
+        }
+    }
+
+    /// The sweep drawn.
+    pub fn sweep(&self) -> &StudySweep {
+        &self.sweep
+    }
+
+    /// x of a swept value on the chart (`log10` of it on a log axis).
     fn x(&self, value: f64) -> f64 {
-        if self.log { value.log10() } else { value }
+        if self.sweep.study().log_axis() {
+            value.log10()
+        } else {
+            value
+        }
     }
 }
 
-/// Shows `sweep` against its parameter, whose current value is `now`.
-pub fn sweep_chart_ui(
-    ui: &mut egui::Ui,
-    axis: &SweepAxis,
-    sweep: &Sweep,
-    quantity: &mut Quantity,
-    live: &Live,
-    now: f64,
-    height: f32,
-) {
-    ui.horizontal(|ui| {
-        ui.label(axis.title);
-        quantity.ui(ui);
-        if !sweep.done() {
-            ui.label(format!("computing… {:.0} %", 100.0 * sweep.progress()));
-        }
-    });
-    let q = *quantity;
-    let mut plot = Plot::new(axis.id)
-        .height((height - 30.0).max(80.0))
-        .legend(Legend::default())
-        .x_axis_label(axis.label)
-        .y_axis_label(q.label())
-        .include_y(0.0)
-        .allow_scroll(false);
-    if axis.log {
-        plot = plot.x_axis_formatter(|m, _| power_of_ten(m.value));
+impl View for SweepChart {
+    fn key(&self) -> &'static str {
+        self.spec.key
     }
-    plot.show(ui, |plot| {
-        for i in 0..3 {
-            let pts: Vec<[f64; 2]> = sweep
-                .xs
-                .iter()
-                .zip(&sweep.rows)
-                .filter_map(|(&x, r)| r.map(|r| [axis.x(x), q.scale() * r[i][q.index()]]))
-                .collect();
-            plot.line(Line::new(["#1", "#2", "#3"][i], pts).color(POINT_COLOURS[i]));
+
+    fn name(&self) -> &'static str {
+        self.spec.name
+    }
+
+    /// Computes more of the sweep within `budget` (every frame the chart is shown).
+    fn advance(&mut self, live: &Live, budget: Duration) {
+        self.sweep.advance(live, budget);
+    }
+
+    /// Whether the sweep has rows left to compute.
+    fn animating(&self) -> bool {
+        !self.sweep.done()
+    }
+
+    fn ui(&mut self, ui: &mut egui::Ui, live: &Live, frame: &ViewFrame) {
+        let study = self.sweep.study();
+        ui.horizontal(|ui| {
+            ui.label(self.spec.title);
+            select(ui, &mut self.quantity, point_quantities());
+            if !self.sweep.done() {
+                ui.label(format!("computing… {:.0} %", 100.0 * self.sweep.progress()));
+            }
+        });
+        let q = self.quantity;
+        let scale = q.display().0;
+        let now = self.x((self.spec.value)(live.scenario()));
+        let points = &live.model().points;
+        let mut plot = Plot::new(self.spec.id)
+            .height((frame.height - 30.0).max(80.0))
+            .legend(Legend::default())
+            .x_axis_label(study.axis_label())
+            .y_axis_label(rms_label(q))
+            .include_y(0.0)
+            .allow_scroll(false);
+        if study.log_axis() {
+            plot = plot.x_axis_formatter(|m, _| power_of_ten(m.value));
         }
-        plot.vline(VLine::new(axis.now, axis.x(now)));
-        let here: Vec<[f64; 2]> = live
-            .report
-            .points
-            .iter()
-            .take(3)
-            .map(|p| [axis.x(now), q.scale() * [p.disp, p.vel, p.acc][q.index()]])
-            .collect();
-        plot.points(Points::new("now", here).radius(4.0));
-    });
+        plot.show(ui, |plot| {
+            for (i, p) in points.iter().enumerate() {
+                let pts: Vec<[f64; 2]> = self
+                    .sweep
+                    .rows()
+                    .filter_map(|(x, r)| {
+                        let rms = r?.rms(q, Location::Point(i))?;
+                        Some([self.x(x), scale * rms])
+                    })
+                    .collect();
+                plot.line(Line::new(&p.name, pts).color(point_colour(i)));
+            }
+            plot.vline(VLine::new(self.spec.now, now));
+            let here: Vec<[f64; 2]> = (0..points.len())
+                .filter_map(|i| live.report().rms(q, Location::Point(i)))
+                .map(|rms| [now, scale * rms])
+                .collect();
+            plot.points(Points::new("now", here).radius(4.0));
+        });
+    }
 }

@@ -1,22 +1,35 @@
-//! Time histories: the road under each tyre and the deflection of #1, #2, #3.
+//! Time histories: the road under each axle's tyre and the deflection at each observation point.
 
 use egui_plot::{Legend, Line, Plot};
 
-use super::draw::POINT_COLOURS;
+use super::draw::{axle_name, point_colour};
 use super::live::Live;
+use super::view::{View, ViewFrame};
 
 /// The time-history view.
 #[derive(Debug, Default)]
 pub struct TimePlot;
 
-impl TimePlot {
-    /// Shows the plots, `height` points tall in all.
-    pub fn ui(&mut self, ui: &mut egui::Ui, live: &Live, height: f32) {
-        let h = &live.history;
+/// A history series in mm for the plot.
+fn mm(series: impl Iterator<Item = (f64, f64)>) -> Vec<[f64; 2]> {
+    series.map(|(t, v)| [t, 1e3 * v]).collect()
+}
+
+impl View for TimePlot {
+    fn key(&self) -> &'static str {
+        "time"
+    }
+
+    fn name(&self) -> &'static str {
+        "Time histories"
+    }
+
+    /// Shows the plots, the frame's height tall in all.
+    fn ui(&mut self, ui: &mut egui::Ui, live: &Live, frame: &ViewFrame) {
+        let h = live.history();
+        let points = &live.model().points;
         let link = egui::Id::unique("time_axes");
-        let series =
-            |ch: usize| -> Vec<[f64; 2]> { h.iter().map(|(t, v)| [t, 1e3 * v[ch]]).collect() };
-        let each = (0.5 * height - 6.0).max(60.0);
+        let each = (0.5 * frame.height - 6.0).max(60.0);
         Plot::new("road_history")
             .height(each)
             .legend(Legend::default())
@@ -24,8 +37,10 @@ impl TimePlot {
             .y_axis_label("road [mm]")
             .allow_scroll(false)
             .show(ui, |plot| {
-                plot.line(Line::new("road under front tyre", series(0)));
-                plot.line(Line::new("road under rear tyre", series(1)));
+                for i in 0..h.axles() {
+                    let name = format!("road under {} tyre", axle_name(i, h.axles()));
+                    plot.line(Line::new(name, mm(h.road(i))));
+                }
             });
         Plot::new("beam_history")
             .height(each)
@@ -35,8 +50,8 @@ impl TimePlot {
             .y_axis_label("beam deflection [mm]")
             .allow_scroll(false)
             .show(ui, |plot| {
-                for (i, name) in ["#1", "#2", "#3"].iter().enumerate() {
-                    plot.line(Line::new(*name, series(2 + i)).color(POINT_COLOURS[i]));
+                for (i, p) in points.iter().enumerate().take(h.points()) {
+                    plot.line(Line::new(&p.name, mm(h.deflection(i))).color(point_colour(i)));
                 }
             });
     }

@@ -7,7 +7,7 @@ pub enum ScenarioError {
     #[error("{field} = {value} is not allowed: expected {allowed}")]
     OutOfRange {
         /// Dotted field name as in the scenario TOML, e.g. `braces.front.stiffness`.
-        field: &'static str,
+        field: String,
         /// The offending value.
         value: f64,
         /// The allowed range, in words.
@@ -17,7 +17,7 @@ pub enum ScenarioError {
     #[error("{field}: {message}")]
     Inconsistent {
         /// Dotted field name.
-        field: &'static str,
+        field: String,
         /// What is wrong and how to fix it.
         message: String,
     },

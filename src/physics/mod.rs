@@ -1,39 +1,51 @@
-//! The physics of a beam-shaped package on braces on a half-car over a rough road.
+//! The physics of a beam-shaped package on braces on a truck over a rough road.
 //!
-//! Knows nothing of any UI: the app and the CLI call into it. One file per part of the model:
+//! Knows nothing of any UI: the app and the CLI call into it. Layered, each layer using only
+//! those above it in this list (`tests/module_layers.rs` checks it):
 //!
-//! - [`scenario`]: every parameter, defaults (paper Table 1 with errata), validation;
-//! - [`beam`]: Hermite elements, consistent mass, interpolation `w(x)`;
-//! - [`vehicle`], [`braces`]: the half-car and the braces as elongations linear in `Z`;
-//! - [`assembly`]: `M`, `K`, `C` by the one rule `k·a·aᵀ`;
-//! - [`rayleigh`], [`modal`]: Rayleigh damping, undamped and complex modes;
-//! - [`statics`], static deflections and loads;
-//! - [`road`], [`contact`]: ISO 8608 realisations, point and patch contact, tyre footprints;
-//! - [`integrator`], Newmark-β;
-//! - [`spectral`], the exact stationary RMS;
-//! - [`observables`], [`report`]: what is reported, by either method.
+//! - parameters: `error` (the one error type), `road_class` (ISO 8608 classes), `scenario`
+//!   (every parameter, defaults from the paper's Table 1 with errata, validation), `eigen`
+//!   (generalised and state-space eigenproblems);
+//! - `model`: the structure alone — DOFs and linear forms, beam, vehicle, braces, Rayleigh
+//!   damping, statics, the functionals it offers, `M`, `K`, `C`;
+//! - `input`: the ISO 8608 road and its realisations (`fft`), the tyre contact, the road input
+//!   at a speed;
+//! - `solve`: Newmark-β, the spectral solver and its quadrature;
+//! - `output`: the built model, named channels, reports, studies.
+//!
+//! The model as the code implements it is written down in `docs/model.md`.
 
-pub mod assembly;
-pub mod beam;
-pub mod braces;
-pub mod contact;
-pub mod error;
-pub mod fft;
-pub mod integrator;
-pub mod modal;
-pub mod observables;
-pub mod rayleigh;
-pub mod report;
-pub mod road;
-pub mod scenario;
-pub mod spectral;
-pub mod statics;
-pub mod studies;
-pub mod vehicle;
+mod eigen;
+mod error;
+mod input;
+mod model;
+mod output;
+mod road_class;
+mod scenario;
+mod solve;
 
-pub use assembly::Model;
+pub use eigen::{ComplexModes, Modes, undamped_modes};
 pub use error::ScenarioError;
-pub use report::{Method, Report};
-pub use road::{RoadClass, RoadProfile};
-pub use scenario::{ContactModel, Scenario};
-pub use spectral::{RoadInput, SpectralSolver};
+pub use input::contact::{Footprint, footprint, footprint_filter, structure_footprint};
+pub use input::excitation::RoadInput;
+pub use input::road::{Harmonic, RoadProfile, RoadSample, RoadSummary};
+pub use model::beam::{Beam, ShapeFunctions};
+pub use model::dofs::{Dofs, Functional, LinearForm, Weighting};
+pub use model::rayleigh::{Rayleigh, beam_on_fixed_braces};
+pub use model::statics::Statics;
+pub use model::{Connection, ConnectionKind, Structure};
+pub use output::channels::{Channel, Location, ObservationPoint, Quantity, standard_channels};
+pub use output::model::Model;
+pub use output::report::{
+    ChannelValue, Method, Report, SeparationReport, exceedance_probability, newmark_report,
+    newmark_report_on, report, spectral_report, spectral_report_with,
+};
+pub use output::studies::{self, Shared, Spacing, Study, StudyRow, Sweep};
+pub use road_class::{REFERENCE_FREQUENCY, RoadClass};
+pub use scenario::{
+    Axle, BeamParams, Brace, BraceParams, ContactModel, ContactParams, GRAVITY, MAX_AXLES,
+    MAX_ELEMENTS, MAX_POINTS, Obstacle, PointParams, RoadParams, RunParams, Scenario, TyreData,
+    VehicleParams,
+};
+pub use solve::integrator::{RunningStats, Separation, Simulation, TimeGrid};
+pub use solve::spectral::{DEFAULT_TOLERANCE, SpectralResult, SpectralSolver};

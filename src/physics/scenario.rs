@@ -7,7 +7,7 @@
 use serde::{Deserialize, Serialize};
 
 use super::error::ScenarioError;
-use super::road::RoadClass;
+use super::road_class::RoadClass;
 
 /// Standard gravity, m/s².
 pub const GRAVITY: f64 = 9.81;
@@ -87,13 +87,13 @@ impl Default for BraceParams {
     }
 }
 
-/// One axle of the half-car: unsprung mass, suspension and tyre.
+/// One axle of the vehicle: unsprung mass, suspension and tyre.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct Axle {
-    /// Distance from the body's centre of mass as a fraction of the wheelbase `S` (`a1` ahead,
-    /// `a2` behind).
-    pub wheelbase_ratio: f64,
+    /// Distance of the axle ahead of the body's centre of mass, m (negative behind). The paper's
+    /// `a1·S` for the front axle and `−a2·S` for the rear one.
+    pub position: f64,
     /// Unsprung (axle) mass `m`, kg.
     pub mass: f64,
     /// Suspension stiffness `Ks`, N/m.
@@ -106,7 +106,8 @@ pub struct Axle {
     pub tyre_damping: f64,
 }
 
-/// The four-degree-of-freedom half-car (bounce, pitch, two axles).
+/// The vehicle: a rigid body (bounce and pitch) on its axles, listed front to rear. The paper's
+/// half-car has two.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(default, deny_unknown_fields)]
 pub struct VehicleParams {
@@ -114,38 +115,61 @@ pub struct VehicleParams {
     pub body_mass: f64,
     /// Body pitch moment of inertia `Iv`, kg·m².
     pub body_pitch_inertia: f64,
-    /// Wheelbase `S`, m.
-    pub wheelbase: f64,
-    /// Axle 1, the front axle.
-    pub front: Axle,
-    /// Axle 2, the rear axle.
-    pub rear: Axle,
+    /// The axles, front first; at least two.
+    pub axles: Vec<Axle>,
 }
+
+/// The paper's wheelbase `S`, m, and axle positions `a1 = 0.519`, `a2 = 0.481` as fractions of it.
+const PAPER_WHEELBASE: f64 = 4.27;
+const PAPER_FRONT_RATIO: f64 = 0.519;
+const PAPER_REAR_RATIO: f64 = 0.481;
 
 impl Default for VehicleParams {
     fn default() -> Self {
         Self {
             body_mass: 1.7735e4,
             body_pitch_inertia: 1.47e5,
-            wheelbase: 4.27,
-            front: Axle {
-                wheelbase_ratio: 0.519,
-                mass: 1500.0,
-                suspension_stiffness: 2.47e6,
-                suspension_damping: 3.0e4,
-                tyre_stiffness: 3.74e6,
-                tyre_damping: 3.9e3,
-            },
-            rear: Axle {
-                wheelbase_ratio: 0.481,
-                mass: 1000.0,
-                suspension_stiffness: 4.23e6,
-                suspension_damping: 4.0e4,
-                tyre_stiffness: 4.6e6,
-                tyre_damping: 4.3e3,
-            },
+            axles: vec![
+                Axle {
+                    position: PAPER_FRONT_RATIO * PAPER_WHEELBASE,
+                    mass: 1500.0,
+                    suspension_stiffness: 2.47e6,
+                    suspension_damping: 3.0e4,
+                    tyre_stiffness: 3.74e6,
+                    tyre_damping: 3.9e3,
+                },
+                Axle {
+                    position: -(PAPER_REAR_RATIO * PAPER_WHEELBASE),
+                    mass: 1000.0,
+                    suspension_stiffness: 4.23e6,
+                    suspension_damping: 4.0e4,
+                    tyre_stiffness: 4.6e6,
+                    tyre_damping: 4.3e3,
+                },
+            ],
         }
     }
+}
+
+impl VehicleParams {
+    /// Distance from the first to the last axle, m (the paper's wheelbase `S` for two axles).
+    pub fn wheelbase(&self) -> f64 {
+        match (self.axles.first(), self.axles.last()) {
+            (Some(f), Some(r)) => f.position - r.position,
+            _ => 0.0,
+        }
+    }
+}
+
+/// A point of the beam at which the motion and the bending moment are reported.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct PointParams {
+    /// Label, e.g. `#4`; empty gives `x=<x>`.
+    #[serde(default)]
+    pub name: String,
+    /// Position from the beam's left end, m.
+    pub x: f64,
 }
 
 /// How the tyre meets the road.
@@ -320,6 +344,9 @@ pub struct Scenario {
     pub road: RoadParams,
     /// Speed and time stepping.
     pub run: RunParams,
+    /// Observation points on the beam; empty means the paper's #1 (`x = L`), #2 (`L/4`) and
+    /// #3 (`L/2`), which follow the beam's length.
+    pub points: Vec<PointParams>,
 }
 
 /// The paper's time step, s.
@@ -331,17 +358,10 @@ pub const AUTO_STEPS_PER_PERIOD: f64 = 7.0;
 pub const MIN_STEPS_PER_PERIOD: f64 = 4.0;
 /// Most beam elements accepted (a desk-size limit; 4 reproduce the paper).
 pub const MAX_ELEMENTS: usize = 64;
-
-/// The full name of a field of the front or rear brace or axle, for error messages.
-macro_rules! side_field {
-    ($group:literal, $side:expr, $field:literal) => {
-        if $side == "front" {
-            concat!($group, ".front.", $field)
-        } else {
-            concat!($group, ".rear.", $field)
-        }
-    };
-}
+/// Most axles accepted.
+pub const MAX_AXLES: usize = 8;
+/// Most observation points accepted.
+pub const MAX_POINTS: usize = 32;
 
 impl Scenario {
     /// Parses and validates a scenario from TOML text; missing fields take the paper's
@@ -358,9 +378,13 @@ impl Scenario {
     /// Missing fields at any depth take the paper's defaults: the file is laid over the default
     /// scenario table by table, so `[braces.rear] stiffness = 2e8` keeps the rear brace's
     /// position.
+    ///
+    /// The two-axle form of earlier versions (`vehicle.wheelbase`, `[vehicle.front]` and
+    /// `[vehicle.rear]` with `wheelbase_ratio`) is read too, as the list `[[vehicle.axles]]`.
     pub fn parse_toml(text: &str) -> Result<Self, ScenarioError> {
-        let user: toml::Table =
+        let mut user: toml::Table =
             toml::from_str(text).map_err(|e| ScenarioError::Parse(e.to_string()))?;
+        upgrade_two_axle_form(&mut user)?;
         let mut merged = toml::Table::try_from(Self::default())
             .map_err(|e| ScenarioError::Parse(e.to_string()))?;
         overlay(&mut merged, user);
@@ -387,15 +411,54 @@ impl Scenario {
         })
     }
 
-    /// The footprint length in use for the road filter, m (0 for point contact).
-    ///
-    /// With tyre data this is Eqs. 11–15 on the static axle loads; that needs the model, so it
-    /// is resolved by [`crate::physics::Model`]; here the given length is returned.
-    pub fn given_contact_length(&self) -> f64 {
-        match self.contact.model {
-            ContactModel::Point => 0.0,
-            ContactModel::Patch => self.contact.length,
+    /// Whether `other` has the same structure (beam, braces, vehicle), and so the same `M`, `K`
+    /// and `C`: only the road input (speed, road, contact, run) may differ. The one answer to
+    /// "does this edit need a new solver?".
+    pub fn same_structure(&self, other: &Self) -> bool {
+        self.beam == other.beam && self.braces == other.braces && self.vehicle == other.vehicle
+    }
+
+    /// The observation points in use, `(label, x)`: the scenario's, or the paper's #1 (`x = L`),
+    /// #2 (`L/4`) and #3 (`L/2`) when it lists none.
+    pub fn observation_points(&self) -> Vec<(String, f64)> {
+        if self.points.is_empty() {
+            let l = self.beam.length;
+            return vec![
+                ("#1".to_owned(), l),
+                ("#2".to_owned(), l / 4.0),
+                ("#3".to_owned(), l / 2.0),
+            ];
         }
+        self.points
+            .iter()
+            .map(|p| {
+                let name = if p.name.is_empty() {
+                    format!("x={}", p.x)
+                } else {
+                    p.name.clone()
+                };
+                (name, p.x)
+            })
+            .collect()
+    }
+
+    /// Adds observation points after the ones in use (the paper's three when none are listed),
+    /// each labelled `x=<x>`.
+    pub fn add_points(&mut self, xs: &[f64]) {
+        if xs.is_empty() {
+            return;
+        }
+        if self.points.is_empty() {
+            self.points = self
+                .observation_points()
+                .into_iter()
+                .map(|(name, x)| PointParams { name, x })
+                .collect();
+        }
+        self.points.extend(xs.iter().map(|&x| PointParams {
+            name: String::new(),
+            x,
+        }));
     }
 
     /// Sets both brace stiffnesses, N/m.
@@ -412,7 +475,7 @@ impl Scenario {
         positive("beam.mass_per_length", b.mass_per_length)?;
         if b.elements == 0 || b.elements > MAX_ELEMENTS {
             return Err(ScenarioError::OutOfRange {
-                field: "beam.elements",
+                field: "beam.elements".into(),
                 value: b.elements as f64,
                 allowed: format!("1 to {MAX_ELEMENTS}"),
             });
@@ -428,26 +491,21 @@ impl Scenario {
         let br = &self.braces;
         positive("braces.body_length", br.body_length)?;
         for (name, brace) in [("front", &br.front), ("rear", &br.rear)] {
+            let field = |f: &str| format!("braces.{name}.{f}");
             in_range(
-                side_field!("braces", name, "beam_position"),
+                field("beam_position"),
                 brace.beam_position,
                 0.0,
                 b.length,
                 &format!("0 to beam.length = {} m", b.length),
             )?;
-            positive(side_field!("braces", name, "stiffness"), brace.stiffness)?;
-            non_negative(side_field!("braces", name, "damping"), brace.damping)?;
-            in_range(
-                side_field!("braces", name, "body_ratio"),
-                brace.body_ratio,
-                0.0,
-                10.0,
-                "0 to 10",
-            )?;
+            positive(field("stiffness"), brace.stiffness)?;
+            non_negative(field("damping"), brace.damping)?;
+            in_range(field("body_ratio"), brace.body_ratio, 0.0, 10.0, "0 to 10")?;
         }
         if (br.front.beam_position - br.rear.beam_position).abs() < 1e-6 * b.length {
             return Err(ScenarioError::Inconsistent {
-                field: "braces.front.beam_position",
+                field: "braces.front.beam_position".into(),
                 message: format!(
                     "the braces hold the beam at the same point ({} m); they must be apart so \
                      the beam cannot pivot freely",
@@ -459,39 +517,39 @@ impl Scenario {
         let v = &self.vehicle;
         positive("vehicle.body_mass", v.body_mass)?;
         positive("vehicle.body_pitch_inertia", v.body_pitch_inertia)?;
-        positive("vehicle.wheelbase", v.wheelbase)?;
-        for (name, axle) in [("front", &v.front), ("rear", &v.rear)] {
-            in_range(
-                side_field!("vehicle", name, "wheelbase_ratio"),
-                axle.wheelbase_ratio,
-                0.0,
-                10.0,
-                "0 to 10",
-            )?;
-            positive(side_field!("vehicle", name, "mass"), axle.mass)?;
-            positive(
-                side_field!("vehicle", name, "suspension_stiffness"),
-                axle.suspension_stiffness,
-            )?;
-            non_negative(
-                side_field!("vehicle", name, "suspension_damping"),
-                axle.suspension_damping,
-            )?;
-            positive(
-                side_field!("vehicle", name, "tyre_stiffness"),
-                axle.tyre_stiffness,
-            )?;
-            non_negative(
-                side_field!("vehicle", name, "tyre_damping"),
-                axle.tyre_damping,
-            )?;
+        if v.axles.len() < 2 || v.axles.len() > MAX_AXLES {
+            return Err(ScenarioError::OutOfRange {
+                field: "vehicle.axles".into(),
+                value: v.axles.len() as f64,
+                allowed: format!("2 to {MAX_AXLES} axles (one axle leaves the body free to pitch)"),
+            });
         }
-        if v.front.wheelbase_ratio + v.rear.wheelbase_ratio <= 0.0 {
-            return Err(range_error(
-                "vehicle.front.wheelbase_ratio",
-                v.front.wheelbase_ratio,
-                "a1 + a2 > 0",
-            ));
+        for (i, axle) in v.axles.iter().enumerate() {
+            let field = |f: &str| format!("vehicle.axles[{i}].{f}");
+            in_range(
+                field("position"),
+                axle.position,
+                -100.0,
+                100.0,
+                "-100 to 100 m from the body's centre of mass",
+            )?;
+            positive(field("mass"), axle.mass)?;
+            positive(field("suspension_stiffness"), axle.suspension_stiffness)?;
+            non_negative(field("suspension_damping"), axle.suspension_damping)?;
+            positive(field("tyre_stiffness"), axle.tyre_stiffness)?;
+            non_negative(field("tyre_damping"), axle.tyre_damping)?;
+            if i > 0 && axle.position >= v.axles[i - 1].position - 1e-3 {
+                return Err(ScenarioError::Inconsistent {
+                    field: field("position"),
+                    message: format!(
+                        "the axles are listed front to rear, at least 1 mm apart: axle {i} at \
+                         {} m is not behind axle {} at {} m",
+                        axle.position,
+                        i - 1,
+                        v.axles[i - 1].position
+                    ),
+                });
+            }
         }
 
         let c = &self.contact;
@@ -524,7 +582,7 @@ impl Scenario {
         positive("road.band_max", r.band_max)?;
         if r.band_min >= r.band_max {
             return Err(ScenarioError::Inconsistent {
-                field: "road.band_min",
+                field: "road.band_min".into(),
                 message: format!(
                     "band_min = {} cycles/m must be below band_max = {} cycles/m",
                     r.band_min, r.band_max
@@ -552,6 +610,23 @@ impl Scenario {
             finite("road.obstacle.position", o.position)?;
         }
 
+        if self.points.len() > MAX_POINTS {
+            return Err(range_error(
+                "points",
+                self.points.len() as f64,
+                &format!("at most {MAX_POINTS} observation points"),
+            ));
+        }
+        for (i, p) in self.points.iter().enumerate() {
+            in_range(
+                format!("points[{i}].x"),
+                p.x,
+                0.0,
+                b.length,
+                &format!("0 to beam.length = {} m", b.length),
+            )?;
+        }
+
         let run = &self.run;
         in_range("run.speed", run.speed, 0.0, 100.0, "0 < v ≤ 100 m/s")?;
         if run.speed <= 0.0 {
@@ -565,7 +640,7 @@ impl Scenario {
             let dt_max = 1.0 / (MIN_STEPS_PER_PERIOD * f_top);
             if dt > dt_max {
                 return Err(ScenarioError::OutOfRange {
-                    field: "run.time_step",
+                    field: "run.time_step".into(),
                     value: dt,
                     allowed: format!(
                         "at most {dt_max:.3e} s: the road band reaches v·nmax = {f_top:.1} Hz at \
@@ -589,11 +664,23 @@ impl Scenario {
     }
 }
 
-/// Lays `top` over `base`, recursing into tables present in both.
+/// Lays `top` over `base`, recursing into tables present in both, and into arrays of tables
+/// entry by entry (the array then has `top`'s length).
 fn overlay(base: &mut toml::Table, top: toml::Table) {
     for (key, value) in top {
         match (base.get_mut(&key), value) {
             (Some(toml::Value::Table(b)), toml::Value::Table(t)) => overlay(b, t),
+            (Some(toml::Value::Array(b)), toml::Value::Array(t)) => {
+                let len = t.len();
+                for (i, item) in t.into_iter().enumerate() {
+                    match (b.get_mut(i), item) {
+                        (Some(toml::Value::Table(bt)), toml::Value::Table(tt)) => overlay(bt, tt),
+                        (Some(slot), item) => *slot = item,
+                        (None, item) => b.push(item),
+                    }
+                }
+                b.truncate(len);
+            }
             (_, v) => {
                 base.insert(key, v);
             }
@@ -601,15 +688,79 @@ fn overlay(base: &mut toml::Table, top: toml::Table) {
     }
 }
 
-fn range_error(field: &'static str, value: f64, allowed: &str) -> ScenarioError {
+/// Rewrites the two-axle form of earlier versions in a user's table: `vehicle.wheelbase` `S`,
+/// `[vehicle.front]` and `[vehicle.rear]` with `wheelbase_ratio` `a1`, `a2` become
+/// `[[vehicle.axles]]` at positions `a1·S` and `−a2·S`; their other fields carry over.
+fn upgrade_two_axle_form(user: &mut toml::Table) -> Result<(), ScenarioError> {
+    let Some(toml::Value::Table(v)) = user.get_mut("vehicle") else {
+        return Ok(());
+    };
+    if !["front", "rear", "wheelbase"]
+        .iter()
+        .any(|k| v.contains_key(*k))
+    {
+        return Ok(());
+    }
+    if v.contains_key("axles") {
+        return Err(ScenarioError::Inconsistent {
+            field: "vehicle.axles".into(),
+            message: "give either the list [[vehicle.axles]] or the two-axle form \
+                      ([vehicle.front], [vehicle.rear], vehicle.wheelbase), not both"
+                .into(),
+        });
+    }
+    let number = |value: toml::Value, field: &str| -> Result<f64, ScenarioError> {
+        match value {
+            toml::Value::Float(x) => Ok(x),
+            toml::Value::Integer(i) => Ok(i as f64),
+            other => Err(ScenarioError::Parse(format!(
+                "{field} must be a number, not {other}"
+            ))),
+        }
+    };
+    let wheelbase = match v.remove("wheelbase") {
+        None => PAPER_WHEELBASE,
+        Some(x) => number(x, "vehicle.wheelbase")?,
+    };
+    positive("vehicle.wheelbase", wheelbase)?;
+    let mut axles = toml::value::Array::new();
+    for (side, default_ratio) in [("front", PAPER_FRONT_RATIO), ("rear", PAPER_REAR_RATIO)] {
+        let mut table = match v.remove(side) {
+            None => toml::Table::new(),
+            Some(toml::Value::Table(t)) => t,
+            Some(other) => {
+                return Err(ScenarioError::Parse(format!(
+                    "vehicle.{side} must be a table, not {other}"
+                )));
+            }
+        };
+        let field = format!("vehicle.{side}.wheelbase_ratio");
+        let ratio = match table.remove("wheelbase_ratio") {
+            None => default_ratio,
+            Some(x) => number(x, &field)?,
+        };
+        in_range(field, ratio, 0.0, 10.0, "0 to 10")?;
+        let position = if side == "front" {
+            ratio * wheelbase
+        } else {
+            -(ratio * wheelbase)
+        };
+        table.insert("position".into(), toml::Value::Float(position));
+        axles.push(toml::Value::Table(table));
+    }
+    v.insert("axles".into(), toml::Value::Array(axles));
+    Ok(())
+}
+
+fn range_error(field: impl Into<String>, value: f64, allowed: &str) -> ScenarioError {
     ScenarioError::OutOfRange {
-        field,
+        field: field.into(),
         value,
         allowed: allowed.to_owned(),
     }
 }
 
-fn finite(field: &'static str, value: f64) -> Result<(), ScenarioError> {
+fn finite(field: impl Into<String>, value: f64) -> Result<(), ScenarioError> {
     if value.is_finite() {
         Ok(())
     } else {
@@ -617,7 +768,7 @@ fn finite(field: &'static str, value: f64) -> Result<(), ScenarioError> {
     }
 }
 
-fn positive(field: &'static str, value: f64) -> Result<(), ScenarioError> {
+fn positive(field: impl Into<String>, value: f64) -> Result<(), ScenarioError> {
     if value.is_finite() && value > 0.0 {
         Ok(())
     } else {
@@ -625,7 +776,7 @@ fn positive(field: &'static str, value: f64) -> Result<(), ScenarioError> {
     }
 }
 
-fn non_negative(field: &'static str, value: f64) -> Result<(), ScenarioError> {
+fn non_negative(field: impl Into<String>, value: f64) -> Result<(), ScenarioError> {
     if value.is_finite() && value >= 0.0 {
         Ok(())
     } else {
@@ -634,7 +785,7 @@ fn non_negative(field: &'static str, value: f64) -> Result<(), ScenarioError> {
 }
 
 fn in_range(
-    field: &'static str,
+    field: impl Into<String>,
     value: f64,
     lo: f64,
     hi: f64,

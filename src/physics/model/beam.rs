@@ -6,7 +6,7 @@
 
 use nalgebra::{DMatrix, DVector};
 
-use super::scenario::BeamParams;
+use crate::physics::scenario::BeamParams;
 
 /// A discretised beam: element length and the global mass and stiffness matrices.
 #[derive(Clone, Debug)]

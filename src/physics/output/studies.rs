@@ -7,12 +7,12 @@
 //! observation points, bending moments, brace and tyre forces and their margins, and for time
 //! runs the peaks), by either [`Method`].
 
-use super::assembly::Model;
-use super::error::ScenarioError;
+use super::model::Model;
 use super::report::{self, Method, Report};
-use super::road::RoadClass;
-use super::scenario::{ContactModel, Scenario};
-use super::spectral::SpectralSolver;
+use crate::physics::error::ScenarioError;
+use crate::physics::road_class::RoadClass;
+use crate::physics::scenario::{ContactModel, Scenario};
+use crate::physics::solve::spectral::SpectralSolver;
 
 /// One of the paper's studies: which scenario value is swept.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
@@ -176,21 +176,21 @@ impl Study {
         let spacing = self.default_sweep().spacing;
         if !from.is_finite() || !to.is_finite() {
             return Err(ScenarioError::OutOfRange {
-                field: "study.from",
+                field: "study.from".into(),
                 value: if from.is_finite() { to } else { from },
                 allowed: "finite numbers".into(),
             });
         }
         if steps == 0 || steps > MAX_STEPS {
             return Err(ScenarioError::OutOfRange {
-                field: "study.steps",
+                field: "study.steps".into(),
                 value: steps as f64,
                 allowed: format!("1 to {MAX_STEPS}"),
             });
         }
         if spacing == Spacing::Geometric && (from <= 0.0 || to <= 0.0) {
             return Err(ScenarioError::OutOfRange {
-                field: "study.from",
+                field: "study.from".into(),
                 value: from.min(to),
                 allowed: "values > 0 (the sweep is spaced geometrically)".into(),
             });
@@ -200,7 +200,7 @@ impl Study {
             for v in [from, to] {
                 if v.fract() != 0.0 || !(0.0..=last).contains(&v) {
                     return Err(ScenarioError::OutOfRange {
-                        field: "study.from",
+                        field: "study.from".into(),
                         value: v,
                         allowed: "a road class A to H".into(),
                     });
@@ -243,12 +243,6 @@ impl Study {
             _ => format!("{value}"),
         }
     }
-
-    /// Whether changing this study's value leaves `M`, `K`, `C` unchanged (only the road input
-    /// changes), so one spectral solver serves the whole sweep.
-    pub fn keeps_model(self) -> bool {
-        !matches!(self, Self::BraceStiffness)
-    }
 }
 
 impl std::str::FromStr for Study {
@@ -271,7 +265,7 @@ pub fn road_class(value: f64) -> Result<RoadClass, ScenarioError> {
     let i = value.round();
     if (value - i).abs() > 1e-9 || i < 0.0 || i as usize >= RoadClass::ALL.len() {
         return Err(ScenarioError::OutOfRange {
-            field: "road.grade",
+            field: "road.grade".into(),
             value,
             allowed: "a class index 0 (A) to 7 (H)".into(),
         });
@@ -288,34 +282,48 @@ pub struct StudyRow {
     pub report: Report,
 }
 
-/// A spectral solver for the models of a sweep, when one serves them all
-/// ([`Study::keeps_model`]); `None` otherwise.
-pub fn shared_solver(
-    study: Study,
-    base: &Scenario,
-    method: Method,
-) -> Result<Option<SpectralSolver>, ScenarioError> {
-    if method == Method::Spectral && study.keeps_model() {
-        Ok(Some(SpectralSolver::new(&Model::new(base)?)?))
-    } else {
-        Ok(None)
+/// What the rows of a sweep share: the base scenario's structure and, for the spectral method,
+/// its solver. A row whose scenario has the same structure
+/// ([`Scenario::same_structure`]: speed, grade and contact-length rows) reuses both.
+#[derive(Clone, Debug)]
+pub struct Shared {
+    base: Scenario,
+    model: Model,
+    solver: Option<SpectralSolver>,
+}
+
+impl Shared {
+    /// Builds what the rows of a sweep over `base` by `method` share.
+    pub fn new(base: &Scenario, method: Method) -> Result<Self, ScenarioError> {
+        let model = Model::new(base)?;
+        let solver = match method {
+            Method::Spectral => Some(SpectralSolver::new(&model.structure)?),
+            Method::Newmark => None,
+        };
+        Ok(Self {
+            base: base.clone(),
+            model,
+            solver,
+        })
     }
 }
 
 /// One row: the scenario `base` with the study's value set to `value`, reported by `method`.
-/// `solver` may be the [`shared_solver`] of the sweep (spectral only).
 pub fn study_row(
     study: Study,
-    base: &Scenario,
+    shared: &Shared,
     value: f64,
     method: Method,
-    solver: Option<&SpectralSolver>,
 ) -> Result<StudyRow, ScenarioError> {
-    let scenario = study.apply(base, value)?;
-    let model = Model::new(&scenario)?;
-    let report = match (method, solver) {
-        (Method::Spectral, Some(solver)) => report::spectral_report_with(&model, solver, &[])?,
-        _ => report::report(&model, method, &[])?,
+    let scenario = study.apply(&shared.base, value)?;
+    let report = if scenario.same_structure(&shared.base) {
+        let model = Model::with_structure(&scenario, shared.model.structure.clone())?;
+        match (method, &shared.solver) {
+            (Method::Spectral, Some(solver)) => report::spectral_report_with(&model, solver)?,
+            _ => report::report(&model, method)?,
+        }
+    } else {
+        report::report(&Model::new(&scenario)?, method)?
     };
     Ok(StudyRow { value, report })
 }
@@ -327,11 +335,11 @@ pub fn run_study(
     sweep: &Sweep,
     method: Method,
 ) -> Result<Vec<StudyRow>, ScenarioError> {
-    let solver = shared_solver(study, base, method)?;
+    let shared = Shared::new(base, method)?;
     sweep
         .values()
         .into_iter()
-        .map(|v| study_row(study, base, v, method, solver.as_ref()))
+        .map(|v| study_row(study, &shared, v, method))
         .collect()
 }
 

@@ -7,8 +7,8 @@ use nalgebra::DMatrix;
 
 use super::beam::Beam;
 use super::braces::PlacedBrace;
-use super::error::ScenarioError;
-use super::modal;
+use crate::physics::eigen;
+use crate::physics::error::ScenarioError;
 
 /// Rayleigh coefficients and the two modes they were fitted to.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -49,7 +49,7 @@ impl Rayleigh {
 
 /// Stiffness of the beam on its braces with the body end of each brace held fixed:
 /// `Kb + Σ k·h·hᵀ`, `h` the Hermite interpolation row at the brace.
-pub fn beam_on_fixed_braces(beam: &Beam, braces: &[PlacedBrace; 2]) -> DMatrix<f64> {
+pub fn beam_on_fixed_braces(beam: &Beam, braces: &[PlacedBrace]) -> DMatrix<f64> {
     let mut k = beam.stiffness();
     let nb = beam.dofs();
     for b in braces {
@@ -65,10 +65,10 @@ pub fn beam_on_fixed_braces(beam: &Beam, braces: &[PlacedBrace; 2]) -> DMatrix<f
 /// Fits the Rayleigh coefficients of `beam` on `braces` for damping ratio `zeta`.
 pub fn fit_beam_on_braces(
     beam: &Beam,
-    braces: &[PlacedBrace; 2],
+    braces: &[PlacedBrace],
     zeta: f64,
 ) -> Result<Rayleigh, ScenarioError> {
-    let modes = modal::undamped_modes(&beam.mass_matrix(), &beam_on_fixed_braces(beam, braces))?;
+    let modes = eigen::undamped_modes(&beam.mass_matrix(), &beam_on_fixed_braces(beam, braces))?;
     let w = &modes.angular_frequencies;
     if w.len() < 2 || w[0] <= 0.0 {
         return Err(ScenarioError::Numerical(

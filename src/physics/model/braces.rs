@@ -5,9 +5,9 @@
 //! `b2·L0` behind: `w(l2) − (yv − b2·L0·θv)`. A negative elongation is compression, the state a
 //! brace carrying the beam's weight is in.
 
-use super::assembly::{Dofs, Elongation};
 use super::beam::Beam;
-use super::scenario::{Brace, BraceParams};
+use super::dofs::{Dofs, LinearForm};
+use crate::physics::scenario::{Brace, BraceParams};
 
 /// One brace placed in the coupled system.
 #[derive(Clone, Debug)]
@@ -17,14 +17,14 @@ pub struct PlacedBrace {
     /// Signed distance of the body attachment ahead of the centre of mass, m.
     pub body_offset: f64,
     /// The brace elongation as a linear form of `Z`, m per unit DOF.
-    pub elongation: Elongation,
+    pub elongation: LinearForm,
 }
 
 /// Both braces, front first.
-pub fn place(params: &BraceParams, beam: &Beam, dofs: &Dofs) -> [PlacedBrace; 2] {
+pub fn place(params: &BraceParams, beam: &Beam, dofs: &Dofs) -> Vec<PlacedBrace> {
     let one = |brace: &Brace, body_offset: f64| {
         let s = beam.shape_functions(brace.beam_position);
-        let mut elongation: Elongation = (0..4).map(|i| (s.first_dof + i, s.value[i])).collect();
+        let mut elongation: LinearForm = (0..4).map(|i| (s.first_dof + i, s.value[i])).collect();
         elongation.push((dofs.body_bounce, -1.0));
         elongation.push((dofs.body_pitch, -body_offset));
         PlacedBrace {
@@ -33,7 +33,7 @@ pub fn place(params: &BraceParams, beam: &Beam, dofs: &Dofs) -> [PlacedBrace; 2]
             elongation,
         }
     };
-    [
+    vec![
         one(&params.front, params.front.body_ratio * params.body_length),
         one(&params.rear, -params.rear.body_ratio * params.body_length),
     ]

@@ -3,17 +3,19 @@
 //!
 //! The effective stiffness `K̂ = K + a0·M + a1·C` is factored once per scenario; the step is then
 //! `u' = K̂⁻¹·(p' + M·m + C·c)` with `m = a0·u + a2·v + a3·a` and `c = a1·u + a4·v + a5·a`,
-//! which uses the precomputed gain `G = K̂⁻¹·[M | C | e_front | e_rear]` (`n × (2n + 2)`): the
-//! road enters only at the two axles. The step allocates nothing.
+//! which uses the precomputed gain `G = K̂⁻¹·[M | C | e_1 | … | e_na]` (`n × (2n + na)`): the
+//! road enters only at the axles. The step allocates nothing.
 
 use nalgebra::{DMatrix, DVector};
 
-use super::assembly::{Elongation, Model};
-use super::beam::ShapeFunctions;
-use super::error::ScenarioError;
-use super::observables::Observable;
-use super::road::{RoadProfile, RoadSample};
-use super::statics::Statics;
+use crate::physics::error::ScenarioError;
+use crate::physics::input::excitation::RoadInput;
+use crate::physics::input::road::{RoadProfile, RoadSample};
+use crate::physics::model::Structure;
+use crate::physics::model::beam::ShapeFunctions;
+use crate::physics::model::dofs::{Functional, LinearForm, apply};
+use crate::physics::model::statics::Statics;
+use crate::physics::scenario::Scenario;
 
 const GAMMA: f64 = 0.5;
 const BETA: f64 = 0.25;
@@ -23,7 +25,7 @@ const BETA: f64 = 0.25;
 pub struct Newmark {
     n: usize,
     dt: f64,
-    /// `K̂⁻¹·[M | C | e_front | e_rear]` in row blocks (see `GainBlocks`).
+    /// `K̂⁻¹·[M | C | e_1 | … | e_na]` in row blocks (see `GainBlocks`).
     gain: GainBlocks,
     a0: f64,
     a1: f64,
@@ -36,10 +38,11 @@ pub struct Newmark {
 }
 
 impl Newmark {
-    /// Factors the effective stiffness of `model` for step `dt` (s).
-    pub fn new(model: &Model, dt: f64) -> Result<Self, ScenarioError> {
+    /// Factors the effective stiffness of `structure` for step `dt` (s).
+    pub fn new(structure: &Structure, dt: f64) -> Result<Self, ScenarioError> {
         assert!(dt > 0.0 && dt.is_finite(), "time step must be positive");
-        let n = model.dofs.total;
+        let n = structure.dofs.total;
+        let na = structure.dofs.axles;
         let a0 = 1.0 / (BETA * dt * dt);
         let a1 = GAMMA / (BETA * dt);
         let a2 = 1.0 / (BETA * dt);
@@ -48,17 +51,17 @@ impl Newmark {
         let a5 = dt / 2.0 * (GAMMA / BETA - 2.0);
         let a6 = dt * (1.0 - GAMMA);
         let a7 = GAMMA * dt;
-        let (m, c, k) = (&model.mass, &model.damping, &model.stiffness);
+        let (m, c, k) = (&structure.mass, &structure.damping, &structure.stiffness);
         let k_hat = k + m * a0 + c * a1;
         let chol = k_hat.cholesky().ok_or_else(|| {
             ScenarioError::Numerical("effective stiffness is not positive definite".into())
         })?;
-        let mut rhs = DMatrix::zeros(n, 2 * n + 2);
+        let mut rhs = DMatrix::zeros(n, 2 * n + na);
         rhs.view_mut((0, 0), (n, n)).copy_from(m);
         rhs.view_mut((0, n), (n, n)).copy_from(c);
-        let axles = model.vehicle.axle_dofs();
-        rhs[(axles[0], 2 * n)] = 1.0;
-        rhs[(axles[1], 2 * n + 1)] = 1.0;
+        for (w, dof) in structure.dofs.axle_dofs().enumerate() {
+            rhs[(dof, 2 * n + w)] = 1.0;
+        }
         Ok(Self {
             n,
             dt,
@@ -72,11 +75,6 @@ impl Newmark {
             a6,
             a7,
         })
-    }
-
-    /// The time step, s.
-    pub fn dt(&self) -> f64 {
-        self.dt
     }
 }
 
@@ -138,21 +136,30 @@ impl GainBlocks {
 }
 
 /// Counts of the moments the linear model stops being physical.
-#[derive(Clone, Copy, Debug, Default, PartialEq)]
+#[derive(Clone, Debug, Default, PartialEq)]
 pub struct Separation {
-    /// Steps in which each tyre's total load (static + dynamic) was negative: the tyre would
+    /// Steps in which each axle's tyre load (static + dynamic) was negative: the tyre would
     /// have to pull the road, i.e. the wheel leaves the ground.
-    pub tyre_loss_steps: [u64; 2],
+    pub tyre_loss_steps: Vec<u64>,
     /// First time each tyre lost contact, s.
-    pub first_tyre_loss: [Option<f64>; 2],
+    pub first_tyre_loss: Vec<Option<f64>>,
     /// Steps in which each brace's total compression was negative: the brace is in tension
     /// (the beam would lift off a brace that can only push).
-    pub brace_tension_steps: [u64; 2],
+    pub brace_tension_steps: Vec<u64>,
     /// First time each brace went into tension, s.
-    pub first_brace_tension: [Option<f64>; 2],
+    pub first_brace_tension: Vec<Option<f64>>,
 }
 
 impl Separation {
+    fn new(axles: usize, braces: usize) -> Self {
+        Self {
+            tyre_loss_steps: vec![0; axles],
+            first_tyre_loss: vec![None; axles],
+            brace_tension_steps: vec![0; braces],
+            first_brace_tension: vec![None; braces],
+        }
+    }
+
     /// Whether anything left the linear regime.
     pub fn any(&self) -> bool {
         self.tyre_loss_steps
@@ -160,9 +167,47 @@ impl Separation {
             .chain(&self.brace_tension_steps)
             .any(|&n| n > 0)
     }
+
+    fn clear(&mut self) {
+        self.tyre_loss_steps.fill(0);
+        self.first_tyre_loss.fill(None);
+        self.brace_tension_steps.fill(0);
+        self.first_brace_tension.fill(None);
+    }
 }
 
-/// A running Newmark simulation of one model over one road.
+/// The steps of a time run: a whole number of steps fills the measured duration exactly (the
+/// step is shortened by less than one part in the step count), and the warm-up is rounded up.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct TimeGrid {
+    /// Time step, s.
+    pub dt: f64,
+    /// Steps before the measurement starts.
+    pub warm_steps: u64,
+    /// Measured steps.
+    pub steps: u64,
+}
+
+impl TimeGrid {
+    /// The grid of a scenario's run.
+    pub fn of(s: &Scenario) -> Self {
+        let steps = (s.run.duration / s.time_step()).ceil().max(1.0) as u64;
+        let dt = s.run.duration / steps as f64;
+        Self {
+            dt,
+            warm_steps: (s.run.warm_up / dt).ceil() as u64,
+            steps,
+        }
+    }
+
+    /// Road coordinate of the last axle when the warm-up starts, so that it is at 0 when the
+    /// measurement starts, m.
+    pub fn start_position(&self, speed: f64) -> f64 {
+        -speed * self.warm_steps as f64 * self.dt
+    }
+}
+
+/// A running Newmark simulation of one structure over one road.
 #[derive(Clone, Debug)]
 pub struct Simulation {
     stepper: Newmark,
@@ -173,43 +218,51 @@ pub struct Simulation {
     a: Vec<f64>,
     /// The next displacement, padded to whole row blocks of the gain.
     u_next: Vec<f64>,
-    /// Scratch: the gain's input `[a0·u + a2·v + a3·a, a1·u + a4·v + a5·a, p_front, p_rear]`.
+    /// Scratch: the gain's input `[a0·u + a2·v + a3·a, a1·u + a4·v + a5·a, p_1, …, p_na]`.
     input: Vec<f64>,
     speed: f64,
-    wheelbase: f64,
     contact_length: f64,
-    tyres: [(f64, f64); 2],
-    axles: [usize; 2],
-    road_now: [RoadSample; 2],
-    static_tyre_loads: [f64; 2],
-    static_brace_loads: [f64; 2],
+    /// Each axle's road coordinate ahead of the last axle's, m.
+    leads: Vec<f64>,
+    tyres: Vec<(f64, f64)>,
+    axles: Vec<usize>,
+    road_now: Vec<RoadSample>,
+    /// `(r̄_i, dr̄_i/dt)` under each axle now, for [`Functional::evaluate`].
+    road_terms: Vec<(f64, f64)>,
+    static_tyre_loads: Vec<f64>,
+    static_brace_loads: Vec<f64>,
     /// Each brace's force as coefficients on `Z` and on `Ż`.
-    brace_forms: [(Elongation, Elongation); 2],
+    brace_forms: Vec<(LinearForm, LinearForm)>,
     separation: Separation,
     /// Current dynamic tyre loads and brace compressions, N.
-    tyre_forces: [f64; 2],
-    brace_forces: [f64; 2],
-    /// Road coordinate of the rear tyre, m (the front one is `S` ahead).
+    tyre_forces: Vec<f64>,
+    brace_forces: Vec<f64>,
+    /// Road coordinate of the last axle's tyre, m (the others are ahead by `leads`).
     rear_position: f64,
 }
 
 impl Simulation {
-    /// Starts at time 0 with the rear tyre at road coordinate `rear_position` (m), settled
+    /// Starts at time 0 with the last axle at road coordinate `rear_position` (m), settled
     /// quasi-statically on the road there (see `start`).
     pub fn new(
-        model: &Model,
+        structure: &Structure,
+        input: &RoadInput,
         dt: f64,
         road: &RoadProfile,
         rear_position: f64,
     ) -> Result<Self, ScenarioError> {
-        let stepper = Newmark::new(model, dt)?;
-        let statics = Statics::solve(model)?;
+        let stepper = Newmark::new(structure, dt)?;
+        let statics = Statics::solve(structure)?;
         let n = stepper.n;
+        let na = structure.dofs.axles;
         let u_next = vec![0.0; stepper.gain.padded_rows()];
-        let brace_form = |i: usize| {
-            let o = model.brace_force(i);
-            (o.displacement, o.velocity)
-        };
+        let brace_forms = (0..structure.braces.len())
+            .map(|i| {
+                let o = structure.brace_force(i);
+                (o.displacement, o.velocity)
+            })
+            .collect();
+        let braces = structure.braces.len();
         let mut sim = Self {
             stepper,
             time: 0.0,
@@ -217,22 +270,23 @@ impl Simulation {
             v: vec![0.0; n],
             a: vec![0.0; n],
             u_next,
-            input: vec![0.0; 2 * n + 2],
-            speed: model.scenario.run.speed,
-            wheelbase: model.vehicle.params.wheelbase,
-            contact_length: model.contact_length,
-            tyres: model.vehicle.tyres(),
-            axles: model.vehicle.axle_dofs(),
-            road_now: [RoadSample::default(); 2],
+            input: vec![0.0; 2 * n + na],
+            speed: input.speed,
+            contact_length: input.contact_length,
+            leads: structure.vehicle.leads(),
+            tyres: structure.vehicle.tyres(),
+            axles: structure.dofs.axle_dofs().collect(),
+            road_now: vec![RoadSample::default(); na],
+            road_terms: vec![(0.0, 0.0); na],
             static_tyre_loads: statics.tyre_loads,
             static_brace_loads: statics.brace_loads,
-            brace_forms: [brace_form(0), brace_form(1)],
-            separation: Separation::default(),
-            tyre_forces: [0.0; 2],
-            brace_forces: [0.0; 2],
+            brace_forms,
+            separation: Separation::new(na, braces),
+            tyre_forces: vec![0.0; na],
+            brace_forces: vec![0.0; braces],
             rear_position,
         };
-        sim.start(model, road)?;
+        sim.start(structure, road)?;
         Ok(sim)
     }
 
@@ -240,21 +294,21 @@ impl Simulation {
     /// (`K·u = p`, `K·v = ṗ` with `ṗ = Kt·v·r̄'`) and the acceleration that balances it
     /// (`M·a = p − C·v − K·u`). Starting from rest instead would kick every mode, including
     /// high ones that average acceleration never damps.
-    fn start(&mut self, model: &Model, road: &RoadProfile) -> Result<(), ScenarioError> {
+    fn start(&mut self, structure: &Structure, road: &RoadProfile) -> Result<(), ScenarioError> {
         let n = self.stepper.n;
-        let p = self.road_loads(road, self.rear_position);
+        self.road_loads(road, self.rear_position);
         let not_pd = || ScenarioError::Numerical("matrix is not positive definite".into());
-        let k = model.stiffness.clone().cholesky().ok_or_else(not_pd)?;
+        let k = structure.stiffness.clone().cholesky().ok_or_else(not_pd)?;
         let mut load = DVector::zeros(n);
         let mut rate = DVector::zeros(n);
-        for w in 0..2 {
-            load[self.axles[w]] = p[w];
+        for w in 0..self.axles.len() {
+            load[self.axles[w]] = self.input[2 * n + w];
             rate[self.axles[w]] = self.tyres[w].0 * self.speed * self.road_now[w].slope;
         }
         let u = k.solve(&load);
         let v = k.solve(&rate);
-        let residual = &load - &model.damping * &v - &model.stiffness * &u;
-        let a = model
+        let residual = &load - &structure.damping * &v - &structure.stiffness * &u;
+        let a = structure
             .mass
             .clone()
             .cholesky()
@@ -267,22 +321,27 @@ impl Simulation {
         Ok(())
     }
 
-    /// Road coordinates of the front and rear tyre now, m.
-    pub fn wheel_positions(&self) -> [f64; 2] {
-        [self.rear_position + self.wheelbase, self.rear_position]
+    /// Road coordinate of axle `i`'s tyre now, m.
+    pub fn axle_position(&self, i: usize) -> f64 {
+        self.rear_position + self.leads[i]
     }
 
-    /// The tyre loads `Kt·r̄ + Ct·v·r̄'` with the rear tyre at `rear` (and remembers the road).
-    fn road_loads(&mut self, road: &RoadProfile, rear: f64) -> [f64; 2] {
-        let s = [rear + self.wheelbase, rear];
-        let mut p = [0.0; 2];
-        for w in 0..2 {
-            let r = road.under_tyre(s[w], self.contact_length);
-            self.road_now[w] = r;
-            let (kt, ct) = self.tyres[w];
-            p[w] = kt * r.height + ct * self.speed * r.slope;
+    /// Road coordinate of the last axle's tyre now, m.
+    pub fn rear_position(&self) -> f64 {
+        self.rear_position
+    }
+
+    /// Writes the tyre loads `Kt·r̄ + Ct·v·r̄'` with the last axle at `rear` into the gain's
+    /// load inputs (and remembers the road).
+    fn road_loads(&mut self, road: &RoadProfile, rear: f64) {
+        let n = self.stepper.n;
+        let loads = &mut self.input[2 * n..];
+        let axles = loads.iter_mut().zip(&mut self.road_now).zip(&self.leads);
+        for (((load, now), lead), &(kt, ct)) in axles.zip(&self.tyres) {
+            let r = road.under_tyre(rear + lead, self.contact_length);
+            *now = r;
+            *load = kt * r.height + ct * self.speed * r.slope;
         }
-        p
     }
 
     /// Advances one time step.
@@ -290,17 +349,16 @@ impl Simulation {
         let n = self.stepper.n;
         let t_next = self.time + self.stepper.dt;
         let rear_next = self.rear_position + self.speed * self.stepper.dt;
-        let p = self.road_loads(road, rear_next);
+        self.road_loads(road, rear_next);
         let st = &self.stepper;
         let (inertia, rest) = self.input.split_at_mut(n);
-        let (viscous, loads) = rest.split_at_mut(n);
+        let (viscous, _loads) = rest.split_at_mut(n);
         // Zipped slices rather than indices, so that these loops vectorise without bounds checks.
         let state = self.u.iter().zip(&self.v).zip(&self.a);
         for ((m, c), ((&u, &v), &a)) in inertia.iter_mut().zip(viscous.iter_mut()).zip(state) {
             *m = st.a0 * u + st.a2 * v + st.a3 * a;
             *c = st.a1 * u + st.a4 * v + st.a5 * a;
         }
-        loads.copy_from_slice(&p);
         st.gain.apply(&self.input, &mut self.u_next);
         let state = self
             .u
@@ -319,39 +377,40 @@ impl Simulation {
     }
 
     fn update_forces(&mut self) {
-        for w in 0..2 {
+        for w in 0..self.axles.len() {
             let (kt, ct) = self.tyres[w];
             let dof = self.axles[w];
             let r = self.road_now[w];
+            self.road_terms[w] = (r.height, self.speed * r.slope);
             let f = kt * (r.height - self.u[dof]) + ct * (self.speed * r.slope - self.v[dof]);
             self.tyre_forces[w] = f;
             if self.static_tyre_loads[w] + f < 0.0 {
                 self.separation.tyre_loss_steps[w] += 1;
                 self.separation.first_tyre_loss[w].get_or_insert(self.time);
             }
-            let (du, dv) = &self.brace_forms[w];
-            let fb: f64 = du.iter().map(|&(j, c)| c * self.u[j]).sum::<f64>()
-                + dv.iter().map(|&(j, c)| c * self.v[j]).sum::<f64>();
-            self.brace_forces[w] = fb;
-            if self.static_brace_loads[w] + fb < 0.0 {
-                self.separation.brace_tension_steps[w] += 1;
-                self.separation.first_brace_tension[w].get_or_insert(self.time);
+        }
+        for (b, (du, dv)) in self.brace_forms.iter().enumerate() {
+            let fb = apply(du, &self.u) + apply(dv, &self.v);
+            self.brace_forces[b] = fb;
+            if self.static_brace_loads[b] + fb < 0.0 {
+                self.separation.brace_tension_steps[b] += 1;
+                self.separation.first_brace_tension[b].get_or_insert(self.time);
             }
         }
     }
 
-    /// Changes speed (m/s) and footprint length (m) on the fly; the model is unchanged, only
+    /// Changes speed (m/s) and footprint length (m) on the fly; the structure is unchanged, only
     /// the road input is, so the motion carries on smoothly.
-    pub fn set_input(&mut self, speed: f64, contact_length: f64) {
-        self.speed = speed;
-        self.contact_length = contact_length;
+    pub fn set_input(&mut self, input: &RoadInput) {
+        self.speed = input.speed;
+        self.contact_length = input.contact_length;
     }
 
-    /// Continues the motion of `other` (a simulation of a model with the same DOFs, e.g. before a
-    /// brace-stiffness change): copies its state, time and road position. Returns `false` and
-    /// changes nothing when the DOF counts differ (e.g. the element count changed).
+    /// Continues the motion of `other` (a simulation of a structure with the same DOFs, e.g.
+    /// before a brace-stiffness change): copies its state, time and road position. Returns
+    /// `false` and changes nothing when the DOF counts differ (e.g. the element count changed).
     pub fn continue_from(&mut self, other: &Simulation) -> bool {
-        if other.u.len() != self.u.len() {
+        if other.u.len() != self.u.len() || other.axles.len() != self.axles.len() {
             return false;
         }
         self.u.copy_from_slice(&other.u);
@@ -359,7 +418,7 @@ impl Simulation {
         self.a.copy_from_slice(&other.a);
         self.time = other.time;
         self.rear_position = other.rear_position;
-        self.road_now = other.road_now;
+        self.road_now.copy_from_slice(&other.road_now);
         self.update_forces();
         true
     }
@@ -384,58 +443,44 @@ impl Simulation {
         &self.a
     }
 
-    /// The road (footprint-averaged for patch contact) under the front and rear tyre now.
-    pub fn road_under_tyres(&self) -> [RoadSample; 2] {
-        self.road_now
+    /// The road (footprint-averaged for patch contact) under each axle's tyre now.
+    pub fn road_under_tyres(&self) -> &[RoadSample] {
+        &self.road_now
     }
 
-    /// Dynamic road load on the front and rear tyre now, N.
-    pub fn tyre_forces(&self) -> [f64; 2] {
-        self.tyre_forces
+    /// Dynamic road load on each axle's tyre now, N.
+    pub fn tyre_forces(&self) -> &[f64] {
+        &self.tyre_forces
     }
 
-    /// Dynamic compression of the front and rear brace now, N.
-    pub fn brace_forces(&self) -> [f64; 2] {
-        self.brace_forces
+    /// Dynamic compression of each brace now, N.
+    pub fn brace_forces(&self) -> &[f64] {
+        &self.brace_forces
     }
 
     /// Static tyre loads, N.
-    pub fn static_tyre_loads(&self) -> [f64; 2] {
-        self.static_tyre_loads
+    pub fn static_tyre_loads(&self) -> &[f64] {
+        &self.static_tyre_loads
     }
 
     /// Static brace compressions, N.
-    pub fn static_brace_loads(&self) -> [f64; 2] {
-        self.static_brace_loads
+    pub fn static_brace_loads(&self) -> &[f64] {
+        &self.static_brace_loads
     }
 
     /// Contact loss and brace tension seen so far.
-    pub fn separation(&self) -> Separation {
-        self.separation
+    pub fn separation(&self) -> &Separation {
+        &self.separation
     }
 
     /// Forgets the separation counts (e.g. after a warm-up).
     pub fn reset_separation(&mut self) {
-        self.separation = Separation::default();
+        self.separation.clear();
     }
 
-    /// Value of an observable now (`cᵀZ + dᵀŻ + eᵀZ̈ + road terms`).
-    pub fn observe(&self, o: &Observable) -> f64 {
-        let mut y: f64 = o
-            .displacement
-            .iter()
-            .map(|&(j, c)| c * self.u[j])
-            .sum::<f64>()
-            + o.velocity.iter().map(|&(j, c)| c * self.v[j]).sum::<f64>()
-            + o.acceleration
-                .iter()
-                .map(|&(j, c)| c * self.a[j])
-                .sum::<f64>();
-        for w in 0..2 {
-            let (e, g) = o.road[w];
-            y += e * self.road_now[w].height + g * self.speed * self.road_now[w].slope;
-        }
-        y
+    /// Value of a functional now.
+    pub fn observe(&self, f: &Functional) -> f64 {
+        f.evaluate(&self.u, &self.v, &self.a, &self.road_terms)
     }
 
     /// Deflection, velocity and acceleration of the beam at the point of `s`.

@@ -15,102 +15,21 @@
 
 use std::f64::consts::PI;
 use std::hash::Hasher;
-use std::str::FromStr;
 
 use num_complex::Complex64;
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
-use serde::{Deserialize, Serialize};
+use serde::Serialize;
 
-use super::scenario::{Obstacle, RoadParams};
-
-/// Reference spatial frequency of ISO 8608, cycles/m.
-pub const REFERENCE_FREQUENCY: f64 = 0.1;
+use super::fft::InverseFft;
+use crate::physics::road_class::{RoadClass, band_integral};
+use crate::physics::scenario::{Obstacle, RoadParams};
 
 /// Grid points per wavelength of the band's highest frequency.
 const GRID_POINTS_PER_WAVELENGTH: f64 = 16.0;
 
 /// Largest road grid (2^22 points, 128 MiB of samples).
 const MAX_GRID: usize = 1 << 22;
-
-/// ISO 8608 road classes, from very good (A) to very poor (H).
-#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash, Serialize, Deserialize)]
-pub enum RoadClass {
-    /// `Gd(n0) = 16e-6 m³`.
-    A,
-    /// `Gd(n0) = 64e-6 m³` (the paper's default).
-    #[default]
-    B,
-    /// `Gd(n0) = 256e-6 m³`.
-    C,
-    /// `Gd(n0) = 1024e-6 m³`.
-    D,
-    /// `Gd(n0) = 4096e-6 m³`.
-    E,
-    /// `Gd(n0) = 16384e-6 m³`.
-    F,
-    /// `Gd(n0) = 65536e-6 m³`.
-    G,
-    /// `Gd(n0) = 262144e-6 m³`.
-    H,
-}
-
-impl RoadClass {
-    /// Every class, best first.
-    pub const ALL: [Self; 8] = [
-        Self::A,
-        Self::B,
-        Self::C,
-        Self::D,
-        Self::E,
-        Self::F,
-        Self::G,
-        Self::H,
-    ];
-
-    /// The class's geometric-mean roughness coefficient `Gd(n0)`, m³.
-    pub fn roughness(self) -> f64 {
-        16e-6 * 4f64.powi(self as i32)
-    }
-
-    /// The class letter.
-    pub fn letter(self) -> char {
-        (b'A' + self as u8) as char
-    }
-
-    /// Variance of the road height on a band, `Gd(n0)·n0²·(1/nmin − 1/nmax)`, m².
-    pub fn band_variance(self, band_min: f64, band_max: f64) -> f64 {
-        self.roughness() * band_integral(band_min, band_max)
-    }
-}
-
-impl std::fmt::Display for RoadClass {
-    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        write!(f, "{}", self.letter())
-    }
-}
-
-impl FromStr for RoadClass {
-    type Err = String;
-    fn from_str(s: &str) -> Result<Self, Self::Err> {
-        let t = s.trim();
-        Self::ALL
-            .into_iter()
-            .find(|c| t.len() == 1 && t.eq_ignore_ascii_case(&c.letter().to_string()))
-            .ok_or_else(|| {
-                format!("unknown road grade {s:?}: expected one of A, B, C, D, E, F, G, H")
-            })
-    }
-}
-
-/// `∫ (n/n0)^−2 dn` over `[a, b]`, cycles/m: the band integral of a unit-roughness PSD.
-pub fn band_integral(a: f64, b: f64) -> f64 {
-    if b <= a {
-        0.0
-    } else {
-        REFERENCE_FREQUENCY * REFERENCE_FREQUENCY * (1.0 / a - 1.0 / b)
-    }
-}
 
 /// One harmonic of a realisation (unit roughness, `Gd(n0) = 1 m³`).
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -248,11 +167,6 @@ impl RoadProfile {
     /// Period of the realisation, m.
     pub fn period(&self) -> f64 {
         self.period
-    }
-
-    /// Grid spacing, m.
-    pub fn grid_spacing(&self) -> f64 {
-        self.dx
     }
 
     /// The harmonics at unit roughness; multiply amplitudes by [`RoadProfile::scale`].
@@ -443,7 +357,7 @@ fn synthesise(harmonics: &[Harmonic], points: usize, dn: f64) -> Vec<[f64; 4]> {
         pack(&mut first, integral, height);
         pack(&mut second, slope, curvature);
     }
-    let fft = super::fft::InverseFft::new(points);
+    let fft = InverseFft::new(points);
     fft.process(&mut first);
     fft.process(&mut second);
     first
@@ -454,7 +368,7 @@ fn synthesise(harmonics: &[Harmonic], points: usize, dn: f64) -> Vec<[f64; 4]> {
 }
 
 /// Height of a (1 − cos) obstacle, m.
-pub fn obstacle_height(o: &Obstacle, s: f64) -> f64 {
+fn obstacle_height(o: &Obstacle, s: f64) -> f64 {
     let u = s - o.position;
     if u <= 0.0 || u >= o.length {
         0.0
@@ -464,7 +378,7 @@ pub fn obstacle_height(o: &Obstacle, s: f64) -> f64 {
 }
 
 /// Slope of a (1 − cos) obstacle, m/m.
-pub fn obstacle_slope(o: &Obstacle, s: f64) -> f64 {
+fn obstacle_slope(o: &Obstacle, s: f64) -> f64 {
     let u = s - o.position;
     if u <= 0.0 || u >= o.length {
         0.0
@@ -474,7 +388,7 @@ pub fn obstacle_slope(o: &Obstacle, s: f64) -> f64 {
 }
 
 /// Running integral of a (1 − cos) obstacle from far behind it, m².
-pub fn obstacle_integral(o: &Obstacle, s: f64) -> f64 {
+fn obstacle_integral(o: &Obstacle, s: f64) -> f64 {
     let u = (s - o.position).clamp(0.0, o.length);
     0.5 * o.height * (u - o.length / (2.0 * PI) * libm::sin(2.0 * PI * u / o.length))
 }

@@ -51,15 +51,11 @@ pub struct Figure {
     pub columns: usize,
 }
 
-/// The colours of observation points #1, #2, #3 (and further).
-pub const POINT_COLORS: [RGBColor; 6] = [
-    RGBColor(0, 90, 181),
-    RGBColor(220, 50, 32),
-    RGBColor(0, 140, 70),
-    RGBColor(150, 80, 170),
-    RGBColor(230, 140, 0),
-    RGBColor(90, 90, 90),
-];
+/// The colour of observation point `i` in the figures: the app's ([`crate::palette`]).
+pub fn point_color(i: usize) -> RGBColor {
+    let (r, g, b) = crate::palette::point_colour(i);
+    RGBColor(r, g, b)
+}
 
 const PANEL_WIDTH: u32 = 560;
 const PANEL_HEIGHT: u32 = 400;

@@ -1,0 +1,36 @@
+//! What a plot tab is: the [`View`] trait every chart implements (registered in
+//! [`super::views::plot_views`]).
+
+use web_time::Duration;
+
+use super::live::Live;
+
+/// What a view is given to draw itself besides the live physics.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct ViewFrame {
+    /// Height available, points.
+    pub height: f32,
+    /// Wall-clock seconds the app has animated (for views that move on their own).
+    pub animation_time: f64,
+}
+
+/// One plot tab.
+pub trait View {
+    /// Its name in a link (`tab=<key>`); unique among the views.
+    fn key(&self) -> &'static str;
+
+    /// Its tab label.
+    fn name(&self) -> &'static str;
+
+    /// Draws the view.
+    fn ui(&mut self, ui: &mut egui::Ui, live: &Live, frame: &ViewFrame);
+
+    /// Work to do between frames while the view is shown (a sweep computing a few points),
+    /// within `budget`.
+    fn advance(&mut self, _live: &Live, _budget: Duration) {}
+
+    /// Whether the view wants another frame (it moves, or has work left).
+    fn animating(&self) -> bool {
+        false
+    }
+}

@@ -1,0 +1,269 @@
+//! The arguments commands share: the scenario flags (over `--scenario FILE.toml`), the obstacle
+//! and tyre-data groups, the method, and their parsers. Every command builds its scenario here
+//! and validates it once.
+
+use std::path::{Path, PathBuf};
+
+use anyhow::Context as _;
+use clap::{Args, ValueEnum};
+
+use crate::physics::{ContactModel, Method, RoadClass, Scenario, Study};
+
+/// Contact model on the command line.
+#[derive(Clone, Copy, Debug, ValueEnum)]
+pub enum ContactArg {
+    /// Point contact.
+    Point,
+    /// Patch (footprint-averaged) contact.
+    Patch,
+}
+
+impl From<ContactArg> for ContactModel {
+    fn from(c: ContactArg) -> Self {
+        match c {
+            ContactArg::Point => Self::Point,
+            ContactArg::Patch => Self::Patch,
+        }
+    }
+}
+
+/// Method on the command line.
+#[derive(Clone, Copy, Debug, ValueEnum)]
+pub enum MethodArg {
+    /// Exact stationary RMS from the frequency domain.
+    Spectral,
+    /// Newmark-β time run (after --warm-up, over --duration).
+    Newmark,
+}
+
+impl From<MethodArg> for Method {
+    fn from(m: MethodArg) -> Self {
+        match m {
+            MethodArg::Spectral => Self::Spectral,
+            MethodArg::Newmark => Self::Newmark,
+        }
+    }
+}
+
+/// Flags that set scenario fields; each overrides `--scenario`.
+#[derive(Debug, Args)]
+pub struct ScenarioArgs {
+    /// Scenario file (TOML, the format `beamride` and the web app save); flags override it.
+    #[arg(long, value_name = "FILE.toml")]
+    pub scenario: Option<PathBuf>,
+    /// Vehicle speed, m/s (default 10).
+    #[arg(long, value_name = "M_S")]
+    speed: Option<f64>,
+    /// ISO 8608 road grade, A (best) to H (default B).
+    #[arg(long, value_name = "A..H", value_parser = parse_grade)]
+    grade: Option<RoadClass>,
+    /// Tyre contact model (default patch).
+    #[arg(long, value_enum)]
+    contact: Option<ContactArg>,
+    /// Footprint length for patch contact, m (default 0.16).
+    #[arg(long, value_name = "M")]
+    contact_length: Option<f64>,
+    /// Stiffness of both braces, N/m (default 1e8).
+    #[arg(long, value_name = "N_M")]
+    brace_stiffness: Option<f64>,
+    /// Number of beam elements (default 4).
+    #[arg(long, value_name = "N")]
+    elements: Option<usize>,
+    /// Lowest road spatial frequency, cycles/m (default 0.011).
+    #[arg(long, value_name = "C_M")]
+    band_min: Option<f64>,
+    /// Highest road spatial frequency, cycles/m (default 2.83).
+    #[arg(long, value_name = "C_M")]
+    band_max: Option<f64>,
+    /// Measured duration of a time run, s (default 200).
+    #[arg(long, value_name = "S")]
+    duration: Option<f64>,
+    /// Warm-up before a time run is measured, s (default 20).
+    #[arg(long, value_name = "S")]
+    warm_up: Option<f64>,
+    /// Newmark time step, s (default: 1/200, finer when v·nmax needs it).
+    #[arg(long, value_name = "S")]
+    dt: Option<f64>,
+    /// Road seed (default 1).
+    #[arg(long, value_name = "N")]
+    seed: Option<u64>,
+    /// Observation point, m from the beam's left end, added after the scenario's (the paper's
+    /// #1, #2, #3 when it lists none); repeatable. TOML: `[[points]] x = …`.
+    #[arg(long = "point", value_name = "X")]
+    points: Vec<f64>,
+    #[command(flatten)]
+    obstacle: ObstacleArgs,
+    #[command(flatten)]
+    tyre: TyreArgs,
+}
+
+/// A bump or pothole on the road (time runs only).
+#[derive(Debug, Args)]
+pub struct ObstacleArgs {
+    /// Add a (1 − cos) bump of this height to the road, m; negative for a pothole. Newmark runs
+    /// only (`simulate`, `rms --method newmark`, studies with `--method newmark`).
+    #[arg(long, value_name = "M", allow_negative_numbers = true)]
+    bump_height: Option<f64>,
+    /// Length of the bump along the road, m (default 0.5).
+    #[arg(long, value_name = "M")]
+    bump_length: Option<f64>,
+    /// Road coordinate of the start of the bump, m (default 50; the rear wheel is at 0 when the
+    /// measurement starts, the front wheel at the wheelbase S).
+    #[arg(long, value_name = "M", allow_negative_numbers = true)]
+    bump_position: Option<f64>,
+}
+
+impl ObstacleArgs {
+    /// Sets the scenario's obstacle from the flags (any flag adds one).
+    fn apply(&self, s: &mut Scenario) {
+        if self.bump_height.is_none() && self.bump_length.is_none() && self.bump_position.is_none()
+        {
+            return;
+        }
+        let mut o = s.road.obstacle.clone().unwrap_or_default();
+        if let Some(h) = self.bump_height {
+            o.height = h;
+        }
+        if let Some(l) = self.bump_length {
+            o.length = l;
+        }
+        if let Some(p) = self.bump_position {
+            o.position = p;
+        }
+        s.road.obstacle = Some(o);
+    }
+}
+
+/// Tyre data for a footprint derived from the paper's Eqs. 11–15.
+#[derive(Debug, Args)]
+pub struct TyreArgs {
+    /// Derive the footprint length from tyre data (paper Eqs. 11–15): tyre width lb, m
+    /// (default 0.3 once any tyre flag is given).
+    #[arg(long, value_name = "M")]
+    tyre_width: Option<f64>,
+    /// Standard inflation pressure P for Eqs. 11–15, Pa (default 2.8e5).
+    #[arg(long = "tyre-pressure", visible_alias = "pressure", value_name = "PA")]
+    tyre_pressure: Option<f64>,
+    /// Total number of tyres n on the vehicle for Eqs. 11–15 (default 6).
+    #[arg(long, value_name = "N")]
+    tyres: Option<usize>,
+}
+
+impl TyreArgs {
+    /// Sets the scenario's tyre data from the flags (any flag switches the derivation on).
+    fn apply(&self, s: &mut Scenario) {
+        if self.tyre_width.is_none() && self.tyre_pressure.is_none() && self.tyres.is_none() {
+            return;
+        }
+        let mut t = s.contact.tyre.clone().unwrap_or_default();
+        if let Some(w) = self.tyre_width {
+            t.width = w;
+        }
+        if let Some(p) = self.tyre_pressure {
+            t.pressure = p;
+        }
+        if let Some(n) = self.tyres {
+            t.count = n;
+        }
+        s.contact.tyre = Some(t);
+    }
+}
+
+/// The flags of `beamride modes`: the structure only.
+#[derive(Debug, Args)]
+pub struct StructureArgs {
+    /// Scenario file (TOML); flags override it.
+    #[arg(long, value_name = "FILE.toml")]
+    scenario: Option<PathBuf>,
+    /// Number of beam elements (default 4).
+    #[arg(long, value_name = "N")]
+    elements: Option<usize>,
+    /// Stiffness of both braces, N/m (default 1e8).
+    #[arg(long, value_name = "N_M")]
+    brace_stiffness: Option<f64>,
+}
+
+impl StructureArgs {
+    /// The scenario: defaults, then the file, then the flags; validated.
+    pub fn build(&self) -> anyhow::Result<Scenario> {
+        let mut s = read_scenario(self.scenario.as_deref())?;
+        if let Some(n) = self.elements {
+            s.beam.elements = n;
+        }
+        if let Some(k) = self.brace_stiffness {
+            s.set_brace_stiffness(k);
+        }
+        s.validate()?;
+        Ok(s)
+    }
+}
+
+/// Parses a road grade letter.
+pub fn parse_grade(s: &str) -> Result<RoadClass, String> {
+    s.parse()
+}
+
+/// Parses a study name.
+pub fn parse_study(s: &str) -> Result<Study, String> {
+    s.parse()
+}
+
+/// The scenario of a file, or the defaults; not yet validated.
+pub fn read_scenario(path: Option<&Path>) -> anyhow::Result<Scenario> {
+    match path {
+        None => Ok(Scenario::default()),
+        Some(p) => {
+            let text = std::fs::read_to_string(p)
+                .with_context(|| format!("cannot read scenario file {}", p.display()))?;
+            Scenario::parse_toml(&text).with_context(|| format!("in {}", p.display()))
+        }
+    }
+}
+
+impl ScenarioArgs {
+    /// The scenario: defaults, then the file, then the flags; validated.
+    pub fn build(&self) -> anyhow::Result<Scenario> {
+        let mut s = read_scenario(self.scenario.as_deref())?;
+        if let Some(v) = self.speed {
+            s.run.speed = v;
+        }
+        if let Some(g) = self.grade {
+            s.road.grade = g;
+        }
+        if let Some(c) = self.contact {
+            s.contact.model = c.into();
+        }
+        if let Some(l) = self.contact_length {
+            s.contact.length = l;
+        }
+        if let Some(k) = self.brace_stiffness {
+            s.set_brace_stiffness(k);
+        }
+        if let Some(n) = self.elements {
+            s.beam.elements = n;
+        }
+        if let Some(n) = self.band_min {
+            s.road.band_min = n;
+        }
+        if let Some(n) = self.band_max {
+            s.road.band_max = n;
+        }
+        if let Some(d) = self.duration {
+            s.run.duration = d;
+        }
+        if let Some(w) = self.warm_up {
+            s.run.warm_up = w;
+        }
+        if self.dt.is_some() {
+            s.run.time_step = self.dt;
+        }
+        if let Some(seed) = self.seed {
+            s.road.seed = seed;
+        }
+        s.add_points(&self.points);
+        self.obstacle.apply(&mut s);
+        self.tyre.apply(&mut s);
+        s.validate()?;
+        Ok(s)
+    }
+}

@@ -1,0 +1,10 @@
+//! One file per command: its arguments and what it does.
+
+pub mod app;
+pub mod contact_length;
+pub mod modes;
+pub mod paper;
+pub mod rms;
+pub mod road;
+pub mod simulate;
+pub mod study;

@@ -1,0 +1,71 @@
+//! `beamride road`: the road realisation of a scenario, its summary and optionally its profile.
+
+use std::path::PathBuf;
+
+use anyhow::Context as _;
+use clap::Args;
+
+use crate::cli::args::ScenarioArgs;
+use crate::cli::output;
+use crate::physics::RoadProfile;
+
+/// `beamride road`.
+#[derive(Debug, Args)]
+#[command(allow_negative_numbers = true)]
+pub struct RoadArgs {
+    #[command(flatten)]
+    scenario: ScenarioArgs,
+    /// Shortest period of the realisation, m (default 0: the shortest allowed, 10/nmin, which is
+    /// the road the web app drives on).
+    #[arg(long, value_name = "M", default_value_t = 0.0)]
+    length: f64,
+    /// Write the profile at the grid points as CSV: position, height, slope.
+    #[arg(long, value_name = "FILE.csv")]
+    out: Option<PathBuf>,
+    /// Print one JSON object instead of a table.
+    #[arg(long)]
+    json: bool,
+}
+
+/// Runs `beamride road`.
+pub fn run(a: &RoadArgs) -> anyhow::Result<()> {
+    let s = a.scenario.build()?;
+    if !(a.length.is_finite() && (0.0..=1e7).contains(&a.length)) {
+        anyhow::bail!("--length = {} is out of range: 0 to 1e7 m", a.length);
+    }
+    let road = RoadProfile::generate(&s.road, a.length);
+    if let Some(out) = &a.out {
+        let file = std::fs::File::create(out)
+            .with_context(|| format!("cannot create {}", out.display()))?;
+        let mut w = csv::Writer::from_writer(std::io::BufWriter::new(file));
+        w.write_record(["x_m", "height_m", "slope"])?;
+        for (x, _) in road.grid_heights() {
+            let r = road.point(x);
+            w.write_record([
+                format!("{x}"),
+                format!("{:e}", r.height),
+                format!("{:e}", r.slope),
+            ])?;
+        }
+        w.flush()?;
+    }
+    let r = road.summary();
+    if a.json {
+        return output::print_json(&serde_json::to_value(&r)?);
+    }
+    output::emit(&format!(
+        "road grade {} seed {}, band {}..{} cycles/m\nperiod {:.3} m on {} grid points ({:.4} m \
+         apart)\nRMS height {:.6e} m (band integral: {:.6e} m)\ndigest {}\n",
+        r.grade,
+        r.seed,
+        r.band_min,
+        r.band_max,
+        r.period_m,
+        r.grid_points,
+        r.grid_spacing_m,
+        r.rms_height_m,
+        r.band_rms_m,
+        r.digest
+    ));
+    Ok(())
+}

@@ -1,0 +1,197 @@
+//! `beamride simulate`: the time histories of a Newmark run as CSV, and its peaks.
+
+use std::path::PathBuf;
+
+use anyhow::Context as _;
+use clap::Args;
+
+use crate::cli::args::ScenarioArgs;
+use crate::physics::{
+    Location, Model, Quantity, RoadProfile, Scenario, ShapeFunctions, Simulation, TimeGrid,
+};
+
+/// `beamride simulate`.
+#[derive(Debug, Args)]
+#[command(allow_negative_numbers = true)]
+pub struct SimulateArgs {
+    #[command(flatten)]
+    scenario: ScenarioArgs,
+    /// Output CSV file.
+    #[arg(long, value_name = "FILE.csv")]
+    out: PathBuf,
+}
+
+/// Runs `beamride simulate`.
+pub fn run(a: &SimulateArgs) -> anyhow::Result<()> {
+    let s = a.scenario.build()?;
+    let model = Model::new(&s)?;
+    let road = RoadProfile::generate(&s.road, s.run.speed * s.run.duration);
+    let grid = TimeGrid::of(&s);
+    let mut sim = Simulation::new(
+        &model.structure,
+        &model.input,
+        grid.dt,
+        &road,
+        grid.start_position(s.run.speed),
+    )?;
+    for _ in 0..grid.warm_steps {
+        sim.step(&road);
+    }
+    sim.reset_separation();
+    let t0 = sim.time();
+    // The columns of the beam points: displacement, velocity and acceleration of each.
+    let channels: Vec<_> = model
+        .channels()
+        .into_iter()
+        .filter(|c| {
+            matches!(c.location, Location::Point(_))
+                && matches!(
+                    c.quantity,
+                    Quantity::Displacement | Quantity::Velocity | Quantity::Acceleration
+                )
+        })
+        .collect();
+    let file = std::fs::File::create(&a.out)
+        .with_context(|| format!("cannot create {}", a.out.display()))?;
+    let mut w = csv::Writer::from_writer(std::io::BufWriter::new(file));
+    let axles = model.structure.axle_count();
+    let mut header = vec!["t_s".to_owned()];
+    // The paper's two axles keep their names; more are numbered.
+    if axles == 2 {
+        header.extend(["road_front_m".to_owned(), "road_rear_m".to_owned()]);
+    } else {
+        header.extend((1..=axles).map(|i| format!("road_{i}_m")));
+    }
+    header.extend(model.structure.dofs.names());
+    for c in &channels {
+        let Location::Point(i) = c.location else {
+            continue;
+        };
+        header.push(format!(
+            "{}_{}_{}",
+            model.points[i].name,
+            c.quantity.key(),
+            c.quantity.unit_key()
+        ));
+    }
+    w.write_record(&header)?;
+    let mut row: Vec<String> = Vec::with_capacity(header.len());
+    let mut peaks = Peaks::new(&model);
+    for _ in 0..grid.steps {
+        sim.step(&road);
+        peaks.push(&sim);
+        row.clear();
+        row.push(format!("{:.6}", sim.time() - t0));
+        row.extend(
+            sim.road_under_tyres()
+                .iter()
+                .map(|r| format!("{:e}", r.height)),
+        );
+        row.extend(sim.displacement().iter().map(|z| format!("{z:e}")));
+        row.extend(
+            channels
+                .iter()
+                .map(|c| format!("{:e}", sim.observe(&c.functional))),
+        );
+        w.write_record(&row)?;
+    }
+    w.flush()?;
+    let sep = sim.separation();
+    if sep.any() {
+        eprintln!(
+            "warning: tyre off the road in {:?} steps, brace in tension in {:?} steps (front \
+             first); the linear model assumes they hold",
+            sep.tyre_loss_steps, sep.brace_tension_steps
+        );
+    }
+    peaks.print(&s);
+    eprintln!("wrote {} rows to {}", grid.steps, a.out.display());
+    Ok(())
+}
+
+/// Peak responses of a time run, printed after `beamride simulate`.
+struct Peaks {
+    names: Vec<String>,
+    shapes: Vec<ShapeFunctions>,
+    disp: Vec<f64>,
+    acc: Vec<f64>,
+    brace: Vec<f64>,
+    tyre: Vec<f64>,
+    least_tyre_load: Vec<f64>,
+}
+
+impl Peaks {
+    fn new(model: &Model) -> Self {
+        let (np, nb, na) = (
+            model.points.len(),
+            model.structure.braces.len(),
+            model.structure.axle_count(),
+        );
+        Self {
+            names: model.points.iter().map(|p| p.name.clone()).collect(),
+            shapes: model
+                .points
+                .iter()
+                .map(|p| model.structure.beam.shape_functions(p.x))
+                .collect(),
+            disp: vec![0.0; np],
+            acc: vec![0.0; np],
+            brace: vec![0.0; nb],
+            tyre: vec![0.0; na],
+            least_tyre_load: vec![f64::INFINITY; na],
+        }
+    }
+
+    fn push(&mut self, sim: &Simulation) {
+        for (i, shape) in self.shapes.iter().enumerate() {
+            let [d, _, a] = sim.beam_point(shape);
+            self.disp[i] = self.disp[i].max(d.abs());
+            self.acc[i] = self.acc[i].max(a.abs());
+        }
+        for (peak, f) in self.brace.iter_mut().zip(sim.brace_forces()) {
+            *peak = peak.max(f.abs());
+        }
+        let tyres = sim.tyre_forces().iter().zip(sim.static_tyre_loads());
+        for ((peak, least), (f, st)) in self
+            .tyre
+            .iter_mut()
+            .zip(&mut self.least_tyre_load)
+            .zip(tyres)
+        {
+            *peak = peak.max(f.abs());
+            *least = least.min(st + f);
+        }
+    }
+
+    fn print(&self, s: &Scenario) {
+        if let Some(o) = &s.road.obstacle {
+            eprintln!(
+                "obstacle: {} {:.3} m {}, {:.3} m long, from s = {} m",
+                if o.height < 0.0 { "pothole" } else { "bump" },
+                o.height.abs(),
+                if o.height < 0.0 { "deep" } else { "high" },
+                o.length,
+                o.position
+            );
+        }
+        for (i, n) in self.names.iter().enumerate() {
+            eprintln!(
+                "peak {n}: |disp| {:.4} mm, |acc| {:.4} m/s²",
+                1e3 * self.disp[i],
+                self.acc[i]
+            );
+        }
+        let list = |v: &[f64]| {
+            v.iter()
+                .map(|x| format!("{x:.1} N"))
+                .collect::<Vec<_>>()
+                .join(" / ")
+        };
+        eprintln!(
+            "peak dynamic force: braces {}, tyres {}; least total tyre load {} (front first)",
+            list(&self.brace),
+            list(&self.tyre),
+            list(&self.least_tyre_load)
+        );
+    }
+}

@@ -1,0 +1,212 @@
+//! Study rows as CSV: one column per channel statistic, named from the channel
+//! (`p1_disp_rms_m`, `brace1_static_n`, `tyre2_p_contact_loss`, …), rows looked up by channel
+//! id, so any number of points and axles and any new channel get their columns.
+
+use std::path::Path;
+
+use anyhow::{Context as _, bail};
+
+use crate::physics::studies::{self, Study, StudyRow};
+use crate::physics::{ChannelValue, Location, Method, Quantity, RoadClass};
+
+/// Rows with their leading tag columns, `(name, value)`.
+pub type RowGroup<'a> = (Vec<(&'a str, String)>, &'a [StudyRow]);
+
+/// How a row's cell of a column is read.
+type Cell = Box<dyn Fn(&StudyRow) -> Option<f64>>;
+
+/// One column: its header and its cell.
+struct Column {
+    header: String,
+    cell: Cell,
+}
+
+/// The columns of one channel.
+fn channel_columns(c: &ChannelValue, timed: bool) -> Vec<Column> {
+    let id = c.id.clone();
+    let pick = move |f: fn(&ChannelValue) -> Option<f64>| {
+        let id = id.clone();
+        Box::new(move |row: &StudyRow| row.report.by_id(&id).and_then(f)) as Cell
+    };
+    let loc = c.location.key();
+    let unit = c.quantity.unit_key();
+    let mut out = Vec::new();
+    match c.location {
+        Location::Point(_) => {
+            out.push(Column {
+                header: format!("{loc}_{}_rms_{unit}", c.quantity.key()),
+                cell: pick(|c| Some(c.rms)),
+            });
+            if timed && c.quantity == Quantity::Displacement {
+                out.push(Column {
+                    header: format!("{loc}_max_disp_{unit}"),
+                    cell: pick(|c| c.peak),
+                });
+            }
+        }
+        Location::Brace(_) | Location::Axle(_) => {
+            let probability = if c.quantity == Quantity::TyreForce {
+                "p_contact_loss"
+            } else {
+                "p_tension"
+            };
+            out.push(Column {
+                header: format!("{loc}_static_{unit}"),
+                cell: pick(|c| c.static_value),
+            });
+            out.push(Column {
+                header: format!("{loc}_rms_{unit}"),
+                cell: pick(|c| Some(c.rms)),
+            });
+            if timed {
+                out.push(Column {
+                    header: format!("{loc}_peak_{unit}"),
+                    cell: pick(|c| c.peak),
+                });
+            }
+            out.push(Column {
+                header: format!("{loc}_{probability}"),
+                cell: pick(ChannelValue::sign_change_probability),
+            });
+        }
+    }
+    out
+}
+
+/// Writes row groups, each with leading tag columns (`(name, value)` pairs, the same names in
+/// every group), under one header. Columns of time runs stay empty on spectral rows.
+pub fn write_study(path: &Path, study: Study, groups: &[RowGroup<'_>]) -> anyhow::Result<()> {
+    let all = || groups.iter().flat_map(|(_, rows)| rows.iter());
+    let Some(first) = all().next() else {
+        bail!("no rows to write");
+    };
+    let timed = all().any(|r| r.report.method == Method::Newmark);
+    let mut columns: Vec<Column> = first
+        .report
+        .channels
+        .iter()
+        .flat_map(|c| channel_columns(c, timed))
+        .collect();
+    if timed {
+        let newmark = all().find(|r| r.report.separation.is_some());
+        let (axles, braces) = newmark
+            .and_then(|r| r.report.separation.as_ref())
+            .map_or((0, 0), |s| {
+                (s.tyre_loss_fraction.len(), s.brace_tension_fraction.len())
+            });
+        for i in 0..axles {
+            columns.push(Column {
+                header: format!("tyre{}_loss_fraction", i + 1),
+                cell: Box::new(move |r| {
+                    r.report
+                        .separation
+                        .as_ref()
+                        .and_then(|s| s.tyre_loss_fraction.get(i).copied())
+                }),
+            });
+        }
+        for i in 0..braces {
+            columns.push(Column {
+                header: format!("brace{}_tension_fraction", i + 1),
+                cell: Box::new(move |r| {
+                    r.report
+                        .separation
+                        .as_ref()
+                        .and_then(|s| s.brace_tension_fraction.get(i).copied())
+                }),
+            });
+        }
+    }
+    columns.push(Column {
+        header: "contact_length_m".into(),
+        cell: Box::new(|r| Some(r.report.contact_length)),
+    });
+
+    let mut header: Vec<String> = groups
+        .first()
+        .map(|(tags, _)| tags.iter().map(|(n, _)| (*n).to_owned()).collect())
+        .unwrap_or_default();
+    header.push(study.column().to_owned());
+    if study == Study::Grade {
+        header.push("roughness_m3".into());
+    }
+    header.extend(columns.iter().map(|c| c.header.clone()));
+
+    let mut w = ::csv::Writer::from_path(path)
+        .with_context(|| format!("cannot create {}", path.display()))?;
+    w.write_record(&header)?;
+    let num = |x: f64| format!("{x:e}");
+    for (tags, rows) in groups {
+        for row in rows.iter() {
+            let mut rec: Vec<String> = tags.iter().map(|(_, v)| v.clone()).collect();
+            rec.push(study.format_value(row.value));
+            if study == Study::Grade {
+                rec.push(
+                    studies::road_class(row.value)
+                        .map(|c| num(c.roughness()))
+                        .unwrap_or_default(),
+                );
+            }
+            rec.extend(
+                columns
+                    .iter()
+                    .map(|c| (c.cell)(row).map(num).unwrap_or_default()),
+            );
+            w.write_record(&rec)?;
+        }
+    }
+    w.flush()?;
+    Ok(())
+}
+
+/// Table 2 in long form: one line per location, quantity and grade, the paper's number beside
+/// ours.
+pub fn write_table2(
+    path: &Path,
+    spectral: &[StudyRow],
+    newmark: &[StudyRow],
+) -> anyhow::Result<()> {
+    let mut w = ::csv::Writer::from_path(path)
+        .with_context(|| format!("cannot create {}", path.display()))?;
+    w.write_record([
+        "location",
+        "quantity",
+        "unit",
+        "grade",
+        "paper",
+        "spectral",
+        "newmark",
+        "spectral_over_paper",
+        "newmark_over_paper",
+    ])?;
+    let quantities = [
+        (Quantity::Displacement, "disp_rms", "mm", 1e3),
+        (Quantity::Velocity, "vel_rms", "m/s", 1.0),
+        (Quantity::Acceleration, "acc_rms", "m/s2", 1.0),
+    ];
+    for (loc, table) in studies::paper::TABLE2.iter().enumerate() {
+        for (q, (quantity, name, unit, scale)) in quantities.iter().enumerate() {
+            for (g, paper_value) in table[q].iter().enumerate() {
+                let pick = |rows: &[StudyRow]| -> Option<f64> {
+                    let row = rows.iter().find(|r| (r.value - g as f64).abs() < 0.5)?;
+                    Some(scale * row.report.rms(*quantity, Location::Point(loc))?)
+                };
+                let (s, n) = (pick(spectral), pick(newmark));
+                let ratio = |x: Option<f64>| x.map(|x| format!("{:.3}", x / paper_value));
+                w.write_record([
+                    format!("#{}", loc + 1),
+                    (*name).to_owned(),
+                    (*unit).to_owned(),
+                    RoadClass::ALL[g].to_string(),
+                    format!("{paper_value}"),
+                    s.map(|x| format!("{x:.5}")).unwrap_or_default(),
+                    n.map(|x| format!("{x:.5}")).unwrap_or_default(),
+                    ratio(s).unwrap_or_default(),
+                    ratio(n).unwrap_or_default(),
+                ])?;
+            }
+        }
+    }
+    w.flush()?;
+    Ok(())
+}

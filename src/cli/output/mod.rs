@@ -1,0 +1,133 @@
+//! Everything the commands write: text tables and warnings, JSON, study CSV, SVG figures and
+//! the progress bar. The commands compute; this module formats.
+
+pub mod csv;
+pub mod figures;
+pub mod progress;
+pub mod svg;
+
+use std::fmt::Write as _;
+
+use crate::physics::{Location, Method, Quantity, Report, Scenario, SeparationReport};
+
+/// Writes to stdout; a closed pipe (`beamride rms | head`) ends the output quietly.
+pub fn emit(text: &str) {
+    use std::io::Write as _;
+    let mut stdout = std::io::stdout().lock();
+    if let Err(e) = stdout
+        .write_all(text.as_bytes())
+        .and_then(|()| stdout.flush())
+        && e.kind() != std::io::ErrorKind::BrokenPipe
+    {
+        eprintln!("error: cannot write the output: {e}");
+    }
+}
+
+/// Prints one JSON value on one line.
+pub fn print_json(value: &serde_json::Value) -> anyhow::Result<()> {
+    emit(&format!("{}\n", serde_json::to_string(value)?));
+    Ok(())
+}
+
+/// The report as a text table: one line per observation point, then one per brace and tyre.
+pub fn report_table(s: &Scenario, r: &Report) -> String {
+    let mut out = String::new();
+    // Writing to a String cannot fail.
+    macro_rules! line {
+        ($($t:tt)*) => {{ let _ = writeln!(out, $($t)*); }};
+    }
+    macro_rules! part {
+        ($($t:tt)*) => {{ let _ = write!(out, $($t)*); }};
+    }
+    line!(
+        "{} RMS, {} m/s, grade {}, {} contact (footprint {:.3} m), braces {:.3e} / {:.3e} N/m, \
+         {} axles",
+        match r.method {
+            Method::Spectral => "stationary (spectral)",
+            Method::Newmark => "Newmark",
+        },
+        s.run.speed,
+        s.road.grade,
+        s.contact.model,
+        r.contact_length,
+        s.braces.front.stiffness,
+        s.braces.rear.stiffness,
+        s.vehicle.axles.len()
+    );
+    let timed = r.method == Method::Newmark;
+    line!(
+        "{:<8} {:>8} {:>12} {:>12} {:>12} {:>12} {:>14}{}",
+        "point",
+        "x [m]",
+        "disp [mm]",
+        "vel [m/s]",
+        "acc [m/s²]",
+        "moment [N·m]",
+        "rel disp [mm]",
+        if timed { "   max disp [mm]" } else { "" }
+    );
+    for (i, p) in r.points.iter().enumerate() {
+        let at = Location::Point(i);
+        let rms = |q| r.rms(q, at).unwrap_or(f64::NAN);
+        part!(
+            "{:<8} {:>8.3} {:>12.4} {:>12.5} {:>12.4} {:>12.1} {:>14.5}",
+            p.name,
+            p.x,
+            1e3 * rms(Quantity::Displacement),
+            rms(Quantity::Velocity),
+            rms(Quantity::Acceleration),
+            rms(Quantity::BendingMoment),
+            1e3 * rms(Quantity::RelativeDisplacement)
+        );
+        match r.channel(Quantity::Displacement, at).and_then(|c| c.peak) {
+            Some(m) => line!(" {:>15.4}", 1e3 * m),
+            None => line!(),
+        }
+    }
+    for f in r.of(Quantity::BraceForce).chain(r.of(Quantity::TyreForce)) {
+        part!(
+            "{:<8} static {:>10.1} N   RMS {:>10.1} N   P(sign change) {:.2e}",
+            f.label.trim_end_matches(" force"),
+            f.static_value.unwrap_or(f64::NAN),
+            f.rms,
+            f.sign_change_probability().unwrap_or(f64::NAN)
+        );
+        match f.peak {
+            Some(p) => line!("   peak {p:>10.1} N"),
+            None => line!(),
+        }
+    }
+    out
+}
+
+/// A list of per-item percentages, `1.00 % / 0.00 %`.
+fn percentages(fractions: &[f64]) -> String {
+    fractions
+        .iter()
+        .map(|f| format!("{:.2} %", 100.0 * f))
+        .collect::<Vec<_>>()
+        .join(" / ")
+}
+
+/// Warns on stderr when a time run left the linear model's range.
+pub fn warn_if_separated(sep: &SeparationReport) {
+    if sep.any() {
+        eprintln!(
+            "warning: the linear model left its range during the run (tyre off the road: {} of \
+             steps, brace in tension: {}, front first); the RMS assumes the tyres and braces \
+             hold",
+            percentages(&sep.tyre_loss_fraction),
+            percentages(&sep.brace_tension_fraction)
+        );
+    }
+}
+
+/// Warns when an obstacle is set but the method ignores it.
+pub fn warn_if_obstacle_ignored(s: &Scenario, method: Method) {
+    if method == Method::Spectral && s.road.obstacle.is_some() {
+        eprintln!(
+            "warning: the bump/pothole is deterministic; the spectral method reports the \
+             stationary response to the random road only: use --method newmark for its peaks"
+        );
+    }
+}

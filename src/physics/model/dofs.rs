@@ -1,0 +1,160 @@
+//! Where each unknown sits in `Z`, and the linear forms of `Z` everything else is built from.
+//!
+//! `Z = [w0, φ0, …, w_nel, φ_nel, yv, θv, y_1, …, y_na]`: the beam's nodal deflections and
+//! rotations, the body's bounce and pitch (nose up), then one displacement per axle, front
+//! first; all about static equilibrium, up positive.
+
+/// A linear form of `Z` (or of `Ż`, `Z̈`): `(index, coefficient)` pairs.
+pub type LinearForm = Vec<(usize, f64)>;
+
+/// `Σ c·z[j]` over a form, in the form's order.
+pub(crate) fn apply(form: &[(usize, f64)], z: &[f64]) -> f64 {
+    form.iter().map(|&(j, c)| c * z[j]).sum()
+}
+
+/// Where each unknown sits in `Z`.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Dofs {
+    /// Number of beam DOFs, `2·(nel + 1)`; they come first.
+    pub beam: usize,
+    /// Body bounce `yv`.
+    pub body_bounce: usize,
+    /// Body pitch `θv`.
+    pub body_pitch: usize,
+    /// Number of axles.
+    pub axles: usize,
+    /// Total number of DOFs.
+    pub total: usize,
+}
+
+impl Dofs {
+    /// The layout for a beam of `elements` elements on a vehicle of `axles` axles.
+    pub fn new(elements: usize, axles: usize) -> Self {
+        let beam = 2 * (elements + 1);
+        Self {
+            beam,
+            body_bounce: beam,
+            body_pitch: beam + 1,
+            axles,
+            total: beam + 2 + axles,
+        }
+    }
+
+    /// Index of axle `i`'s displacement `y_i` (0 is the front axle).
+    pub fn axle(&self, i: usize) -> usize {
+        assert!(i < self.axles, "axle {i} of {}", self.axles);
+        self.beam + 2 + i
+    }
+
+    /// Indices of every axle's displacement, front first.
+    pub fn axle_dofs(&self) -> impl Iterator<Item = usize> + '_ {
+        (0..self.axles).map(|i| self.axle(i))
+    }
+
+    /// Names of the unknowns, for CSV headers and mode tables: `w0`, `phi0`, …, `yv`, `thetav`,
+    /// `y1`, … (axles numbered from 1, front first).
+    pub fn names(&self) -> Vec<String> {
+        let mut names = Vec::with_capacity(self.total);
+        for node in 0..self.beam / 2 {
+            names.push(format!("w{node}"));
+            names.push(format!("phi{node}"));
+        }
+        names.extend(["yv".to_owned(), "thetav".to_owned()]);
+        names.extend((1..=self.axles).map(|i| format!("y{i}")));
+        names
+    }
+}
+
+/// A frequency weighting `W(f)` applied to a functional: the spectral solver multiplies the
+/// functional's PSD by `|W(f)|²`, a time run filters its history.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub enum Weighting {
+    /// `W = 1`.
+    #[default]
+    None,
+    /// The `k`-th time derivative, `W = (i·2πf)^k`; a time run reads the functional's
+    /// displacement coefficients on `Ż` (`k = 1`) or `Z̈` (`k = 2`), which is exact.
+    Derivative(u8),
+}
+
+impl Weighting {
+    /// `|W(2π·f)|²` at angular frequency `w` (rad/s).
+    pub fn power(self, w: f64) -> f64 {
+        match self {
+            Self::None => 1.0,
+            Self::Derivative(k) => {
+                // Repeated products, not powi: the same bits as the running factor used before.
+                let mut factor = 1.0;
+                for _ in 0..k {
+                    factor *= w * w;
+                }
+                factor
+            }
+        }
+    }
+}
+
+/// A reported quantity as a linear functional of the state and the road input:
+/// `y = W ∗ (cᵀ·Z + dᵀ·Ż + eᵀ·Z̈ + Σ_i (e_i·r̄_i + g_i·dr̄_i/dt))`, `r̄_i` the road under axle `i`.
+/// The same definition serves the Newmark run and the spectral solver, so both report the same
+/// thing.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct Functional {
+    /// Coefficients `c` on `Z`.
+    pub displacement: LinearForm,
+    /// Coefficients `d` on `Ż`.
+    pub velocity: LinearForm,
+    /// Coefficients `e` on `Z̈`.
+    pub acceleration: LinearForm,
+    /// Coefficients `(e_i, g_i)` on the road height and its time derivative under axle `i`
+    /// (empty: no road term).
+    pub road: Vec<(f64, f64)>,
+    /// The frequency weighting.
+    pub weighting: Weighting,
+}
+
+impl Functional {
+    /// A functional of `Z` alone.
+    pub fn of_displacement(displacement: LinearForm) -> Self {
+        Self {
+            displacement,
+            ..Self::default()
+        }
+    }
+
+    /// The same functional, weighted.
+    pub fn weighted(self, weighting: Weighting) -> Self {
+        if let Weighting::Derivative(k) = weighting {
+            assert!(
+                k <= 2 && self.velocity.is_empty() && self.acceleration.is_empty(),
+                "a derivative weighting applies to functionals of Z alone, up to the second"
+            );
+            assert!(self.road.iter().all(|&(e, g)| e == 0.0 && g == 0.0));
+        }
+        Self { weighting, ..self }
+    }
+
+    /// Whether `self` and `other` have the same coefficients (whatever their weightings): then
+    /// one transfer function serves both.
+    pub(crate) fn same_coefficients(&self, other: &Self) -> bool {
+        self.displacement == other.displacement
+            && self.velocity == other.velocity
+            && self.acceleration == other.acceleration
+            && self.road == other.road
+    }
+
+    /// Its value for state `(u, v, a)` and the road terms `road[i] = (r̄_i, dr̄_i/dt)`.
+    pub fn evaluate(&self, u: &[f64], v: &[f64], a: &[f64], road: &[(f64, f64)]) -> f64 {
+        match self.weighting {
+            Weighting::Derivative(1) => return apply(&self.displacement, v),
+            Weighting::Derivative(2) => return apply(&self.displacement, a),
+            _ => {}
+        }
+        let mut y =
+            apply(&self.displacement, u) + apply(&self.velocity, v) + apply(&self.acceleration, a);
+        for (&(e, g), &(height, rate)) in self.road.iter().zip(road) {
+            y += e * height + g * rate;
+        }
+        y
+    }
+}

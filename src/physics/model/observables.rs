@@ -1,0 +1,130 @@
+//! The linear functionals of the state the structure offers (see [`Functional`]): the beam's
+//! deflection at a point, its deflection relative to the truck bed, the bending moment (from
+//! the equilibrium of the beam beyond the section), a brace force and a tyre force.
+
+use super::Structure;
+use super::dofs::{Functional, LinearForm};
+
+impl Structure {
+    /// Beam deflection `w(x)` at `x` (m from the left end), m.
+    pub fn beam_deflection(&self, x: f64) -> Functional {
+        let s = self.beam.shape_functions(x);
+        Functional::of_displacement((0..4).map(|i| (s.first_dof + i, s.value[i])).collect())
+    }
+
+    /// Distance ahead of the body's centre of mass of the truck-bed point under the beam's `x`,
+    /// m: the straight line through the braces' body attachments, mapped onto the beam through
+    /// the braces' beam positions (so the relative deflection at a brace is its elongation).
+    pub fn bed_offset(&self, x: f64) -> f64 {
+        let (front, rear) = (&self.braces[0], &self.braces[self.braces.len() - 1]);
+        let (l1, l2) = (front.brace.beam_position, rear.brace.beam_position);
+        rear.body_offset + (x - l2) * (front.body_offset - rear.body_offset) / (l1 - l2)
+    }
+
+    /// Beam deflection relative to the truck bed, `w(x) − (yv + d(x)·θv)` with `d(x)` the
+    /// [`Structure::bed_offset`], m: the bending a viewer riding on the truck sees.
+    pub fn relative_deflection(&self, x: f64) -> Functional {
+        let mut f = self.beam_deflection(x);
+        f.displacement.push((self.dofs.body_bounce, -1.0));
+        f.displacement
+            .push((self.dofs.body_pitch, -self.bed_offset(x)));
+        f
+    }
+
+    /// Bending moment at `x` (sagging positive, as `EI·w''`), N·m, from the dynamic equilibrium
+    /// of the part of the beam beyond `x` (towards `x = L`): the moment about the section of its
+    /// inertia `−ρA·ẅ`, of the mass-proportional damping `−α·ρA·ẇ`, and of the brace forces
+    /// acting there, `M(x) = ∫ₓᴸ (ξ − x)·(−ρA)(ẅ + α·ẇ) dξ + Σ_{l_i > x} (l_i − x)·F_i`.
+    ///
+    /// Why not `EI·w''`: the curvature of cubic elements is only piecewise linear, so with the
+    /// paper's four elements it misses the free ends' `M = 0` by some 4 % of the mid-span value,
+    /// and the moment converges an order slower than the deflection. The equilibrium form is
+    /// exactly 0 at both ends (the consistent mass keeps the model's global balance exact) and,
+    /// at a section, is the whole internal moment `EI·(w'' + β·ẇ'')` the model carries,
+    /// including its stiffness-proportional (material) damping.
+    pub fn bending_moment(&self, x: f64) -> Functional {
+        let beam = &self.beam;
+        let x = x.clamp(0.0, beam.length);
+        let h = beam.element_length();
+        // ∫ (ξ − x)·N_j(ξ) dξ over [x, L], element by element: the integrand is a quartic, which
+        // 3-point Gauss–Legendre integrates exactly.
+        let nodes = [-(0.6f64.sqrt()), 0.0, 0.6f64.sqrt()];
+        let weights = [5.0 / 9.0, 8.0 / 9.0, 5.0 / 9.0];
+        let mut lever = vec![0.0; 2 * (beam.elements + 1)];
+        for e in 0..beam.elements {
+            let (a, b) = ((e as f64 * h).max(x), (e + 1) as f64 * h);
+            if b <= a {
+                continue;
+            }
+            let (mid, half) = (0.5 * (a + b), 0.5 * (b - a));
+            for (t, w) in nodes.iter().zip(weights) {
+                let xi = mid + half * t;
+                let s = beam.shape_functions(xi);
+                for i in 0..4 {
+                    lever[s.first_dof + i] += w * half * (xi - x) * s.value[i];
+                }
+            }
+        }
+        let rho_a = beam.mass_per_length;
+        let alpha = self.rayleigh.alpha;
+        let mut displacement: LinearForm = Vec::new();
+        let mut velocity: LinearForm = lever
+            .iter()
+            .enumerate()
+            .filter(|(_, g)| **g != 0.0)
+            .map(|(j, g)| (j, -rho_a * alpha * g))
+            .collect();
+        let acceleration: LinearForm = lever
+            .iter()
+            .enumerate()
+            .filter(|(_, g)| **g != 0.0)
+            .map(|(j, g)| (j, -rho_a * g))
+            .collect();
+        for (i, b) in self.braces.iter().enumerate() {
+            let arm = b.brace.beam_position - x;
+            if arm > 0.0 {
+                let f = self.brace_force(i);
+                displacement.extend(f.displacement.iter().map(|&(j, c)| (j, arm * c)));
+                velocity.extend(f.velocity.iter().map(|&(j, c)| (j, arm * c)));
+            }
+        }
+        Functional {
+            displacement,
+            velocity,
+            acceleration,
+            ..Functional::default()
+        }
+    }
+
+    /// Dynamic compression of brace `i` (0 front, 1 rear), N.
+    pub fn brace_force(&self, i: usize) -> Functional {
+        let b = &self.braces[i];
+        let scaled =
+            |k: f64| -> LinearForm { b.elongation.iter().map(|&(j, a)| (j, -k * a)).collect() };
+        Functional {
+            displacement: scaled(b.brace.stiffness),
+            velocity: if b.brace.damping > 0.0 {
+                scaled(b.brace.damping)
+            } else {
+                Vec::new()
+            },
+            ..Functional::default()
+        }
+    }
+
+    /// Dynamic road load on axle `i`'s tyre (0 front), N (positive: the road pushes up):
+    /// `Kt·(r̄ − y) + Ct·(dr̄/dt − ẏ)`.
+    pub fn tyre_force(&self, i: usize) -> Functional {
+        let a = &self.vehicle.params.axles[i];
+        let (kt, ct) = (a.tyre_stiffness, a.tyre_damping);
+        let dof = self.dofs.axle(i);
+        let mut road = vec![(0.0, 0.0); self.dofs.axles];
+        road[i] = (kt, ct);
+        Functional {
+            displacement: vec![(dof, -kt)],
+            velocity: vec![(dof, -ct)],
+            road,
+            ..Functional::default()
+        }
+    }
+}

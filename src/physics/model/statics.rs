@@ -1,0 +1,64 @@
+//! Static equilibrium under gravity: `K·Z = F_g`, with the tyres resting on a flat road.
+//!
+//! The static brace and tyre loads come from the model itself, not from the paper's Eq. 5 (which
+//! is misprinted; see `docs/model.md`). The two braces carry the beam as a statically determinate
+//! pair of supports, so their loads are the moment balance `W·(L/2 − l2)/(l1 − l2)` and
+//! `W·(l1 − L/2)/(l1 − l2)` whatever the beam's stiffness.
+
+use nalgebra::DVector;
+
+use super::{ConnectionKind, Structure};
+use crate::physics::error::ScenarioError;
+use crate::physics::scenario::GRAVITY;
+
+/// Static deflections and loads.
+#[derive(Clone, Debug)]
+pub struct Statics {
+    /// Static displacement `Z_s` (all DOFs), m and rad.
+    pub displacement: DVector<f64>,
+    /// Load the road carries at each axle's tyre, front first (positive: the road pushes up), N.
+    pub tyre_loads: Vec<f64>,
+    /// Compression of each brace, front first (positive: the brace pushes the beam up), N.
+    pub brace_loads: Vec<f64>,
+    /// Compression of each axle's suspension, front first, N.
+    pub suspension_loads: Vec<f64>,
+}
+
+impl Statics {
+    /// Solves the static problem of `structure` under standard gravity.
+    pub fn solve(structure: &Structure) -> Result<Self, ScenarioError> {
+        let load = structure.gravity_load(GRAVITY);
+        let displacement = structure
+            .stiffness
+            .clone()
+            .cholesky()
+            .ok_or_else(|| {
+                ScenarioError::Numerical("stiffness matrix is not positive definite".into())
+            })?
+            .solve(&load);
+        let mut statics = Self {
+            displacement,
+            tyre_loads: Vec::new(),
+            brace_loads: Vec::new(),
+            suspension_loads: Vec::new(),
+        };
+        for c in &structure.connections {
+            let force = -c.stiffness
+                * c.elongation
+                    .iter()
+                    .map(|&(i, a)| a * statics.displacement[i])
+                    .sum::<f64>();
+            match c.kind {
+                ConnectionKind::Suspension(_) => statics.suspension_loads.push(force),
+                ConnectionKind::Tyre(_) => statics.tyre_loads.push(force),
+                ConnectionKind::Brace(_) => statics.brace_loads.push(force),
+            }
+        }
+        Ok(statics)
+    }
+
+    /// Static deflection of the beam at `x`, m.
+    pub fn beam_deflection(&self, structure: &Structure, x: f64) -> f64 {
+        structure.beam.deflection(self.displacement.as_slice(), x)
+    }
+}

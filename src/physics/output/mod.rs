@@ -1,0 +1,7 @@
+//! What is reported: the built model, named channels, reports by either method, and the
+//! paper's parameter studies.
+
+pub(crate) mod channels;
+pub(crate) mod model;
+pub(crate) mod report;
+pub mod studies;

@@ -1,0 +1,345 @@
+//! The standard answer to "how much does the beam shake": the RMS (and, for time runs, the
+//! peak) of every channel, the static loads and the chance of contact loss, by either method.
+//! The CLI and the app both print this, and [`Report::to_json`] is the one JSON form of it.
+
+use serde::Serialize;
+
+use super::channels::{Channel, Location, ObservationPoint, Quantity};
+use super::model::Model;
+use crate::physics::error::ScenarioError;
+use crate::physics::input::road::RoadProfile;
+use crate::physics::model::statics::Statics;
+use crate::physics::scenario::Scenario;
+use crate::physics::solve::integrator::{RunningStats, Separation, Simulation, TimeGrid};
+use crate::physics::solve::spectral::{DEFAULT_TOLERANCE, SpectralSolver};
+
+/// How the RMS was obtained.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, serde::Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum Method {
+    /// Exact stationary RMS from the frequency domain.
+    #[default]
+    Spectral,
+    /// Newmark-β time run after a warm-up, RMS about the mean.
+    Newmark,
+}
+
+/// One channel's result.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct ChannelValue {
+    /// Channel id, e.g. `p1.disp`.
+    pub id: String,
+    /// Label, e.g. `#1 displacement`.
+    pub label: String,
+    /// What it measures.
+    pub quantity: Quantity,
+    /// Where.
+    pub location: Location,
+    /// SI unit.
+    pub unit: &'static str,
+    /// RMS of the dynamic part (about the mean for time runs).
+    pub rms: f64,
+    /// Largest absolute dynamic value (time runs only).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub peak: Option<f64>,
+    /// The static value the dynamic part rides on (brace compression, tyre load), where the
+    /// channel has one.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub static_value: Option<f64>,
+}
+
+impl ChannelValue {
+    /// Probability that the total (static + dynamic) changes sign at a given instant, for a
+    /// Gaussian response: `Φ(−static/σ)`. For a tyre, contact loss; for a brace, tension.
+    pub fn sign_change_probability(&self) -> Option<f64> {
+        self.static_value
+            .map(|s| exceedance_probability(s, self.rms))
+    }
+}
+
+/// What a time run saw of contact loss and brace tension.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct SeparationReport {
+    /// Fraction of measured steps each tyre was off the road.
+    pub tyre_loss_fraction: Vec<f64>,
+    /// First time (s, since the start of the measurement) each tyre lost contact.
+    pub first_tyre_loss: Vec<Option<f64>>,
+    /// Fraction of measured steps each brace was in tension.
+    pub brace_tension_fraction: Vec<f64>,
+    /// First time each brace went into tension, s.
+    pub first_brace_tension: Vec<Option<f64>>,
+}
+
+impl SeparationReport {
+    fn new(s: &Separation, steps: u64, t0: f64) -> Self {
+        let frac = |n: &u64| *n as f64 / steps.max(1) as f64;
+        let since = |t: &Option<f64>| t.map(|t| t - t0);
+        Self {
+            tyre_loss_fraction: s.tyre_loss_steps.iter().map(frac).collect(),
+            first_tyre_loss: s.first_tyre_loss.iter().map(since).collect(),
+            brace_tension_fraction: s.brace_tension_steps.iter().map(frac).collect(),
+            first_brace_tension: s.first_brace_tension.iter().map(since).collect(),
+        }
+    }
+
+    /// Whether any tyre left the road or any brace went into tension.
+    pub fn any(&self) -> bool {
+        self.tyre_loss_fraction
+            .iter()
+            .chain(&self.brace_tension_fraction)
+            .any(|&f| f > 0.0)
+    }
+}
+
+/// The full report.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Report {
+    /// How it was computed.
+    pub method: Method,
+    /// The observation points the point channels refer to.
+    pub points: Vec<ObservationPoint>,
+    /// Every channel, in the order of `standard_channels`.
+    pub channels: Vec<ChannelValue>,
+    /// Footprint length used, m.
+    pub contact_length: f64,
+    /// Spectral: largest estimated relative error of a variance of the paper's quantities.
+    /// Newmark: none.
+    pub relative_error: Option<f64>,
+    /// Spectral: that of every refinement stage (the paper's quantities, then the added ones).
+    pub stage_errors: Vec<f64>,
+    /// Newmark: time step used, s.
+    pub time_step: Option<f64>,
+    /// Newmark: moments the linear model left its range.
+    pub separation: Option<SeparationReport>,
+}
+
+/// `Φ(−m/σ)`: the chance a zero-mean Gaussian of RMS `sigma` is below `−margin`.
+pub fn exceedance_probability(margin: f64, sigma: f64) -> f64 {
+    if sigma <= 0.0 {
+        return if margin < 0.0 { 1.0 } else { 0.0 };
+    }
+    0.5 * libm::erfc(margin / (sigma * std::f64::consts::SQRT_2))
+}
+
+impl Report {
+    fn assemble(
+        method: Method,
+        model: &Model,
+        channels: &[Channel],
+        statics: &Statics,
+        rms: &[f64],
+        peaks: Option<&[f64]>,
+    ) -> Self {
+        let values = channels
+            .iter()
+            .enumerate()
+            .map(|(k, c)| ChannelValue {
+                id: c.id.clone(),
+                label: c.label.clone(),
+                quantity: c.quantity,
+                location: c.location,
+                unit: c.unit(),
+                rms: rms[k],
+                peak: peaks.map(|p| p[k]),
+                static_value: match c.location {
+                    Location::Brace(i) => statics.brace_loads.get(i).copied(),
+                    Location::Axle(i) => statics.tyre_loads.get(i).copied(),
+                    Location::Point(_) => None,
+                },
+            })
+            .collect();
+        Self {
+            method,
+            points: model.points.clone(),
+            channels: values,
+            contact_length: model.contact_length(),
+            relative_error: None,
+            stage_errors: Vec::new(),
+            time_step: None,
+            separation: None,
+        }
+    }
+
+    /// The channel of `quantity` at `location`.
+    pub fn channel(&self, quantity: Quantity, location: Location) -> Option<&ChannelValue> {
+        self.channels
+            .iter()
+            .find(|c| c.quantity == quantity && c.location == location)
+    }
+
+    /// The RMS of `quantity` at `location`.
+    pub fn rms(&self, quantity: Quantity, location: Location) -> Option<f64> {
+        self.channel(quantity, location).map(|c| c.rms)
+    }
+
+    /// The channel of id `id`.
+    pub fn by_id(&self, id: &str) -> Option<&ChannelValue> {
+        self.channels.iter().find(|c| c.id == id)
+    }
+
+    /// The channels of one quantity, in location order.
+    pub fn of(&self, quantity: Quantity) -> impl Iterator<Item = &ChannelValue> + '_ {
+        self.channels.iter().filter(move |c| c.quantity == quantity)
+    }
+
+    /// The report as one JSON object: what `beamride rms --json` prints and the web page
+    /// exports. Per point `disp`, `vel`, `acc`, `moment`, `rel_disp` (and `max_disp` for time
+    /// runs); per brace and tyre the static load, RMS, peak and sign-change probability; and
+    /// every channel by id.
+    pub fn to_json(&self, scenario: &Scenario) -> serde_json::Value {
+        use serde_json::{Map, Value, json};
+        let points: Vec<Value> = self
+            .points
+            .iter()
+            .enumerate()
+            .map(|(i, p)| {
+                let mut o = Map::new();
+                o.insert("name".into(), json!(p.name));
+                o.insert("x".into(), json!(p.x));
+                for c in self
+                    .channels
+                    .iter()
+                    .filter(|c| c.location == Location::Point(i))
+                {
+                    o.insert(c.quantity.key().into(), json!(c.rms));
+                    if c.quantity == Quantity::Displacement
+                        && let Some(peak) = c.peak
+                    {
+                        o.insert("max_disp".into(), json!(peak));
+                    }
+                }
+                Value::Object(o)
+            })
+            .collect();
+        let forces = |quantity: Quantity| -> Vec<Value> {
+            self.of(quantity)
+                .map(|c| {
+                    let mut o = Map::new();
+                    o.insert("name".into(), json!(c.label.trim_end_matches(" force")));
+                    o.insert("static_load".into(), json!(c.static_value));
+                    o.insert("rms".into(), json!(c.rms));
+                    if let Some(p) = c.peak {
+                        o.insert("peak".into(), json!(p));
+                    }
+                    o.insert(
+                        "separation_probability".into(),
+                        json!(c.sign_change_probability()),
+                    );
+                    Value::Object(o)
+                })
+                .collect()
+        };
+        json!({
+            "scenario": scenario,
+            "method": self.method,
+            "points": points,
+            "braces": forces(Quantity::BraceForce),
+            "tyres": forces(Quantity::TyreForce),
+            "channels": self.channels,
+            "contact_length": self.contact_length,
+            "relative_error": self.relative_error,
+            "stage_errors": self.stage_errors,
+            "time_step": self.time_step,
+            "separation": self.separation,
+        })
+    }
+}
+
+/// The stationary RMS report of a model.
+pub fn spectral_report(model: &Model) -> Result<Report, ScenarioError> {
+    let solver = SpectralSolver::new(&model.structure)?;
+    spectral_report_with(model, &solver)
+}
+
+/// As [`spectral_report`] with a solver already built for the model's structure (cheap when
+/// only the road input — speed, grade, band, contact length — changed).
+pub fn spectral_report_with(
+    model: &Model,
+    solver: &SpectralSolver,
+) -> Result<Report, ScenarioError> {
+    let channels = model.channels();
+    let statics = Statics::solve(&model.structure)?;
+    let stages = channels.iter().map(|c| c.stage).max().map_or(0, |s| s + 1);
+    let by_stage: Vec<Vec<&crate::physics::model::dofs::Functional>> = (0..stages)
+        .map(|s| {
+            channels
+                .iter()
+                .filter(|c| c.stage == s)
+                .map(|c| &c.functional)
+                .collect()
+        })
+        .collect();
+    let slices: Vec<&[&crate::physics::model::dofs::Functional]> =
+        by_stage.iter().map(Vec::as_slice).collect();
+    let results = solver.variances_in_stages(&model.input, &slices, DEFAULT_TOLERANCE);
+    // Back into channel order.
+    let mut next = vec![0; stages];
+    let rms: Vec<f64> = channels
+        .iter()
+        .map(|c| {
+            let v = results[c.stage].variances[next[c.stage]];
+            next[c.stage] += 1;
+            v.sqrt()
+        })
+        .collect();
+    let mut report = Report::assemble(Method::Spectral, model, &channels, &statics, &rms, None);
+    report.relative_error = results.first().map(|r| r.relative_error);
+    report.stage_errors = results.iter().map(|r| r.relative_error).collect();
+    Ok(report)
+}
+
+/// A Newmark time run: `warm_up` s to let the start-up die out, then `duration` s measured.
+///
+/// The road realisation is periodic with period `max(v·duration, 10/nmin)`, so a measured run
+/// of at least 10/nmin covers exactly one period: its RMS is then the exact time average over
+/// that realisation, free of the statistical scatter of a partial record. The step is adjusted
+/// (downwards, by less than one part in the step count) so that a whole number of steps fills
+/// the duration.
+pub fn newmark_report(model: &Model) -> Result<Report, ScenarioError> {
+    let s = &model.scenario;
+    let road = RoadProfile::generate(&s.road, s.run.speed * s.run.duration);
+    newmark_report_on(model, &road)
+}
+
+/// As [`newmark_report`] on a given road.
+pub fn newmark_report_on(model: &Model, road: &RoadProfile) -> Result<Report, ScenarioError> {
+    let s = &model.scenario;
+    let grid = TimeGrid::of(s);
+    let channels = model.channels();
+    let start = grid.start_position(s.run.speed);
+    let mut sim = Simulation::new(&model.structure, &model.input, grid.dt, road, start)?;
+    for _ in 0..grid.warm_steps {
+        sim.step(road);
+    }
+    sim.reset_separation();
+    let t0 = sim.time();
+    let mut stats = vec![RunningStats::default(); channels.len()];
+    for _ in 0..grid.steps {
+        sim.step(road);
+        for (st, c) in stats.iter_mut().zip(&channels) {
+            st.push(sim.observe(&c.functional));
+        }
+    }
+    let statics = Statics::solve(&model.structure)?;
+    let rms: Vec<f64> = stats.iter().map(RunningStats::rms).collect();
+    let peaks: Vec<f64> = stats.iter().map(|s| s.max_abs).collect();
+    let mut report = Report::assemble(
+        Method::Newmark,
+        model,
+        &channels,
+        &statics,
+        &rms,
+        Some(&peaks),
+    );
+    report.time_step = Some(grid.dt);
+    report.separation = Some(SeparationReport::new(sim.separation(), grid.steps, t0));
+    Ok(report)
+}
+
+/// Either report.
+pub fn report(model: &Model, method: Method) -> Result<Report, ScenarioError> {
+    match method {
+        Method::Spectral => spectral_report(model),
+        Method::Newmark => newmark_report(model),
+    }
+}
