@@ -15,15 +15,7 @@ use super::quantity::heading;
 /// How the readouts write a value of `quantity` given in SI units, in the unit shown
 /// ([`Quantity::display`]: mm for displacements).
 pub fn value_text(quantity: Quantity, si: f64) -> String {
-    let v = quantity.display().0 * si;
-    match quantity {
-        Quantity::Displacement | Quantity::RelativeDisplacement => format!("{v:.4}"),
-        Quantity::Velocity => format!("{v:.5}"),
-        Quantity::Acceleration => format!("{v:.4}"),
-        Quantity::BendingMoment | Quantity::BraceForce | Quantity::TyreForce => {
-            format!("{v:.0}")
-        }
-    }
+    quantity.format(si)
 }
 
 /// How the table writes an RMS displacement (m → mm).
@@ -80,13 +72,8 @@ impl Readouts {
                         .filter(|(c, _)| c.location == Location::Point(i));
                     for (c, run) in at_point {
                         let q = c.quantity;
-                        let row = ui.label(format!("  {}", heading(q)));
-                        if q == Quantity::RelativeDisplacement {
-                            row.on_hover_text(
-                                "The beam's deflection relative to the truck bed under the \
-                                 point: the bending a viewer riding on the truck sees",
-                            );
-                        }
+                        ui.label(format!("  {}", heading(q)))
+                            .on_hover_text(q.description());
                         ui.label(value_text(q, run.rms()));
                         ui.label(RichText::new(value_text(q, c.rms)).strong());
                         ui.end_row();

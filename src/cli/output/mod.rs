@@ -55,32 +55,25 @@ pub fn report_table(s: &Scenario, r: &Report) -> String {
         s.vehicle.axles.len()
     );
     let timed = r.method == Method::Newmark;
-    line!(
-        "{:<8} {:>8} {:>12} {:>12} {:>12} {:>12} {:>14}{}",
-        "point",
-        "x [m]",
-        "disp [mm]",
-        "vel [m/s]",
-        "acc [m/s²]",
-        "moment [N·m]",
-        "rel disp [mm]",
-        if timed { "   max disp [mm]" } else { "" }
-    );
+    // One column per point quantity the report carries, in the order of `Quantity::ALL`.
+    let columns: Vec<Quantity> = Quantity::ALL
+        .into_iter()
+        .filter(|q| q.at_point() && r.of(*q).next().is_some())
+        .collect();
+    part!("{:<8} {:>8}", "point", "x [m]");
+    for q in &columns {
+        part!(" {:>14}", format!("{} [{}]", q.key(), q.display().1));
+    }
+    line!("{}", if timed { "   max disp [mm]" } else { "" });
     for (i, p) in r.points.iter().enumerate() {
         let at = Location::Point(i);
-        let rms = |q| r.rms(q, at).unwrap_or(f64::NAN);
-        part!(
-            "{:<8} {:>8.3} {:>12.4} {:>12.5} {:>12.4} {:>12.1} {:>14.5}",
-            p.name,
-            p.x,
-            1e3 * rms(Quantity::Displacement),
-            rms(Quantity::Velocity),
-            rms(Quantity::Acceleration),
-            rms(Quantity::BendingMoment),
-            1e3 * rms(Quantity::RelativeDisplacement)
-        );
+        part!("{:<8} {:>8.3}", p.name, p.x);
+        for &q in &columns {
+            let v = r.rms(q, at).map_or_else(|| "-".to_owned(), |v| q.format(v));
+            part!(" {v:>14}");
+        }
         match r.channel(Quantity::Displacement, at).and_then(|c| c.peak) {
-            Some(m) => line!(" {:>15.4}", 1e3 * m),
+            Some(m) => line!(" {:>15}", Quantity::Displacement.format(m)),
             None => line!(),
         }
     }

@@ -97,6 +97,45 @@ impl Quantity {
         }
     }
 
+    /// Decimals a reader is shown in the [`Quantity::display`] unit (0.1 µm, 0.01 mm/s,
+    /// 0.1 mm/s², 1 N·m, 1 N).
+    pub fn decimals(self) -> usize {
+        match self {
+            Self::Displacement | Self::RelativeDisplacement | Self::Acceleration => 4,
+            Self::Velocity => 5,
+            Self::BendingMoment | Self::BraceForce | Self::TyreForce => 0,
+        }
+    }
+
+    /// `si` (in [`Quantity::unit`]) as a reader is shown it: in the display unit, with
+    /// [`Quantity::decimals`] decimals.
+    pub fn format(self, si: f64) -> String {
+        let (scale, _) = self.display();
+        format!("{:.*}", self.decimals(), scale * si)
+    }
+
+    /// What it means, in a sentence (a tooltip, a table note).
+    pub fn description(self) -> &'static str {
+        match self {
+            Self::Displacement => {
+                "The beam's absolute vertical motion about static equilibrium: mostly the truck's \
+                 body bouncing and pitching"
+            }
+            Self::Velocity => "The rate of the beam's absolute vertical motion",
+            Self::Acceleration => "The beam's absolute vertical acceleration",
+            Self::BendingMoment => {
+                "The dynamic bending moment in the beam's section (sagging positive), from the \
+                 equilibrium of the beam beyond it"
+            }
+            Self::RelativeDisplacement => {
+                "The beam's deflection relative to the truck bed under the point: the bending \
+                 (and brace compression) a viewer riding on the truck sees"
+            }
+            Self::BraceForce => "The dynamic compression of a brace (positive: pushes the beam up)",
+            Self::TyreForce => "The dynamic road load on a tyre (positive: the road pushes up)",
+        }
+    }
+
     /// Whether it is a quantity of a beam point (else of a brace or an axle).
     pub fn at_point(self) -> bool {
         !matches!(self, Self::BraceForce | Self::TyreForce)
