@@ -159,7 +159,7 @@ try {
     name: "braces set apart, patch length, dotted field",
     fragment: "#k1=2e6&k2=5e8&lc=0.3&vehicle.front.tyre_stiffness=4e6&seed=7",
     expect: (s) => s.braces.front.stiffness === 2e6 && s.braces.rear.stiffness === 5e8 &&
-      s.contact.length === 0.3 && s.vehicle.front.tyre_stiffness === 4e6 && s.road.seed === 7,
+      s.contact.length === 0.3 && s.vehicle.axles[0].tyre_stiffness === 4e6 && s.road.seed === 7,
   });
   await runCase(browser, base, {
     name: "design chart tab (sweep spread over frames)", fragment: "#tab=design&speed=15",

@@ -51,7 +51,7 @@ pub fn run(a: &RoadArgs) -> anyhow::Result<()> {
     }
     let r = road.summary();
     if a.json {
-        return output::print_json(&serde_json::to_value(&r)?);
+        return output::print_json(&r);
     }
     output::emit(&format!(
         "road grade {} seed {}, band {}..{} cycles/m\nperiod {:.3} m on {} grid points ({:.4} m \

@@ -23,8 +23,8 @@ pub fn emit(text: &str) {
     }
 }
 
-/// Prints one JSON value on one line.
-pub fn print_json(value: &serde_json::Value) -> anyhow::Result<()> {
+/// Prints one JSON value on one line (a struct's fields in their declared order).
+pub fn print_json(value: &impl serde::Serialize) -> anyhow::Result<()> {
     emit(&format!("{}\n", serde_json::to_string(value)?));
     Ok(())
 }
