@@ -2,6 +2,7 @@
 //! scenario, and the live physics follows.
 #![allow(clippy::unwrap_used)]
 
+use beamride::app::state::Viewpoint;
 use beamride::app::{BeamrideApp, State};
 use beamride::physics::{ContactModel, RoadProfile, Scenario};
 use egui::accesskit::Role;
@@ -120,10 +121,39 @@ fn obstacle_and_playback_controls() {
     let t1 = h.state().live.sim().time();
     h.run_steps(5);
     assert_eq!(h.state().live.sim().time(), t1, "paused");
-    h.get_by_role_and_label(Role::Slider, "exaggeration [×]")
+    h.get_by_role_and_label(Role::Slider, "motion exaggeration [×]")
         .set_value_accesskit(100.0);
     h.run_steps(2);
     assert!((h.state().state.playback.exaggeration - 100.0).abs() < 1e-9);
+}
+
+#[test]
+fn bending_exaggeration_and_viewpoint_controls() {
+    let mut h = harness(BeamrideApp::new(State::default()));
+    assert_eq!(h.state().state.playback.bending_exaggeration, None);
+    h.get_by_role_and_label(Role::Slider, "bending exaggeration [×]")
+        .set_value_accesskit(2000.0);
+    h.run_steps(2);
+    let set = h.state().state.playback.bending_exaggeration.unwrap();
+    assert!((set - 2000.0).abs() < 1e-6, "{set}");
+    // Back to automatic.
+    h.get_by_label("automatic bending exaggeration").click();
+    h.run_steps(2);
+    assert_eq!(h.state().state.playback.bending_exaggeration, None);
+    // Unticking keeps the automatic value, now as a set one.
+    h.get_by_label("automatic bending exaggeration").click();
+    h.run_steps(2);
+    let auto = h.state().live.beam_samples().auto_bending();
+    assert_eq!(h.state().state.playback.bending_exaggeration, Some(auto));
+
+    h.get_by_role_and_label(Role::RadioButton, "ride with the truck")
+        .click();
+    h.run_steps(2);
+    assert_eq!(h.state().state.playback.viewpoint, Viewpoint::Truck);
+    h.get_by_role_and_label(Role::RadioButton, "from the roadside")
+        .click();
+    h.run_steps(2);
+    assert_eq!(h.state().state.playback.viewpoint, Viewpoint::Roadside);
 }
 
 #[test]

@@ -89,6 +89,50 @@ fn axle_and_point_lists_round_trip() {
     assert_eq!(legacy, expected);
 }
 
+/// A trip (issue 9) travels in a link by its TOML names: its duration or distance, and its
+/// thresholds by list index; it round-trips, and a bad one names the field.
+#[test]
+fn a_trip_round_trips() {
+    let state = from_fragment(
+        "#trip.duration=7200&trip.thresholds.0.channel=p3.moment&trip.thresholds.0.level=9000",
+    )
+    .unwrap();
+    let s = &state.scenario;
+    assert_eq!(s.trip.duration, Some(7200.0));
+    assert_eq!(s.trip_duration(), 7200.0);
+    assert_eq!(s.trip.thresholds.len(), 1);
+    assert_eq!(s.trip.thresholds[0].channel, "p3.moment");
+    assert_eq!(s.trip.thresholds[0].level, 9000.0);
+    let frag = to_fragment(&state);
+    assert!(frag.contains("trip.duration=7200"), "{frag}");
+    assert_eq!(
+        from_fragment(&frag).unwrap().scenario,
+        state.scenario,
+        "{frag}"
+    );
+
+    let mut by_distance = State::default();
+    by_distance.scenario.trip.distance = Some(300e3);
+    let frag = to_fragment(&by_distance);
+    assert_eq!(
+        from_fragment(&frag).unwrap().scenario,
+        by_distance.scenario,
+        "{frag}"
+    );
+
+    for (bad, culprit) in [
+        ("#trip.duration=-5", "trip.duration"),
+        ("#trip.duration=60&trip.distance=1000", "trip.distance"),
+        (
+            "#trip.thresholds.0.channel=p3.moment&trip.thresholds.0.level=0",
+            "level",
+        ),
+    ] {
+        let message = from_fragment(bad).unwrap_err().to_string();
+        assert!(message.contains(culprit), "{bad}: {message}");
+    }
+}
+
 #[test]
 fn bad_fragments_are_errors_not_panics() {
     for bad in [

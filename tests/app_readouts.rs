@@ -140,3 +140,81 @@ fn exported_state_has_the_cli_shape() {
     let toml = beamride::app::exported_toml();
     assert_eq!(Scenario::from_toml(&toml).unwrap(), *live.scenario());
 }
+
+/// The running RMS of every point quantity over the exact one, `(channel id, ratio)`.
+fn running_over_exact(h: &Harness<'_, BeamrideApp>) -> Vec<(String, f64)> {
+    let live = &h.state().live;
+    live.report()
+        .channels
+        .iter()
+        .filter(|c| c.quantity.at_point() && c.rms > 0.0)
+        .map(|c| {
+            let run = live.running_rms(c.quantity, c.location).unwrap();
+            (c.id.clone(), run / c.rms)
+        })
+        .collect()
+}
+
+/// Plays `fragment` for 3 s, applies `change` mid-run, plays 8 s more: the run restarts
+/// settled on the road where the truck is, the readouts say so, and the time run's RMS stays
+/// within a small factor of the exact one (continuing the soft braces' motion on stiff ones
+/// read an acceleration of 1828 m/s² against an exact 1.73).
+fn change_mid_run(fragment: &str, change: impl FnOnce(&mut Harness<'static, BeamrideApp>)) {
+    let mut h = harness(BeamrideApp::from_fragment(fragment));
+    h.run_steps(180);
+    let before = h.state().live.sim().rear_position();
+    assert!(before > 25.0, "{before}");
+    change(&mut h);
+    h.run_steps(2);
+    let restart = h.state().live.last_restart().cloned().unwrap();
+    assert!(restart.position >= before, "{restart:?} before {before}");
+    assert!(h.state().live.sim().rear_position() >= before);
+    h.get_by_label_contains("The run restarted at");
+    h.get_by_label_contains(&restart.cause);
+    h.run_steps(480);
+    let live = &h.state().live;
+    assert!(live.running_seconds() > 7.9, "{}", live.running_seconds());
+    let ratios = running_over_exact(&h);
+    println!(
+        "{fragment}: restarted ({}); time run / exact: {ratios:?}",
+        restart.cause
+    );
+    for (id, r) in &ratios {
+        assert!((0.4..2.5).contains(r), "{id}: time run / exact = {r}");
+    }
+    let acc = live
+        .running_rms(Quantity::Acceleration, Location::Point(0))
+        .unwrap();
+    let exact = live
+        .report()
+        .rms(Quantity::Acceleration, Location::Point(0))
+        .unwrap();
+    assert!(acc < 2.5 * exact, "{acc} against {exact}");
+}
+
+#[test]
+fn a_stiffness_change_mid_run_restarts_the_motion() {
+    change_mid_run("k=1e5", |h| {
+        h.get_by_role_and_label(Role::Slider, "brace stiffness [N/m]")
+            .set_value_accesskit(1e8);
+    });
+}
+
+#[test]
+fn reset_to_paper_mid_run_restarts_the_motion() {
+    change_mid_run("k=1e5&speed=20", |h| {
+        h.get_by_label("Reset to paper").click()
+    });
+}
+
+/// A change of the road input (speed) keeps the structure: the motion carries on, no restart.
+#[test]
+fn a_speed_change_carries_the_motion_on() {
+    let mut h = harness(BeamrideApp::new(State::default()));
+    h.run_steps(60);
+    h.get_by_role_and_label(Role::Slider, "speed [m/s]")
+        .set_value_accesskit(15.0);
+    h.run_steps(2);
+    assert!(h.state().live.last_restart().is_none());
+    assert!(h.state().live.sim().time() > 0.9);
+}

@@ -184,8 +184,13 @@ fn road_json_identifies_the_realisation_and_its_csv_has_its_statistics() {
     // Grade D is two classes rougher than B: 4² in Gd(n0), so 4 in RMS height.
     let ratio = grade["rms_height_m"].as_f64().unwrap() / rms;
     assert!((ratio - 4.0).abs() < 1e-9, "{ratio}");
-    // The shortest period is 10/nmin; a longer one is asked for with --length.
-    assert!((b["period_m"].as_f64().unwrap() - 10.0 / 0.011).abs() < 1e-6);
+    // By default the road of the time runs, period speed × duration (10 × 200 m); --length 0
+    // gives the shortest, 10/nmin (the web app's); a longer one is asked for with --length.
+    assert!((b["period_m"].as_f64().unwrap() - 2000.0).abs() < 1e-6);
+    let shortest = json(&["road", "--json", "--length", "0"]);
+    assert!((shortest["period_m"].as_f64().unwrap() - 10.0 / 0.011).abs() < 1e-6);
+    let slow = json(&["road", "--json", "--speed", "0.5"]);
+    assert_eq!(slow["digest"], shortest["digest"]);
     let long = json(&["road", "--json", "--length", "5000"]);
     assert!(long["period_m"].as_f64().unwrap() >= 5000.0);
 

@@ -252,9 +252,12 @@ fn json_cases() -> Vec<JsonCase> {
                 "3e6",
             ]),
         },
+        // The fixture is the shortest road (period 10/nmin), which `road` printed by default
+        // then; its default is now the time runs' road (one road per scenario, issue 9), and
+        // the shortest is asked for with `--length 0`. Same road, same values.
         JsonCase {
             name: "road_default",
-            args: args(&["road", "--json"]),
+            args: args(&["road", "--json", "--length", "0"]),
         },
         JsonCase {
             name: "road_seed7_grade_d",

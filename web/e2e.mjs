@@ -74,12 +74,12 @@ function colourCount(png) {
   return seen.size;
 }
 
-/** What the native binary prints for `command --json --scenario FILE` with the app's TOML. */
-function native(command, toml) {
+/** What the native binary prints for `command …extra --json --scenario FILE` with the app's TOML. */
+function native(command, toml, ...extra) {
   const dir = mkdtempSync(join(tmpdir(), "beamride-e2e-"));
   const file = join(dir, "scenario.toml");
   writeFileSync(file, toml);
-  return execFileSync(bin, [command, "--json", "--scenario", file], { encoding: "utf8" }).trim();
+  return execFileSync(bin, [command, ...extra, "--json", "--scenario", file], { encoding: "utf8" }).trim();
 }
 
 async function runCase(browser, base, { name, fragment, expect, screenshot, then }) {
@@ -113,7 +113,7 @@ async function runCase(browser, base, { name, fragment, expect, screenshot, then
     const diffs = differences(expect(state.scenario), true);
     check(diffs.length === 0, `scenario as expected ${diffs.join("; ")}`);
   }
-  const nativeRoad = native("road", toml);
+  const nativeRoad = native("road", toml, "--length", "0");
   const road = await page.evaluate(() => window.beamride.beamride_road());
   check(road === nativeRoad,
     `road equals native \`beamride road --json\` exactly (digest ${JSON.parse(nativeRoad).digest})` +

@@ -5,8 +5,9 @@ use egui::{Slider, Ui};
 
 use crate::physics::{ContactModel, MAX_ELEMENTS, Obstacle, RoadClass, Scenario};
 
+use super::bending::{BENDING_RANGE, BENDING_TARGET};
 use super::live::Live;
-use super::state::State;
+use super::state::{State, Viewpoint};
 use super::sweep::{SPEED_RANGE, STIFFNESS_RANGE};
 
 /// Largest contact length a slider offers, m (further capped by the tyre's `2·γ·R`).
@@ -59,7 +60,7 @@ impl Controls {
             }
         });
         ui.separator();
-        playback_ui(ui, state, &mut requests);
+        playback_ui(ui, state, live, &mut requests);
         egui::CollapsingHeader::new("Vehicle and road")
             .default_open(true)
             .show(ui, |ui| drive_ui(ui, &mut state.scenario));
@@ -76,7 +77,7 @@ impl Controls {
     }
 }
 
-fn playback_ui(ui: &mut Ui, state: &mut State, requests: &mut Requests) {
+fn playback_ui(ui: &mut Ui, state: &mut State, live: &Live, requests: &mut Requests) {
     let p = &mut state.playback;
     ui.horizontal(|ui| {
         let label = if p.playing { "Pause" } else { "Play" };
@@ -104,12 +105,53 @@ fn playback_ui(ui: &mut Ui, state: &mut State, requests: &mut Requests) {
     ui.add(
         Slider::new(&mut p.exaggeration, 1.0..=500.0)
             .logarithmic(true)
-            .text("exaggeration [×]"),
+            .text("motion exaggeration [×]"),
     )
     .on_hover_text(
-        "Factor on every drawn vertical motion (road, vehicle, beam). Sizes are to scale; a \
-         bar in the scene shows what 1 cm of motion looks like",
+        "Factor on the drawn rigid motion: the road, the body and axles, the braces and the \
+         beam's motion as a rigid bar on its braces. Sizes are to scale; a bar under the scene \
+         shows what a length of motion looks like",
     );
+    let auto = live.beam_samples().auto_bending();
+    let mut bending = p.bending_exaggeration.unwrap_or(auto);
+    if ui
+        .add(
+            Slider::new(&mut bending, BENDING_RANGE.0..=BENDING_RANGE.1)
+                .logarithmic(true)
+                .text("bending exaggeration [×]"),
+        )
+        .on_hover_text(
+            "Factor on the drawn bending of the beam: its deflection about the straight line \
+             through its points on the braces. The bending is a fraction of a millimetre, the \
+             truck's motion centimetres, so it needs a far larger factor to be seen",
+        )
+        .changed()
+    {
+        p.bending_exaggeration = Some(bending);
+    }
+    let mut automatic = p.bending_exaggeration.is_none();
+    if ui
+        .checkbox(&mut automatic, "automatic bending exaggeration")
+        .on_hover_text(format!(
+            "Draw the largest bending's RMS (from the spectral solver) at {:.1} % of the beam's \
+             length: its peaks at a few per cent (now ×{auto:.0})",
+            100.0 * BENDING_TARGET
+        ))
+        .changed()
+    {
+        p.bending_exaggeration = (!automatic).then_some(auto);
+    }
+    ui.horizontal(|ui| {
+        ui.label("view")
+            .on_hover_text("Where the scene is seen from");
+        ui.radio_value(&mut p.viewpoint, Viewpoint::Roadside, "from the roadside")
+            .on_hover_text("Every motion as it is: the truck bounces over the road");
+        ui.radio_value(&mut p.viewpoint, Viewpoint::Truck, "ride with the truck")
+            .on_hover_text(
+                "Every motion relative to the truck bed: the truck stands still, the road moves \
+                 under it and the beam bends on its braces",
+            );
+    });
 }
 
 fn drive_ui(ui: &mut Ui, s: &mut Scenario) {
@@ -206,7 +248,7 @@ fn beam_ui(ui: &mut Ui, s: &mut Scenario) {
     )
     .on_hover_text(
         "Hermite-cubic beam elements (paper: 4). More elements resolve higher beam modes; a \
-             change restarts the motion from rest",
+             change restarts the motion, settled on the road where the truck is",
     );
     ui.label(format!(
         "L = {} m, EI = {:.2e} N·m², ρA = {} kg/m",

@@ -1,12 +1,15 @@
 //! Drawing the truck, braces, beam and road with egui's painter, through one named transform
 //! `screen_from_world` (world: metres, `x` ahead of the body's centre of mass, `y` up; screen:
-//! points, `y` down). Vertical motions are multiplied by the exaggeration factor; the geometry is
-//! drawn to scale.
+//! points, `y` down). Vertical motions are multiplied by the exaggeration factors of a [`Look`]
+//! (one for the rigid motion, one for the beam's bending), measured from the road or from the
+//! truck bed ([`Viewpoint`]); the geometry is drawn to scale.
 
 use egui::emath::RectTransform;
 use egui::{Color32, Painter, Pos2, Rect, Shape, Stroke, pos2, vec2};
 
 use crate::physics::Model;
+
+use super::bending::{RigidLine, SAMPLES_PER_ELEMENT};
 
 /// Height of the axle centres at rest: the tyre radius, m.
 fn axle_height(model: &Model) -> f64 {
@@ -24,8 +27,6 @@ const BEAM_DEPTH: f64 = 0.2;
 const REAR_OVERHANG: f64 = 1.0;
 /// The cab: start ahead of the centre of mass, length and height, m.
 const CAB: (f64, f64, f64) = (3.55, 1.4, 2.9);
-/// Beam samples per element for the Hermite curve.
-const SAMPLES_PER_ELEMENT: usize = 16;
 
 /// The world window the scene shows, m: `x` from, `x` to, `y` from, `y` to.
 pub const WORLD: [f64; 4] = [-6.4, 5.6, -0.7, 3.2];
@@ -129,6 +130,141 @@ pub fn damper(painter: &Painter, a: Pos2, b: Pos2, half_width: f32, stroke: Stro
     painter.line_segment([mid, b], stroke);
 }
 
+/// Where the scene is seen from.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum Viewpoint {
+    /// Standing by the road: every motion drawn as it is.
+    #[default]
+    Roadside,
+    /// Riding on the truck: every motion drawn relative to the truck bed (the body's bounce
+    /// and pitch taken out), so the road moves and the beam bends on a still truck.
+    Truck,
+}
+
+impl Viewpoint {
+    /// Its name in a link (`view=truck`).
+    pub fn key(self) -> &'static str {
+        match self {
+            Self::Roadside => "roadside",
+            Self::Truck => "truck",
+        }
+    }
+
+    /// The viewpoint named `key` in a link.
+    pub fn of_key(key: &str) -> Option<Self> {
+        [Self::Roadside, Self::Truck]
+            .into_iter()
+            .find(|v| v.key() == key)
+    }
+}
+
+/// How the motions are drawn: two exaggerations and a viewpoint.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Look {
+    /// Factor on the rigid motion: road, body, axles, braces, and the beam's rigid motion on
+    /// its braces ([`RigidLine`]).
+    pub rigid: f64,
+    /// Factor on the beam's elastic deflection about its rigid line.
+    pub bending: f64,
+    /// Where the scene is seen from.
+    pub viewpoint: Viewpoint,
+}
+
+impl Look {
+    /// Every motion times `factor`, seen from the roadside.
+    pub fn uniform(factor: f64) -> Self {
+        Self {
+            rigid: factor,
+            bending: factor,
+            viewpoint: Viewpoint::Roadside,
+        }
+    }
+}
+
+/// The motion every drawn motion is measured from: the truck bed's (bounce and pitch of the
+/// body) when riding with the truck, else none.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct Reference {
+    /// Bounce of the reference, m.
+    pub bounce: f64,
+    /// Pitch of the reference, rad (nose up).
+    pub pitch: f64,
+}
+
+impl Reference {
+    /// The reference of `viewpoint` for the displacement `z` of `model`.
+    pub fn of(model: &Model, z: &[f64], viewpoint: Viewpoint) -> Self {
+        match viewpoint {
+            Viewpoint::Roadside => Self::default(),
+            Viewpoint::Truck => {
+                let d = &model.structure.dofs;
+                let at = |i: usize| z.get(i).copied().unwrap_or(0.0);
+                Self {
+                    bounce: at(d.body_bounce),
+                    pitch: at(d.body_pitch),
+                }
+            }
+        }
+    }
+
+    /// Its vertical motion `d` m ahead of the body's centre of mass, m.
+    pub fn at(&self, d: f64) -> f64 {
+        self.bounce + d * self.pitch
+    }
+}
+
+/// The beam coloured by its bending moment: the moment at sample positions and the colour
+/// scale.
+#[derive(Clone, Copy, Debug)]
+pub struct MomentColours<'a> {
+    /// Sample positions along the beam, m from its left end, ascending.
+    pub xs: &'a [f64],
+    /// The bending moment at each of `xs`, N·m.
+    pub values: &'a [f64],
+    /// Half the span of the colour scale, N·m (±scale are its ends).
+    pub scale: f64,
+}
+
+/// The colour of a bending moment `t` in units of the colour scale's half span (clamped to
+/// ±1): hogging blue, none pale, sagging orange-red.
+pub fn moment_colour(t: f64) -> Color32 {
+    let t = if t.is_finite() {
+        t.clamp(-1.0, 1.0)
+    } else {
+        0.0
+    };
+    let zero = [236.0, 222.0, 196.0];
+    let end = if t < 0.0 {
+        [50.0, 80.0, 175.0]
+    } else {
+        [205.0, 65.0, 20.0]
+    };
+    let a = t.abs();
+    let c = |k: usize| (zero[k] + a * (end[k] - zero[k])).round() as u8;
+    Color32::from_rgb(c(0), c(1), c(2))
+}
+
+/// The colour of a brace carrying `load` N of compression (static + dynamic) against a static
+/// load `statics`: red in tension, else from light (unloaded) to dark blue (twice the static
+/// load or more).
+pub fn brace_colour(load: f64, statics: f64) -> Color32 {
+    if load < 0.0 {
+        return TENSION;
+    }
+    let t = if statics > 0.0 {
+        (load / (2.0 * statics)).clamp(0.0, 1.0)
+    } else {
+        1.0
+    };
+    let (light, dark) = ([150.0, 190.0, 240.0], [15.0, 45.0, 140.0]);
+    let c = |k: usize| (light[k] + t * (dark[k] - light[k])).round() as u8;
+    Color32::from_rgb(c(0), c(1), c(2))
+}
+
+/// The colour of a tyre off the road or a brace in tension.
+pub const TENSION: Color32 = Color32::from_rgb(230, 40, 40);
+
 /// What moves: the dynamic displacement `Z` (m, rad), the road height under each tyre (m), and
 /// whether each tyre is off the road and each brace slack. Missing entries count as 0 (or
 /// false).
@@ -141,6 +277,11 @@ pub struct Pose<'a> {
     pub tyre_off: Vec<bool>,
     /// Each brace in tension, front first.
     pub brace_slack: Vec<bool>,
+    /// Each brace's compression, static + dynamic, with its static part, N, front first
+    /// (empty: the braces are not coloured by their force).
+    pub brace_load: Vec<(f64, f64)>,
+    /// The beam coloured by its bending moment (none: plain).
+    pub moment: Option<MomentColours<'a>>,
 }
 
 impl Pose<'_> {
@@ -151,26 +292,88 @@ impl Pose<'_> {
             road_under: Vec::new(),
             tyre_off: Vec::new(),
             brace_slack: Vec::new(),
+            brace_load: Vec::new(),
+            moment: None,
         }
     }
 }
 
-/// Draws the vehicle (every axle), braces and beam of `model` in `pose`, vertical motions times
-/// `ex`, with the observation points in their colours.
+/// Where the beam was drawn, screen points (what a test can measure of the picture).
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct Drawn {
+    /// The beam's underside, left end to right end.
+    pub beam: Vec<Pos2>,
+    /// Where each brace holds the beam, front first.
+    pub braces: Vec<Pos2>,
+}
+
+/// A text to place in a drawing: where it may go, in order of preference (a point and the
+/// text's corner or edge at it).
+#[derive(Clone, Debug)]
+pub struct Label {
+    /// The text.
+    pub text: String,
+    /// Font size, points.
+    pub size: f32,
+    /// Colour.
+    pub colour: Color32,
+    /// The places it may go, best first.
+    pub at: Vec<(Pos2, egui::Align2)>,
+}
+
+/// The texts of a drawing, placed so that none covers another: each goes to the first of its
+/// places that is inside the bounds and clear of those placed before it, or is left out.
+#[derive(Clone, Debug, Default)]
+pub struct Labels(Vec<Label>);
+
+impl Labels {
+    /// Adds a label, after (below in priority) those already added.
+    pub fn push(&mut self, label: Label) {
+        self.0.push(label);
+    }
+
+    /// Paints the labels inside `bounds`, in the order they were added.
+    pub fn paint(self, painter: &Painter, bounds: Rect) {
+        let mut placed: Vec<Rect> = Vec::with_capacity(self.0.len());
+        for label in self.0 {
+            let font = egui::FontId::proportional(label.size);
+            let galley = painter.layout_no_wrap(label.text, font, label.colour);
+            let size = galley.size();
+            let spot = label
+                .at
+                .iter()
+                .map(|(p, a)| a.anchor_size(*p, size))
+                .find(|r| {
+                    bounds.contains_rect(*r) && placed.iter().all(|q| !q.expand(1.0).intersects(*r))
+                });
+            if let Some(r) = spot {
+                painter.galley(r.min, galley, label.colour);
+                placed.push(r);
+            }
+        }
+    }
+}
+
+/// Draws the vehicle (every axle), braces and beam of `model` in `pose` as `look` says, with
+/// the observation points in their colours; their names and the braces' loads go into
+/// `labels`, for the caller to paint with its own (so that none covers another).
 pub fn vehicle(
     painter: &Painter,
     screen_from_world: &RectTransform,
     model: &Model,
     pose: &Pose<'_>,
-    ex: f64,
-) {
+    look: &Look,
+    labels: &mut Labels,
+) -> Drawn {
     let to = |x: f64, y: f64| screen_from_world.transform_pos(world(x, y));
     let px_per_m = screen_from_world.scale().x.abs();
     let structure = &model.structure;
     let dofs = &structure.dofs;
     let z = |i: usize| pose.z.get(i).copied().unwrap_or(0.0);
+    let reference = Reference::of(model, pose.z, look.viewpoint);
+    let ex = look.rigid;
     let (yv, th) = (z(dofs.body_bounce), z(dofs.body_pitch));
-    let body_at = |d: f64| ex * (yv + d * th);
+    let body_at = |d: f64| ex * (yv + d * th - reference.at(d));
     let r = axle_height(model);
     // Each axle's position ahead of the centre of mass, front first.
     let axles: Vec<f64> = structure
@@ -230,11 +433,11 @@ pub fn vehicle(
     // Wheels, tyre springs, footprints, suspension.
     let lc = model.contact_length();
     for (w, &x) in axles.iter().enumerate() {
-        let centre_y = r + ex * z(dofs.axle(w));
-        let road_y = ex * pose.road_under.get(w).copied().unwrap_or(0.0);
+        let centre_y = r + ex * (z(dofs.axle(w)) - reference.at(x));
+        let road_y = ex * (pose.road_under.get(w).copied().unwrap_or(0.0) - reference.at(x));
         let centre = to(x, centre_y);
         let tyre_colour = if pose.tyre_off.get(w).copied().unwrap_or(false) {
-            Color32::from_rgb(230, 40, 40)
+            TENSION
         } else {
             ink
         };
@@ -287,7 +490,8 @@ pub fn vehicle(
         );
     }
 
-    // Beam: the Hermite deflection curve.
+    // Beam: its rigid line on the braces times the rigid factor, plus the Hermite curve's
+    // elastic deflection about that line times the bending factor.
     let beam = &structure.beam;
     let offset = beam_offset(model);
     let nb = dofs.beam;
@@ -299,42 +503,73 @@ pub fn vehicle(
             0.0
         }
     };
-    let samples = (SAMPLES_PER_ELEMENT * beam.elements).max(64);
-    let mut top = Vec::with_capacity(samples + 1);
-    let mut bottom = Vec::with_capacity(samples + 1);
-    for i in 0..=samples {
-        let x = beam.length * i as f64 / samples as f64;
-        let y = BEAM_BOTTOM + ex * w_at(x);
+    let line = RigidLine::of(structure);
+    let (w_front, w_rear) = (w_at(line.front), w_at(line.rear));
+    let beam_y = |x: f64| {
+        let rigid = line.at(x, w_front, w_rear);
+        let bed = reference.bounce + structure.bed_offset(x) * reference.pitch;
+        BEAM_BOTTOM + ex * (rigid - bed) + look.bending * (w_at(x) - rigid)
+    };
+    let uniform: Vec<f64>;
+    let xs: &[f64] = match &pose.moment {
+        Some(m) if m.xs.len() >= 2 => m.xs,
+        _ => {
+            let samples = (SAMPLES_PER_ELEMENT * beam.elements).max(64);
+            uniform = (0..=samples)
+                .map(|i| beam.length * i as f64 / samples as f64)
+                .collect();
+            &uniform
+        }
+    };
+    let mut top = Vec::with_capacity(xs.len());
+    let mut bottom = Vec::with_capacity(xs.len());
+    for &x in xs {
+        let y = beam_y(x);
         bottom.push(to(x + offset, y));
         top.push(to(x + offset, y + BEAM_DEPTH));
     }
-    // A filled band between the two curves, as a triangle strip.
+    // A filled band between the two curves, as a triangle strip, coloured by the moment.
     let mut mesh = egui::Mesh::default();
-    let fill = Color32::from_rgb(222, 170, 100);
-    for (t, b) in top.iter().zip(&bottom) {
+    let plain = Color32::from_rgb(222, 170, 100);
+    for (i, (t, b)) in top.iter().zip(&bottom).enumerate() {
+        let fill = match &pose.moment {
+            Some(m) if m.xs.len() == xs.len() => {
+                let v = m.values.get(i).copied().unwrap_or(0.0);
+                moment_colour(v / m.scale.max(f64::MIN_POSITIVE))
+            }
+            _ => plain,
+        };
         mesh.colored_vertex(*t, fill);
         mesh.colored_vertex(*b, fill);
     }
-    for i in 0..samples as u32 {
+    for i in 0..xs.len().saturating_sub(1) as u32 {
         let k = 2 * i;
         mesh.add_triangle(k, k + 1, k + 2);
         mesh.add_triangle(k + 1, k + 3, k + 2);
     }
     painter.add(Shape::mesh(mesh));
     let edge = Stroke::new(1.5, Color32::from_rgb(120, 80, 30));
+    let mut drawn = Drawn {
+        beam: bottom.clone(),
+        braces: Vec::with_capacity(structure.braces.len()),
+    };
     painter.add(Shape::line(top, edge));
     painter.add(Shape::line(bottom, edge));
 
-    // Braces: springs from the deck to the beam.
+    // Braces: springs from the deck to the beam, coloured by their force.
+    let mut brace_labels = Vec::with_capacity(structure.braces.len());
     for (i, b) in structure.braces.iter().enumerate() {
         let d = b.body_offset;
         let xb = b.brace.beam_position;
         let from = to(d, BODY_TOP + body_at(d));
-        let onto = to(xb + offset, BEAM_BOTTOM + ex * w_at(xb));
-        let colour = if pose.brace_slack.get(i).copied().unwrap_or(false) {
-            Color32::from_rgb(230, 40, 40)
-        } else {
-            Color32::from_rgb(30, 90, 200)
+        let onto = to(xb + offset, beam_y(xb));
+        drawn.braces.push(onto);
+        let load = pose.brace_load.get(i).copied();
+        let slack = pose.brace_slack.get(i).copied().unwrap_or(false);
+        let colour = match load {
+            Some((total, statics)) => brace_colour(total, statics),
+            None if slack => TENSION,
+            None => Color32::from_rgb(30, 90, 200),
         };
         spring(
             painter,
@@ -346,60 +581,62 @@ pub fn vehicle(
         );
         painter.circle_filled(from, 3.5, colour);
         painter.circle_filled(onto, 3.5, colour);
-        painter.text(
-            egui::pos2(from.x.max(onto.x), 0.5 * (from.y + onto.y)) + vec2(0.12 * px_per_m, 0.0),
-            egui::Align2::LEFT_CENTER,
-            format!("brace {}", i + 1),
-            egui::FontId::proportional(11.0),
-            colour,
-        );
+        let (text, text_colour) = match load {
+            Some((total, _)) => (
+                format!("brace {}: {:.1} kN", i + 1, 1e-3 * total),
+                if total < 0.0 { TENSION } else { ink },
+            ),
+            None => (format!("brace {}", i + 1), colour),
+        };
+        // Right of the brace, else left of it, else right of it lower down.
+        let mid = 0.5 * (from.y + onto.y);
+        let gap = 0.12 * px_per_m;
+        brace_labels.push(Label {
+            text,
+            size: 11.0,
+            colour: text_colour,
+            at: vec![
+                (
+                    egui::pos2(from.x.max(onto.x) + gap, mid),
+                    egui::Align2::LEFT_CENTER,
+                ),
+                (
+                    egui::pos2(from.x.min(onto.x) - gap, mid),
+                    egui::Align2::RIGHT_CENTER,
+                ),
+                (
+                    egui::pos2(from.x.max(onto.x) + gap, from.y),
+                    egui::Align2::LEFT_BOTTOM,
+                ),
+            ],
+        });
     }
 
     // Observation points.
     for (k, point) in model.points.iter().enumerate() {
         let x = point.x;
         let colour = point_colour(k);
-        let p = to(x + offset, BEAM_BOTTOM + BEAM_DEPTH * 0.5 + ex * w_at(x));
+        let p = to(x + offset, beam_y(x) + BEAM_DEPTH * 0.5);
         painter.circle(p, 5.0, colour, Stroke::new(1.5, Color32::WHITE));
-        painter.text(
-            p + vec2(0.0, -0.1 * px_per_m - 6.0),
-            egui::Align2::CENTER_BOTTOM,
-            &point.name,
-            egui::FontId::proportional(13.0),
+        // Above the beam, else higher, else below it.
+        let above = p + vec2(0.0, -0.1 * px_per_m - 6.0);
+        labels.push(Label {
+            text: point.name.clone(),
+            size: 13.0,
             colour,
-        );
+            at: vec![
+                (above, egui::Align2::CENTER_BOTTOM),
+                (above - vec2(0.0, 14.0), egui::Align2::CENTER_BOTTOM),
+                (
+                    p + vec2(0.0, 0.1 * px_per_m + 8.0),
+                    egui::Align2::CENTER_TOP,
+                ),
+            ],
+        });
     }
-}
-
-/// Draws a horizontal 1 m scale bar and a vertical bar for 1 cm of exaggerated motion at the
-/// bottom left of `rect`.
-pub fn scale_bars(painter: &Painter, screen_from_world: &RectTransform, rect: Rect, ex: f64) {
-    let px_per_m = screen_from_world.scale().x.abs();
-    let ink = Color32::from_gray(30);
-    let base = rect.left_bottom() + vec2(16.0, -14.0);
-    let one_m = px_per_m;
-    painter.line_segment([base, base + vec2(one_m, 0.0)], Stroke::new(3.0, ink));
-    for x in [0.0, one_m] {
-        painter.line_segment(
-            [base + vec2(x, -5.0), base + vec2(x, 5.0)],
-            Stroke::new(1.5, ink),
-        );
+    // The points' names first: they win a place over the braces'.
+    for label in brace_labels {
+        labels.push(label);
     }
-    painter.text(
-        base + vec2(0.5 * one_m, -6.0),
-        egui::Align2::CENTER_BOTTOM,
-        "1 m",
-        egui::FontId::proportional(12.0),
-        ink,
-    );
-    let cm = (0.01 * ex) as f32 * px_per_m;
-    let vx = base + vec2(one_m + 30.0, 0.0);
-    painter.line_segment([vx, vx - vec2(0.0, cm)], Stroke::new(3.0, ink));
-    painter.text(
-        vx + vec2(8.0, -0.5 * cm),
-        egui::Align2::LEFT_CENTER,
-        format!("1 cm of motion (vertical motions ×{ex:.0}; sizes to scale)"),
-        egui::FontId::proportional(12.0),
-        ink,
-    );
+    drawn
 }

@@ -15,7 +15,8 @@
 
 use crate::physics::{MAX_AXLES, MAX_POINTS, Scenario, ScenarioError};
 
-use super::state::{Playback, PlotTab, State};
+use super::bending::BENDING_RANGE;
+use super::state::{Playback, PlotTab, State, Viewpoint};
 use super::views::plot_view_keys;
 
 /// Short fragment keys and the scenario field each stands for.
@@ -35,6 +36,12 @@ pub const ALIASES: [(&str, &str); 10] = [
 /// Keys of the playback settings.
 const RATE: &str = "rate";
 const EXAGGERATION: &str = "ex";
+/// The bending exaggeration (`bend=800`; absent or `bend=auto`: automatic).
+const BENDING: &str = "bend";
+/// The scene's viewpoint (`view=truck`; absent: from the roadside).
+const VIEWPOINT: &str = "view";
+/// The value of [`BENDING`] for the automatic bending exaggeration.
+const AUTO: &str = "auto";
 /// The plot tab shown.
 const TAB: &str = "tab";
 /// Both brace stiffnesses at once.
@@ -192,6 +199,12 @@ pub fn to_fragment(state: &State) -> String {
     }
     if p.exaggeration != d.exaggeration {
         parts.push(format!("{EXAGGERATION}={}", number(p.exaggeration)));
+    }
+    if let Some(b) = p.bending_exaggeration {
+        parts.push(format!("{BENDING}={}", number(b)));
+    }
+    if p.viewpoint != d.viewpoint {
+        parts.push(format!("{VIEWPOINT}={}", p.viewpoint.key()));
     }
     if state.tab != PlotTab::default() {
         parts.push(format!("{TAB}={}", state.tab.key()));
@@ -440,6 +453,20 @@ pub fn from_fragment(fragment: &str) -> Result<State, FragmentError> {
         match key {
             RATE => state.playback.rate = playback_value(key, &text, 0.01, 10.0)?,
             EXAGGERATION => state.playback.exaggeration = playback_value(key, &text, 0.1, 1e4)?,
+            BENDING if text == AUTO => state.playback.bending_exaggeration = None,
+            BENDING => {
+                let (lo, hi) = BENDING_RANGE;
+                state.playback.bending_exaggeration = Some(playback_value(key, &text, lo, hi)?);
+            }
+            VIEWPOINT => {
+                state.playback.viewpoint = Viewpoint::of_key(&text).ok_or_else(|| {
+                    bad(&format!(
+                        "expected {} or {}",
+                        Viewpoint::Roadside.key(),
+                        Viewpoint::Truck.key()
+                    ))
+                })?;
+            }
             TAB => {
                 state.tab = PlotTab::of_key(&text).ok_or_else(|| {
                     bad(&format!("expected one of {}", plot_view_keys().join(", ")))

@@ -4,14 +4,17 @@
 //! [`Live::apply`] rebuilds only what an edit needs: the road is regenerated only when its seed
 //! or band change (grade and obstacle are cheap), the structure and its spectral solver only
 //! when the structure changes ([`Scenario::same_structure`]: a speed, grade or footprint edit
-//! reuses them), and the simulation carries its motion over a structure change
-//! ([`Simulation::continue_from`]) unless the number of DOFs changed.
+//! reuses them). A structure change restarts the motion from the quasi-static state on the road
+//! where the truck is ([`Simulation::new`]; the old state does not fit the new structure and
+//! would whip the beam) and says so ([`Live::restart_note`]); an edit of the road input carries
+//! the motion on.
 //!
 //! The running statistics are kept per channel of the model ([`Model::channels`]), in channel
 //! order, next to the spectral report's values of the same channels. Stepping
 //! ([`Live::advance`]) allocates nothing: the channel values and statistics are preallocated
 //! and the history is a preallocated ring buffer.
 
+use super::bending::BeamSamples;
 use crate::physics::{
     Channel, Location, Model, Modes, Quantity, Report, RoadProfile, RoadSample, RunningStats,
     Scenario, ScenarioError, Simulation, SpectralSolver, spectral_report_with,
@@ -136,6 +139,49 @@ pub struct PsdCurves {
     pub deflection: Vec<Vec<f64>>,
 }
 
+/// A restart of the motion from the quasi-static state on the road, caused by a change of the
+/// structure.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Restart {
+    /// Road coordinate of the rear tyre where the run restarted, m.
+    pub position: f64,
+    /// What changed, in words ("the brace stiffness").
+    pub cause: String,
+}
+
+/// What changed between two scenarios of different structure, in words.
+fn what_changed(old: &Scenario, new: &Scenario) -> String {
+    let mut parts = Vec::new();
+    if old.braces != new.braces {
+        let stiffness_only = {
+            let mut b = old.braces.clone();
+            b.front.stiffness = new.braces.front.stiffness;
+            b.rear.stiffness = new.braces.rear.stiffness;
+            b == new.braces
+        };
+        parts.push(if stiffness_only {
+            "the brace stiffness"
+        } else {
+            "the braces"
+        });
+    }
+    if old.beam != new.beam {
+        parts.push(if old.beam.elements != new.beam.elements {
+            "the beam's elements"
+        } else {
+            "the beam"
+        });
+    }
+    if old.vehicle != new.vehicle {
+        parts.push("the vehicle");
+    }
+    match parts.as_slice() {
+        [] => "the structure".to_owned(),
+        [one] => (*one).to_owned(),
+        [init @ .., last] => format!("{} and {last}", init.join(", ")),
+    }
+}
+
 /// Everything computed from the current scenario.
 pub struct Live {
     /// The scenario all of this is for.
@@ -156,6 +202,8 @@ pub struct Live {
     damped: Vec<(f64, f64)>,
     /// Response PSD at the points.
     psd: PsdCurves,
+    /// The beam sampled for the scene: moment functionals and the exact RMS along it.
+    beam: BeamSamples,
     /// The road realisation.
     road: RoadProfile,
     /// The running simulation.
@@ -176,6 +224,9 @@ pub struct Live {
     model_revision: u64,
     /// Simulation steps taken in the last [`Live::advance`].
     last_steps: usize,
+    /// The last restart of the motion a change caused, if the run has restarted since the
+    /// start of the road.
+    restart: Option<Restart>,
     accumulator: f64,
     history_every: u64,
     steps_since_sample: u64,
@@ -225,6 +276,8 @@ impl Live {
         let dt = scenario.time_step();
         let sim = Simulation::new(&model.structure, &model.input, dt, &road, 0.0)?;
         let psd = psd_curves(&model, &solver);
+        let mut beam = BeamSamples::new(&model.structure);
+        beam.update_rms(&model.structure, &solver, &model.input);
         let channels = model.channels();
         let point_displacement = point_displacements(&channels, model.points.len());
         let history = History::new(model.structure.axle_count(), point_displacement.len());
@@ -240,6 +293,7 @@ impl Live {
             modes,
             damped,
             psd,
+            beam,
             road,
             sim,
             dt,
@@ -248,6 +302,7 @@ impl Live {
             revision: 0,
             model_revision: 0,
             last_steps: 0,
+            restart: None,
             accumulator: 0.0,
             history_every: history_every(dt),
             steps_since_sample: 0,
@@ -281,15 +336,24 @@ impl Live {
             .then(|| RoadProfile::generate(&scenario.road, 0.0));
         let dt = scenario.time_step();
         let road = new_road.as_ref().unwrap_or(&self.road);
+        // A new structure starts afresh, settled on the road where the truck is: its old motion
+        // does not fit it (a brace made stiffer would be kicked by the old elongation and the
+        // beam would whip). The same structure with another step carries its motion on.
+        let rear = self.sim.rear_position();
         let new_sim = if same_structure && dt == self.dt {
             None
         } else {
-            let rear = self.sim.rear_position();
             let mut sim = Simulation::new(&model.structure, &model.input, dt, road, rear)?;
-            let continued = sim.continue_from(&self.sim);
+            let continued = same_structure && sim.continue_from(&self.sim);
             Some((sim, continued))
         };
         let psd = psd_curves(&model, solver);
+        let mut beam = if same_structure {
+            self.beam.clone()
+        } else {
+            BeamSamples::new(&model.structure)
+        };
+        beam.update_rms(&model.structure, solver, &model.input);
 
         // Nothing failed: commit.
         if let Some(solver) = new_solver {
@@ -309,6 +373,11 @@ impl Live {
             Some((sim, continued)) => {
                 if !continued {
                     self.history.clear();
+                    self.accumulator = 0.0;
+                    self.restart = Some(Restart {
+                        position: rear,
+                        cause: what_changed(&self.scenario, scenario),
+                    });
                 }
                 self.sim = sim;
             }
@@ -324,6 +393,7 @@ impl Live {
         }
         self.report = report;
         self.psd = psd;
+        self.beam = beam;
         self.model = model;
         self.scenario = scenario.clone();
         self.revision += 1;
@@ -346,6 +416,7 @@ impl Live {
     pub fn restart(&mut self) -> Result<(), ScenarioError> {
         let m = &self.model;
         self.sim = Simulation::new(&m.structure, &m.input, self.dt, &self.road, 0.0)?;
+        self.restart = None;
         self.history.clear();
         self.accumulator = 0.0;
         self.reset_statistics();
@@ -442,6 +513,12 @@ impl Live {
         &self.psd
     }
 
+    /// The beam sampled for the scene: its moment functionals (built once per structure) and
+    /// the exact RMS of its bending and moment along it.
+    pub fn beam_samples(&self) -> &BeamSamples {
+        &self.beam
+    }
+
     /// The road realisation.
     pub fn road(&self) -> &RoadProfile {
         &self.road
@@ -475,6 +552,24 @@ impl Live {
     /// Simulation steps taken in the last [`Live::advance`].
     pub fn last_steps(&self) -> usize {
         self.last_steps
+    }
+
+    /// The last restart of the motion a change of the structure caused (none since the start
+    /// of the road, or since [`Live::restart`]).
+    pub fn last_restart(&self) -> Option<&Restart> {
+        self.restart.as_ref()
+    }
+
+    /// What the readouts say of the last restart: where and why the run restarted.
+    pub fn restart_note(&self) -> Option<String> {
+        self.restart.as_ref().map(|r| {
+            format!(
+                "The run restarted at {:.1} m of road, settled on the road there: {} changed, \
+                 and its old motion does not fit the new structure. The time run (and t) count \
+                 from there.",
+                r.position, r.cause
+            )
+        })
     }
 
     /// Running statistics of each channel since the last change, in channel order.

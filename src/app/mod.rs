@@ -4,15 +4,18 @@
 //! - [`live`]: the physics built from it and kept up to date ([`Live`]), the running simulation;
 //! - [`fragment`]: the state in a URL fragment; [`sharing`]: links and TOML save/load;
 //! - the panels, one per file, each with a `ui` method: [`controls`], [`scene`] (drawn through
-//!   [`draw`]), [`readouts`];
+//!   [`draw`]; the beam's rigid motion, bending and moment along it from [`bending`]),
+//!   [`readouts`];
 //! - the plot tabs, each a [`view::View`] registered in [`views::plot_views`]: [`time_plot`],
 //!   [`psd_plot`], [`design_chart`] and [`speed_chart`] (both a [`sweep_chart`]), [`modes_view`];
+//!   [`plot_size`]: how large they draw their plots;
 //! - [`sweep`]: parameter sweeps (`physics::studies`) spread over frames; [`quantity`]: picking
 //!   a [`crate::physics::Quantity`]; [`frame_timer`]: the frame-time readout;
 //! - `web` (wasm only): entry point, exported state functions, browser file and URL access.
 //!
 //! The app never does physics itself: it edits a scenario and calls [`crate::physics`].
 
+pub mod bending;
 #[cfg(target_arch = "wasm32")]
 pub mod browser;
 pub mod controls;
@@ -22,6 +25,7 @@ pub mod fragment;
 pub mod frame_timer;
 pub mod live;
 pub mod modes_view;
+pub mod plot_size;
 pub mod psd_plot;
 pub mod quantity;
 pub mod readouts;
@@ -32,6 +36,7 @@ pub mod state;
 pub mod sweep;
 pub mod sweep_chart;
 pub mod time_plot;
+pub mod trip_readout;
 pub mod view;
 pub mod views;
 #[cfg(target_arch = "wasm32")]
@@ -186,7 +191,7 @@ impl BeamrideApp {
             live,
             message,
             controls: controls::Controls,
-            scene: scene::Scene,
+            scene: scene::Scene::default(),
             readouts: readouts::Readouts,
             views: views::plot_views(),
             sharing: sharing::Sharing::default(),
@@ -275,6 +280,11 @@ impl BeamrideApp {
         self.timer.sweep_took(start.elapsed().as_secs_f64());
     }
 
+    /// The scene as drawn in the last frame (where the beam is on the screen).
+    pub fn scene(&self) -> &scene::Scene {
+        &self.scene
+    }
+
     /// Index in `views` of the tab shown: the one `state.tab` names, else the first.
     fn shown_view(&self) -> usize {
         self.views
@@ -304,8 +314,10 @@ impl BeamrideApp {
         match fragment::from_fragment(frag) {
             Ok(state) => {
                 self.state.scenario = state.scenario;
-                self.state.playback.rate = state.playback.rate;
-                self.state.playback.exaggeration = state.playback.exaggeration;
+                self.state.playback = state::Playback {
+                    playing: self.state.playback.playing,
+                    ..state.playback
+                };
                 self.state.separate_braces = state.separate_braces;
                 self.state.tab = state.tab;
                 self.message = None;
@@ -342,7 +354,12 @@ impl BeamrideApp {
         egui::Panel::right("readouts")
             .default_size(400.0)
             .show(ui, |ui| {
-                egui::ScrollArea::vertical().show(ui, |ui| self.readouts.ui(ui, &self.live));
+                egui::ScrollArea::vertical().show(ui, |ui| {
+                    if let Some(note) = self.live.restart_note() {
+                        ui.colored_label(egui::Color32::from_rgb(150, 80, 0), note);
+                    }
+                    self.readouts.ui(ui, &self.live);
+                });
             });
         egui::CentralPanel::default().show(ui, |ui| self.central_ui(ui));
     }
@@ -382,13 +399,13 @@ impl BeamrideApp {
     fn central_ui(&mut self, ui: &mut egui::Ui) {
         let total = ui.available_height();
         // Tall enough for the world window at the panel's width, at most 60 % of the height.
-        let [x0, x1, y0, y1] = draw::WORLD;
-        let fitted = ui.available_width() * ((y1 - y0) / (x1 - x0)) as f32 * 1.1;
+        let fitted = scene::Scene::height_for(ui.available_width());
         let scene_height = fitted.min(0.6 * total).max(200.0);
         self.scene
             .ui(ui, &self.live, &self.state.playback, scene_height);
         let shown = self.shown_view();
-        ui.horizontal(|ui| {
+        // Wrapped: a narrow column puts the last tabs on a second row instead of cutting them.
+        ui.horizontal_wrapped(|ui| {
             for (i, view) in self.views.iter().enumerate() {
                 if ui.selectable_label(i == shown, view.name()).clicked()
                     && let Some(tab) = PlotTab::of_key(view.key())

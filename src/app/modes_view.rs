@@ -34,7 +34,7 @@ impl View for ModesView {
 
     /// Shows the selected mode at the frame's animation time.
     fn ui(&mut self, ui: &mut egui::Ui, live: &Live, frame: &ViewFrame) {
-        let (time, height) = (frame.animation_time, frame.height);
+        let time = frame.animation_time;
         let modes = live.modes();
         let freqs = modes.frequencies_hz();
         let n = freqs.len();
@@ -50,7 +50,7 @@ impl View for ModesView {
             .0
             .and_then(|i| dofs.names().into_iter().nth(i))
             .unwrap_or_default();
-        ui.horizontal(|ui| {
+        ui.horizontal_wrapped(|ui| {
             let label = ui.label("mode");
             egui::ComboBox::from_id_salt("mode_select")
                 .selected_text(format!("{}: {:.2} Hz", self.mode + 1, freqs[self.mode]))
@@ -86,7 +86,10 @@ impl View for ModesView {
         self.shape.clear();
         self.shape.extend(col.iter().map(|v| v * factor));
 
-        let size = vec2(ui.available_width(), (height - 30.0).max(80.0));
+        let size = vec2(
+            ui.available_width(),
+            super::plot_size::remaining_height(ui, 80.0),
+        );
         let (response, painter) = ui.allocate_painter(size, Sense::hover());
         let rect = response.rect;
         painter.rect_filled(rect, 0.0, Color32::from_rgb(240, 242, 246));
@@ -97,7 +100,16 @@ impl View for ModesView {
             egui::Stroke::new(2.0, Color32::from_gray(90)),
         );
         let pose = Pose::at_rest(&self.shape);
-        draw::vehicle(&painter, &screen_from_world, live.model(), &pose, 1.0);
+        let mut labels = draw::Labels::default();
+        draw::vehicle(
+            &painter,
+            &screen_from_world,
+            live.model(),
+            &pose,
+            &draw::Look::uniform(1.0),
+            &mut labels,
+        );
+        labels.paint(&painter, rect);
     }
 }
 

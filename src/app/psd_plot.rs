@@ -4,6 +4,7 @@ use egui_plot::{Legend, Line, LineStyle, Plot, VLine};
 
 use super::draw::point_colour;
 use super::live::Live;
+use super::plot_size;
 use super::quantity::{PSD_QUANTITIES, Quantity, derivative_order, power_of_ten, psd_unit, select};
 use super::view::{View, ViewFrame};
 
@@ -31,8 +32,8 @@ impl View for PsdPlot {
     }
 
     /// Shows the plot.
-    fn ui(&mut self, ui: &mut egui::Ui, live: &Live, frame: &ViewFrame) {
-        ui.horizontal(|ui| {
+    fn ui(&mut self, ui: &mut egui::Ui, live: &Live, _frame: &ViewFrame) {
+        ui.horizontal_wrapped(|ui| {
             ui.label("PSD of the beam's");
             select(ui, &mut self.quantity, PSD_QUANTITIES);
             ui.label("(log-log; dashed: damped natural frequencies)");
@@ -45,7 +46,8 @@ impl View for PsdPlot {
             psd.frequencies.last().copied().unwrap_or(100.0),
         );
         Plot::new("psd")
-            .height((frame.height - 30.0).max(80.0))
+            .width(plot_size::width(ui))
+            .height(plot_size::remaining_height(ui, 80.0))
             .legend(Legend::default())
             .x_axis_label("frequency [Hz]")
             .y_axis_label(format!("log10 PSD [{}]", psd_unit(q)))

@@ -147,6 +147,7 @@ impl Readouts {
             .map(|(f, z)| format!("{f:.2} ({z:.3})"))
             .collect();
         ui.label(text.join(",  "));
+        super::trip_readout::TripReadout.ui(ui, live);
     }
 }
 

@@ -7,7 +7,9 @@ use serde::{Deserialize, Serialize};
 
 use crate::physics::Scenario;
 
-/// Playback of the animation.
+pub use super::draw::Viewpoint;
+
+/// Playback of the animation and how the scene draws it.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(default)]
 pub struct Playback {
@@ -15,8 +17,16 @@ pub struct Playback {
     pub playing: bool,
     /// Simulated seconds per wall-clock second (slow motion below 1).
     pub rate: f64,
-    /// Factor on every drawn vertical motion (road, vehicle, beam).
+    /// Factor on the drawn rigid motion: the road, the body and axles, the braces and the
+    /// beam's rigid motion on the braces.
     pub exaggeration: f64,
+    /// Factor on the drawn elastic deflection of the beam about its rigid motion on the
+    /// braces; `None`: automatic, so that the largest bending shows at a few per cent of the
+    /// beam's length ([`super::bending::BeamSamples::auto_bending`]).
+    pub bending_exaggeration: Option<f64>,
+    /// Where the scene is seen from: the roadside, or riding with the truck (every motion
+    /// relative to the truck bed).
+    pub viewpoint: Viewpoint,
 }
 
 impl Default for Playback {
@@ -25,6 +35,8 @@ impl Default for Playback {
             playing: true,
             rate: 1.0,
             exaggeration: 20.0,
+            bending_exaggeration: None,
+            viewpoint: Viewpoint::default(),
         }
     }
 }

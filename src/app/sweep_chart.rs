@@ -9,6 +9,7 @@ use crate::physics::{Location, Scenario};
 
 use super::draw::point_colour;
 use super::live::Live;
+use super::plot_size;
 use super::quantity::{Quantity, point_quantities, power_of_ten, rms_label, select};
 use super::sweep::StudySweep;
 use super::view::{View, ViewFrame};
@@ -82,9 +83,9 @@ impl View for SweepChart {
         !self.sweep.done()
     }
 
-    fn ui(&mut self, ui: &mut egui::Ui, live: &Live, frame: &ViewFrame) {
+    fn ui(&mut self, ui: &mut egui::Ui, live: &Live, _frame: &ViewFrame) {
         let study = self.sweep.study();
-        ui.horizontal(|ui| {
+        ui.horizontal_wrapped(|ui| {
             ui.label(self.spec.title);
             select(ui, &mut self.quantity, point_quantities());
             if !self.sweep.done() {
@@ -96,7 +97,8 @@ impl View for SweepChart {
         let now = self.x((self.spec.value)(live.scenario()));
         let points = &live.model().points;
         let mut plot = Plot::new(self.spec.id)
-            .height((frame.height - 30.0).max(80.0))
+            .width(plot_size::width(ui))
+            .height(plot_size::remaining_height(ui, 80.0))
             .legend(Legend::default())
             .x_axis_label(study.axis_label())
             .y_axis_label(rms_label(q))

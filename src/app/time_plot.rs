@@ -4,6 +4,7 @@ use egui_plot::{Legend, Line, Plot};
 
 use super::draw::{axle_name, point_colour};
 use super::live::Live;
+use super::plot_size;
 use super::view::{View, ViewFrame};
 
 /// The time-history view.
@@ -31,6 +32,7 @@ impl View for TimePlot {
         let link = egui::Id::unique("time_axes");
         let each = (0.5 * frame.height - 6.0).max(60.0);
         Plot::new("road_history")
+            .width(plot_size::width(ui))
             .height(each)
             .legend(Legend::default())
             .link_axis(link, [true, false])
@@ -43,6 +45,7 @@ impl View for TimePlot {
                 }
             });
         Plot::new("beam_history")
+            .width(plot_size::width(ui))
             .height(each)
             .legend(Legend::default())
             .link_axis(link, [true, false])

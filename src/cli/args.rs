@@ -7,7 +7,7 @@ use std::path::{Path, PathBuf};
 use anyhow::Context as _;
 use clap::{Args, ValueEnum};
 
-use crate::physics::{ContactModel, Method, RoadClass, Scenario, Study};
+use crate::physics::{ContactModel, Method, RoadClass, Scenario, Study, Threshold};
 
 /// Contact model on the command line.
 #[derive(Clone, Copy, Debug, ValueEnum)]
@@ -87,6 +87,19 @@ pub struct ScenarioArgs {
     /// Road seed (default 1).
     #[arg(long, value_name = "N")]
     seed: Option<u64>,
+    /// Length of the trip the peak and crossing statistics are for, s (default 3600: one hour).
+    /// TOML: `[trip] duration = …`.
+    #[arg(long, value_name = "S", conflicts_with = "trip_distance")]
+    trip_duration: Option<f64>,
+    /// Length of the trip on the road, m (its duration is distance / speed). TOML: `[trip]
+    /// distance = …`.
+    #[arg(long, value_name = "M")]
+    trip_distance: Option<f64>,
+    /// A level whose exceedance by the trip's largest dynamic value is reported, as
+    /// CHANNEL=LEVEL in the channel's SI unit (e.g. `p2.moment=5000` N·m); repeatable, added
+    /// after the scenario's `[[trip.thresholds]]`.
+    #[arg(long = "threshold", value_name = "ID=LEVEL", value_parser = parse_threshold)]
+    thresholds: Vec<Threshold>,
     /// Observation point, m from the beam's left end, added after the scenario's (the paper's
     /// #1, #2, #3 when it lists none); repeatable. TOML: `[[points]] x = …`.
     #[arg(long = "point", value_name = "X")]
@@ -203,6 +216,21 @@ pub fn parse_grade(s: &str) -> Result<RoadClass, String> {
     s.parse()
 }
 
+/// Parses a threshold `CHANNEL=LEVEL` (`p2.moment=5000`).
+pub fn parse_threshold(s: &str) -> Result<Threshold, String> {
+    let (channel, level) = s
+        .split_once('=')
+        .ok_or_else(|| format!("{s:?}: expected CHANNEL=LEVEL, e.g. p2.moment=5000"))?;
+    let level: f64 = level
+        .trim()
+        .parse()
+        .map_err(|_| format!("{s:?}: the level {level:?} is not a number"))?;
+    Ok(Threshold {
+        channel: channel.trim().to_owned(),
+        level,
+    })
+}
+
 /// Parses a study name.
 pub fn parse_study(s: &str) -> Result<Study, String> {
     s.parse()
@@ -261,6 +289,16 @@ impl ScenarioArgs {
             s.road.seed = seed;
         }
         s.add_points(&self.points);
+        // A flag replaces the file's trip length, whichever form either gives it in.
+        if let Some(d) = self.trip_duration {
+            s.trip.duration = Some(d);
+            s.trip.distance = None;
+        }
+        if let Some(x) = self.trip_distance {
+            s.trip.distance = Some(x);
+            s.trip.duration = None;
+        }
+        s.trip.thresholds.extend(self.thresholds.iter().cloned());
         self.obstacle.apply(&mut s);
         self.tyre.apply(&mut s);
         s.validate()?;

@@ -11,7 +11,7 @@ pub mod output;
 
 use clap::{Parser, Subcommand};
 
-use commands::{app, contact_length, modes, paper, rms, road, simulate, study};
+use commands::{app, contact_length, modes, paper, rms, road, simulate, study, trip};
 
 /// beamride: vibration of a beam-shaped package on braces on a truck over a rough road.
 #[derive(Debug, Parser)]
@@ -40,6 +40,10 @@ enum Command {
     Study(study::StudyArgs),
     /// Every table and figure of the paper's results section (Table 2, Figs. 2–4) into one folder.
     Paper(paper::PaperArgs),
+    /// The trip report: the expected largest moment, deflection and force over the trip
+    /// (`--trip-duration`/`--trip-distance`, default one hour), how often each brace goes slack
+    /// and each tyre leaves the road, the chance of passing `--threshold`s, and the warnings.
+    Trip(trip::TripArgs),
     /// The tyre footprint length from tyre data and the static axle loads (paper Eqs. 11–15).
     ContactLength(contact_length::ContactLengthArgs),
     /// The interactive visualiser in a window (the same app as the web page).
@@ -56,6 +60,7 @@ pub fn main() -> std::process::ExitCode {
         Command::Road(a) => road::run(&a),
         Command::Study(a) => study::run(&a),
         Command::Paper(a) => paper::run(&a),
+        Command::Trip(a) => trip::run(&a),
         Command::ContactLength(a) => contact_length::run(&a),
         Command::App(a) => app::run(a),
     };

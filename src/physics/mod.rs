@@ -11,7 +11,7 @@
 //! - `input`: the ISO 8608 road and its realisations (`fft`), the tyre contact, the road input
 //!   at a speed;
 //! - `solve`: Newmark-β, the spectral solver and its quadrature;
-//! - `output`: the built model, named channels, reports, studies.
+//! - `output`: the built model, named channels, reports, trip statistics and warnings, studies.
 //!
 //! The model as the code implements it is written down in `docs/model.md`.
 
@@ -41,11 +41,23 @@ pub use output::report::{
     newmark_report_on, report, spectral_report, spectral_report_with,
 };
 pub use output::studies::{self, Shared, Spacing, Study, StudyRow, Sweep};
+pub use output::trip::{
+    Crossing, EULER_GAMMA, HOUR, TripChannel, TripReport, alpha1, davenport_peak_factor,
+    irregularity_factor, largest_expected_moment, level_upcrossing_rate, poisson_exceedance,
+    trip_channel, trip_report, zero_upcrossing_rate,
+};
+pub use output::warnings::{
+    RMS_OVER_STATIC, SETTLING_DECAYS, SIGN_CHANGES_PER_HOUR, Warning, WarningKind, load_warnings,
+    run_warnings, settling_time, slowest_decay, three_digits,
+};
 pub use road_class::{REFERENCE_FREQUENCY, RoadClass};
 pub use scenario::{
-    Axle, BeamParams, Brace, BraceParams, ContactModel, ContactParams, GRAVITY, MAX_AXLES,
-    MAX_ELEMENTS, MAX_POINTS, Obstacle, PointParams, RoadParams, RunParams, Scenario, TyreData,
-    VehicleParams,
+    Axle, BRACE_STIFFNESS_RANGE, BeamParams, Brace, BraceParams, ContactModel, ContactParams,
+    DEFAULT_TRIP_DURATION, GRAVITY, MAX_AXLES, MAX_ELEMENTS, MAX_POINTS, MAX_THRESHOLDS,
+    MAX_TRIP_DURATION, Obstacle, PointParams, RoadParams, RunParams, Scenario, Threshold,
+    TripParams, TyreData, VehicleParams,
 };
 pub use solve::integrator::{RunningStats, Separation, Simulation, TimeGrid};
-pub use solve::spectral::{DEFAULT_TOLERANCE, SpectralResult, SpectralSolver};
+pub use solve::spectral::{
+    DEFAULT_TOLERANCE, SpectralMoments, SpectralResult, SpectralSolver, StagedMoments,
+};

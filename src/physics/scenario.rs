@@ -328,6 +328,44 @@ impl Default for RunParams {
     }
 }
 
+/// A level of a channel's dynamic value whose exceedance during the trip is reported.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Threshold {
+    /// Channel id, e.g. `p2.moment`, `brace1.force` (see `beamride rms --json`'s `channels`).
+    pub channel: String,
+    /// The level, in the channel's SI unit (N·m, N, m, m/s, m/s²), > 0: the report gives the
+    /// chance that the trip's largest dynamic value exceeds it.
+    pub level: f64,
+}
+
+/// The trip the statistics are for: a duration or a distance (not both); one hour when neither
+/// is given.
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct TripParams {
+    /// Length of the trip in time, s.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub duration: Option<f64>,
+    /// Length of the trip on the road, m (the duration is `distance / run.speed`).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub distance: Option<f64>,
+    /// Levels whose exceedance during the trip is reported.
+    #[serde(skip_serializing_if = "Vec::is_empty")]
+    pub thresholds: Vec<Threshold>,
+}
+
+/// The trip's duration when neither `trip.duration` nor `trip.distance` is given, s.
+pub const DEFAULT_TRIP_DURATION: f64 = 3600.0;
+/// Longest trip accepted, s (about 116 days).
+pub const MAX_TRIP_DURATION: f64 = 1e7;
+/// Most thresholds a trip may carry.
+pub const MAX_THRESHOLDS: usize = 64;
+/// Softest and stiffest brace accepted, N/m: below, the braces hardly hold the beam and its
+/// rigid-body motion on them defeats the Rayleigh fit (a rear brace of 1e-10 N/m used to end in
+/// "rigid-body mode"); above, the brace modes lie decades beyond anything the road excites.
+pub const BRACE_STIFFNESS_RANGE: (f64, f64) = (1.0, 1e14);
+
 /// Every parameter of one transport scenario.
 #[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
 #[serde(default, deny_unknown_fields)]
@@ -347,6 +385,8 @@ pub struct Scenario {
     /// Observation points on the beam; empty means the paper's #1 (`x = L`), #2 (`L/4`) and
     /// #3 (`L/2`), which follow the beam's length.
     pub points: Vec<PointParams>,
+    /// The trip the peak and crossing statistics are for.
+    pub trip: TripParams,
 }
 
 /// The paper's time step, s.
@@ -409,6 +449,29 @@ impl Scenario {
         self.run.time_step.unwrap_or_else(|| {
             PAPER_TIME_STEP.min(1.0 / (AUTO_STEPS_PER_PERIOD * self.top_frequency()))
         })
+    }
+
+    /// The trip's duration, s: `trip.duration`, or `trip.distance / run.speed`, or one hour.
+    pub fn trip_duration(&self) -> f64 {
+        match (self.trip.duration, self.trip.distance) {
+            (Some(d), _) => d,
+            (None, Some(x)) => x / self.run.speed,
+            (None, None) => DEFAULT_TRIP_DURATION,
+        }
+    }
+
+    /// The trip's distance on the road, m.
+    pub fn trip_distance(&self) -> f64 {
+        self.trip
+            .distance
+            .unwrap_or_else(|| self.trip_duration() * self.run.speed)
+    }
+
+    /// The shortest road period a time run of this scenario needs, m: `run.speed ·
+    /// run.duration`, so the measured record covers one period when it is at least `10/nmin`
+    /// (the road `simulate`, `rms --method newmark` and `road` drive on; `docs/model.md` §9).
+    pub fn run_road_length(&self) -> f64 {
+        self.run.speed * self.run.duration
     }
 
     /// Whether `other` has the same structure (beam, braces, vehicle), and so the same `M`, `K`
@@ -499,7 +562,17 @@ impl Scenario {
                 b.length,
                 &format!("0 to beam.length = {} m", b.length),
             )?;
-            positive(field("stiffness"), brace.stiffness)?;
+            let (k_lo, k_hi) = BRACE_STIFFNESS_RANGE;
+            in_range(
+                field("stiffness"),
+                brace.stiffness,
+                k_lo,
+                k_hi,
+                &format!(
+                    "{k_lo:e} to {k_hi:e} N/m (softer braces leave the beam a rigid-body mode \
+                     on them, which the Rayleigh damping fit cannot take)"
+                ),
+            )?;
             non_negative(field("damping"), brace.damping)?;
             in_range(field("body_ratio"), brace.body_ratio, 0.0, 10.0, "0 to 10")?;
         }
@@ -652,6 +725,7 @@ impl Scenario {
                 });
             }
         }
+        self.validate_trip()?;
         let steps = (run.duration + run.warm_up) / self.time_step();
         if steps > 5.0e7 {
             return Err(range_error(
@@ -659,6 +733,66 @@ impl Scenario {
                 run.duration,
                 "at most 5e7 time steps in all (duration + warm_up) / time_step",
             ));
+        }
+        Ok(())
+    }
+}
+
+impl Scenario {
+    /// Checks `trip`: at most one of duration and distance, each (and the duration the
+    /// distance gives) within range, and the thresholds' levels.
+    fn validate_trip(&self) -> Result<(), ScenarioError> {
+        let t = &self.trip;
+        let allowed_duration = format!("1 s to {MAX_TRIP_DURATION:e} s (about 116 days)");
+        match (t.duration, t.distance) {
+            (Some(_), Some(_)) => {
+                return Err(ScenarioError::Inconsistent {
+                    field: "trip.distance".into(),
+                    message: "give the trip as trip.duration (s) or as trip.distance (m), not \
+                              both"
+                        .into(),
+                });
+            }
+            (Some(d), None) => {
+                in_range(
+                    "trip.duration",
+                    d,
+                    1.0,
+                    MAX_TRIP_DURATION,
+                    &allowed_duration,
+                )?;
+            }
+            (None, Some(x)) => {
+                let v = self.run.speed;
+                let (least, most) = (v, MAX_TRIP_DURATION * v);
+                in_range(
+                    "trip.distance",
+                    x,
+                    least,
+                    most,
+                    &format!(
+                        "{least} m to {most:e} m: 1 s to {MAX_TRIP_DURATION:e} s of driving at \
+                         run.speed = {v} m/s"
+                    ),
+                )?;
+            }
+            (None, None) => {}
+        }
+        if t.thresholds.len() > MAX_THRESHOLDS {
+            return Err(range_error(
+                "trip.thresholds",
+                t.thresholds.len() as f64,
+                &format!("at most {MAX_THRESHOLDS} thresholds"),
+            ));
+        }
+        for (i, th) in t.thresholds.iter().enumerate() {
+            if th.channel.trim().is_empty() {
+                return Err(ScenarioError::Inconsistent {
+                    field: format!("trip.thresholds[{i}].channel"),
+                    message: "name the channel, e.g. \"p2.moment\"".into(),
+                });
+            }
+            positive(format!("trip.thresholds[{i}].level"), th.level)?;
         }
         Ok(())
     }

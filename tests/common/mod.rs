@@ -1,14 +1,113 @@
 //! What the headless UI tests share.
+// Each test file uses a part of this.
+#![allow(dead_code)]
 
 use beamride::app::BeamrideApp;
+use egui::epaint::{ClippedShape, Shape};
+use egui::{Rect, vec2};
 use egui_kittest::Harness;
 
 /// The whole app in a 1600 × 1200 headless window, two frames in (the first builds the layout,
 /// the second shows it settled).
 pub fn harness(app: BeamrideApp) -> Harness<'static, BeamrideApp> {
+    harness_of_size(app, 1600.0, 1200.0)
+}
+
+/// The whole app in a `width` × `height` headless window, two frames in.
+pub fn harness_of_size(app: BeamrideApp, width: f32, height: f32) -> Harness<'static, BeamrideApp> {
     let mut h = Harness::builder()
-        .with_size(egui::vec2(1600.0, 1200.0))
+        .with_size(vec2(width, height))
         .build_ui_state(|ui, app: &mut BeamrideApp| app.frame(ui, 1.0 / 60.0), app);
     h.run_steps(2);
     h
+}
+
+/// A text the frame painted.
+#[derive(Clone, Debug)]
+pub struct PaintedText {
+    /// Its characters.
+    pub text: String,
+    /// Its glyphs' bounding box on the screen, points.
+    pub rect: Rect,
+    /// The glyphs' bounding box of each of its rows on the screen (one box for a rotated text),
+    /// points: a text wrapped after others on a line starts right of them, so its rows, not its
+    /// whole box, are what may not overlap.
+    pub pieces: Vec<Rect>,
+    /// The rectangle it is clipped to.
+    pub clip: Rect,
+    /// Rows it was laid out in.
+    pub rows: usize,
+    /// Whether it was cut short ("…").
+    pub elided: bool,
+}
+
+impl PaintedText {
+    /// The part of it that shows: its box cut to its clip rectangle.
+    pub fn visible(&self) -> Rect {
+        self.rect.intersect(self.clip)
+    }
+
+    /// Whether any of it shows.
+    pub fn shows(&self) -> bool {
+        let v = self.visible();
+        v.width() > 0.0 && v.height() > 0.0
+    }
+
+    /// The parts of its rows that show.
+    pub fn visible_pieces(&self) -> impl Iterator<Item = Rect> + '_ {
+        self.pieces
+            .iter()
+            .map(|p| p.intersect(self.clip))
+            .filter(|p| p.width() > 0.0 && p.height() > 0.0)
+    }
+}
+
+fn collect(shape: &Shape, clip: Rect, out: &mut Vec<PaintedText>) {
+    match shape {
+        Shape::Vec(shapes) => {
+            for s in shapes {
+                collect(s, clip, out);
+            }
+        }
+        Shape::Text(t) => {
+            let text = t.galley.text().to_owned();
+            if text.trim().is_empty() {
+                return;
+            }
+            let rect = t.visual_bounding_rect();
+            let pieces = if t.angle == 0.0 {
+                t.galley
+                    .rows
+                    .iter()
+                    .map(|r| {
+                        r.row
+                            .visuals
+                            .mesh_bounds
+                            .translate(r.pos.to_vec2() + t.pos.to_vec2())
+                    })
+                    .filter(|r| r.is_positive())
+                    .collect()
+            } else {
+                vec![rect]
+            };
+            out.push(PaintedText {
+                text,
+                rect,
+                pieces,
+                clip,
+                rows: t.galley.rows.len(),
+                elided: t.galley.elided,
+            });
+        }
+        _ => {}
+    }
+}
+
+/// Every non-blank text the last frame painted, in paint order.
+pub fn painted_texts(shapes: &[ClippedShape]) -> Vec<PaintedText> {
+    let mut out = Vec::new();
+    for s in shapes {
+        collect(&s.shape, s.clip_rect, &mut out);
+    }
+    out
 }

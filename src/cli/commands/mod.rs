@@ -8,3 +8,4 @@ pub mod rms;
 pub mod road;
 pub mod simulate;
 pub mod study;
+pub mod trip;

@@ -1,4 +1,5 @@
-//! `beamride rms`: the RMS of every channel, by the spectral method or a Newmark run.
+//! `beamride rms`: the RMS of every channel, by the spectral method or a Newmark run, with the
+//! trip section (crossing rates, expected peaks, thresholds) and the warnings.
 
 use clap::Args;
 
@@ -30,10 +31,13 @@ pub fn run(a: &RmsArgs) -> anyhow::Result<()> {
     if let Some(sep) = &report.separation {
         output::warn_if_separated(sep);
     }
+    output::print_warnings(&report);
     if a.json {
         output::print_json(&report.to_json(&scenario))
     } else {
-        output::emit(&output::report_table(&scenario, &report));
+        let mut text = output::report_table(&scenario, &report);
+        text.push_str(&output::trip::trip_table(&scenario, &report));
+        output::emit(&text);
         Ok(())
     }
 }

@@ -1,4 +1,8 @@
 //! `beamride road`: the road realisation of a scenario, its summary and optionally its profile.
+//!
+//! By default the road the scenario's time runs drive on (`simulate`, `rms --method newmark`:
+//! period speed × duration), so an exported profile is the one those commands used; `--length`
+//! asks for another, and `--length 0` for the shortest, the one the web app drives on.
 
 use std::path::PathBuf;
 
@@ -15,10 +19,11 @@ use crate::physics::RoadProfile;
 pub struct RoadArgs {
     #[command(flatten)]
     scenario: ScenarioArgs,
-    /// Shortest period of the realisation, m (default 0: the shortest allowed, 10/nmin, which is
-    /// the road the web app drives on).
-    #[arg(long, value_name = "M", default_value_t = 0.0)]
-    length: f64,
+    /// Shortest period of the realisation, m. Default: speed × duration, the road `simulate`
+    /// and `rms --method newmark` drive on with the same flags; 0 gives the shortest allowed,
+    /// 10/nmin, the road the web app drives on.
+    #[arg(long, value_name = "M")]
+    length: Option<f64>,
     /// Write the profile at the grid points as CSV: position, height, slope.
     #[arg(long, value_name = "FILE.csv")]
     out: Option<PathBuf>,
@@ -30,10 +35,16 @@ pub struct RoadArgs {
 /// Runs `beamride road`.
 pub fn run(a: &RoadArgs) -> anyhow::Result<()> {
     let s = a.scenario.build()?;
-    if !(a.length.is_finite() && (0.0..=1e7).contains(&a.length)) {
-        anyhow::bail!("--length = {} is out of range: 0 to 1e7 m", a.length);
-    }
-    let road = RoadProfile::generate(&s.road, a.length);
+    let road = match a.length {
+        // One road per scenario: the time runs' (period speed × duration).
+        None => RoadProfile::for_run(&s),
+        Some(length) => {
+            if !(length.is_finite() && (0.0..=1e7).contains(&length)) {
+                anyhow::bail!("--length = {length} is out of range: 0 to 1e7 m");
+            }
+            RoadProfile::generate(&s.road, length)
+        }
+    };
     if let Some(out) = &a.out {
         let file = std::fs::File::create(out)
             .with_context(|| format!("cannot create {}", out.display()))?;

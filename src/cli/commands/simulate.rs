@@ -1,4 +1,5 @@
-//! `beamride simulate`: the time histories of a Newmark run as CSV, and its peaks.
+//! `beamride simulate`: the time histories of a Newmark run as CSV, its peaks, and the trip
+//! section's key lines and the warnings on stderr.
 
 use std::path::PathBuf;
 
@@ -6,8 +7,10 @@ use anyhow::Context as _;
 use clap::Args;
 
 use crate::cli::args::ScenarioArgs;
+use crate::cli::output;
 use crate::physics::{
-    Location, Model, Quantity, RoadProfile, Scenario, ShapeFunctions, Simulation, TimeGrid,
+    Location, Model, Quantity, RoadProfile, Scenario, ShapeFunctions, Simulation, SpectralSolver,
+    TimeGrid, run_warnings, slowest_decay, spectral_report_with,
 };
 
 /// `beamride simulate`.
@@ -25,7 +28,7 @@ pub struct SimulateArgs {
 pub fn run(a: &SimulateArgs) -> anyhow::Result<()> {
     let s = a.scenario.build()?;
     let model = Model::new(&s)?;
-    let road = RoadProfile::generate(&s.road, s.run.speed * s.run.duration);
+    let road = RoadProfile::for_run(&s);
     let grid = TimeGrid::of(&s);
     let mut sim = Simulation::new(
         &model.structure,
@@ -105,6 +108,28 @@ pub fn run(a: &SimulateArgs) -> anyhow::Result<()> {
         );
     }
     peaks.print(&s);
+    // The trip section's key lines and every warning (the run's own and the stationary ones).
+    let stationary = SpectralSolver::new(&model.structure).and_then(|solver| {
+        let report = spectral_report_with(&model, &solver)?;
+        Ok((report, slowest_decay(&solver.modes().eigenvalues)))
+    });
+    match stationary {
+        Ok((mut report, decay)) => {
+            report
+                .warnings
+                .extend(run_warnings(&s, road.period(), decay));
+            for line in output::trip::trip_key_lines(&s, &report) {
+                eprintln!("{line}");
+            }
+            output::print_warnings(&report);
+        }
+        Err(e) => {
+            eprintln!("warning: no trip statistics: the spectral solution failed ({e})");
+            for w in run_warnings(&s, road.period(), None) {
+                eprintln!("warning: {}", w.message);
+            }
+        }
+    }
     eprintln!("wrote {} rows to {}", grid.steps, a.out.display());
     Ok(())
 }

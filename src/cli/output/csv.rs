@@ -1,13 +1,17 @@
 //! Study rows as CSV: one column per channel statistic, named from the channel
 //! (`p1_disp_rms_m`, `brace1_static_n`, `tyre2_p_contact_loss`, …), rows looked up by channel
-//! id, so any number of points and axles and any new channel get their columns.
+//! id, so any number of points and axles and any new channel get their columns. The trip
+//! statistics add, per channel, its zero up-crossing rate (`p1_disp_nu0_hz`, `brace1_nu0_hz`)
+//! and its expected largest value over the trip (`p3_moment_trip_peak_n_m`,
+//! `tyre1_trip_peak_n`), and per brace and tyre its sign changes per hour
+//! (`brace1_slack_per_h`, `tyre2_lift_off_per_h`).
 
 use std::path::Path;
 
 use anyhow::{Context as _, bail};
 
 use crate::physics::studies::{self, Study, StudyRow};
-use crate::physics::{ChannelValue, Location, Method, Quantity, RoadClass};
+use crate::physics::{ChannelValue, Location, Method, Quantity, RoadClass, TripChannel};
 
 /// Rows with their leading tag columns, `(name, value)`.
 pub type RowGroup<'a> = (Vec<(&'a str, String)>, &'a [StudyRow]);
@@ -28,6 +32,17 @@ fn channel_columns(c: &ChannelValue, timed: bool) -> Vec<Column> {
         let id = id.clone();
         Box::new(move |row: &StudyRow| row.report.by_id(&id).and_then(f)) as Cell
     };
+    let trip_id = c.id.clone();
+    let trip = move |f: fn(&TripChannel) -> Option<f64>| {
+        let id = trip_id.clone();
+        Box::new(move |row: &StudyRow| {
+            row.report
+                .trip
+                .as_ref()
+                .and_then(|t| t.by_id(&id))
+                .and_then(f)
+        }) as Cell
+    };
     let loc = c.location.key();
     let unit = c.quantity.unit_key();
     let mut out = Vec::new();
@@ -43,6 +58,14 @@ fn channel_columns(c: &ChannelValue, timed: bool) -> Vec<Column> {
                     cell: pick(|c| c.peak),
                 });
             }
+            out.push(Column {
+                header: format!("{loc}_{}_nu0_hz", c.quantity.key()),
+                cell: trip(|t| Some(t.zero_upcrossing_rate)),
+            });
+            out.push(Column {
+                header: format!("{loc}_{}_trip_peak_{unit}", c.quantity.key()),
+                cell: trip(|t| t.expected_peak),
+            });
         }
         Location::Brace(_) | Location::Axle(_) => {
             let probability = if c.quantity == Quantity::TyreForce {
@@ -67,6 +90,23 @@ fn channel_columns(c: &ChannelValue, timed: bool) -> Vec<Column> {
             out.push(Column {
                 header: format!("{loc}_{probability}"),
                 cell: pick(ChannelValue::sign_change_probability),
+            });
+            let event = if c.quantity == Quantity::TyreForce {
+                "lift_off"
+            } else {
+                "slack"
+            };
+            out.push(Column {
+                header: format!("{loc}_nu0_hz"),
+                cell: trip(|t| Some(t.zero_upcrossing_rate)),
+            });
+            out.push(Column {
+                header: format!("{loc}_trip_peak_{unit}"),
+                cell: trip(|t| t.expected_peak),
+            });
+            out.push(Column {
+                header: format!("{loc}_{event}_per_h"),
+                cell: trip(|t| t.critical.as_ref().map(|x| x.per_hour())),
             });
         }
     }

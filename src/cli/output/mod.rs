@@ -5,6 +5,7 @@ pub mod csv;
 pub mod figures;
 pub mod progress;
 pub mod svg;
+pub mod trip;
 
 use std::fmt::Write as _;
 
@@ -112,6 +113,13 @@ pub fn warn_if_separated(sep: &SeparationReport) {
             percentages(&sep.tyre_loss_fraction),
             percentages(&sep.brace_tension_fraction)
         );
+    }
+}
+
+/// Prints a report's warnings on stderr, one line each.
+pub fn print_warnings(r: &Report) {
+    for w in &r.warnings {
+        eprintln!("warning: {}", w.message);
     }
 }
 

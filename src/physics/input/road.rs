@@ -23,7 +23,7 @@ use serde::Serialize;
 
 use super::fft::InverseFft;
 use crate::physics::road_class::{RoadClass, band_integral};
-use crate::physics::scenario::{Obstacle, RoadParams};
+use crate::physics::scenario::{Obstacle, RoadParams, Scenario};
 
 /// Grid points per wavelength of the band's highest frequency.
 const GRID_POINTS_PER_WAVELENGTH: f64 = 16.0;
@@ -73,6 +73,13 @@ pub struct RoadProfile {
 }
 
 impl RoadProfile {
+    /// The road a time run of `scenario` drives on: period at least `run.speed · run.duration`
+    /// ([`Scenario::run_road_length`]), so a long enough record covers exactly one period. The
+    /// one road `simulate`, `rms --method newmark` and `road` use for a scenario.
+    pub fn for_run(scenario: &Scenario) -> Self {
+        Self::generate(&scenario.road, scenario.run_road_length())
+    }
+
     /// A realisation of the road of `params` whose period is at least `min_period` m.
     ///
     /// The period is `max(min_period, 10/nmin)` so that the lowest band frequency has at least

@@ -8,6 +8,7 @@
 pub type LinearForm = Vec<(usize, f64)>;
 
 /// `Σ c·z[j]` over a form, in the form's order.
+#[inline]
 pub(crate) fn apply(form: &[(usize, f64)], z: &[f64]) -> f64 {
     form.iter().map(|&(j, c)| c * z[j]).sum()
 }

@@ -73,7 +73,8 @@ pub fn fit_beam_on_braces(
     if w.len() < 2 || w[0] <= 0.0 {
         return Err(ScenarioError::Numerical(
             "the beam on its braces has a rigid-body mode; Rayleigh damping needs two positive \
-             natural frequencies"
+             natural frequencies: braces.front.stiffness, braces.rear.stiffness (1 to 1e14 N/m) \
+             or beam.flexural_rigidity are too small for beam.mass_per_length"
                 .into(),
         ));
     }

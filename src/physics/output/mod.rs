@@ -1,7 +1,9 @@
-//! What is reported: the built model, named channels, reports by either method, and the
-//! paper's parameter studies.
+//! What is reported: the built model, named channels, reports by either method, the trip
+//! statistics and the warnings they carry, and the paper's parameter studies.
 
 pub(crate) mod channels;
 pub(crate) mod model;
 pub(crate) mod report;
 pub mod studies;
+pub(crate) mod trip;
+pub(crate) mod warnings;

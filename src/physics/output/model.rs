@@ -40,12 +40,36 @@ impl Model {
             .into_iter()
             .map(|(name, x)| ObservationPoint { name, x })
             .collect();
-        Ok(Self {
+        let model = Self {
             scenario: scenario.clone(),
             structure,
             input,
             points,
-        })
+        };
+        model.check_thresholds()?;
+        Ok(model)
+    }
+
+    /// Every `trip.thresholds` entry names one of the model's channels.
+    fn check_thresholds(&self) -> Result<(), ScenarioError> {
+        let thresholds = &self.scenario.trip.thresholds;
+        if thresholds.is_empty() {
+            return Ok(());
+        }
+        let ids: Vec<String> = self.channels().into_iter().map(|c| c.id).collect();
+        for (i, t) in thresholds.iter().enumerate() {
+            if !ids.contains(&t.channel) {
+                return Err(ScenarioError::Inconsistent {
+                    field: format!("trip.thresholds[{i}].channel"),
+                    message: format!(
+                        "there is no channel {:?}; the channels are {}",
+                        t.channel,
+                        ids.join(", ")
+                    ),
+                });
+            }
+        }
+        Ok(())
     }
 
     /// Footprint length used for every tyre, m (0 for point contact).

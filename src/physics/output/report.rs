@@ -6,12 +6,16 @@ use serde::Serialize;
 
 use super::channels::{Channel, Location, ObservationPoint, Quantity};
 use super::model::Model;
+use super::trip::{TripReport, trip_report};
+use super::warnings::{Warning, load_warnings, no_trip_statistics, run_warnings, slowest_decay};
 use crate::physics::error::ScenarioError;
 use crate::physics::input::road::RoadProfile;
 use crate::physics::model::statics::Statics;
 use crate::physics::scenario::Scenario;
 use crate::physics::solve::integrator::{RunningStats, Separation, Simulation, TimeGrid};
-use crate::physics::solve::spectral::{DEFAULT_TOLERANCE, SpectralSolver};
+use crate::physics::solve::spectral::{
+    DEFAULT_TOLERANCE, SpectralMoments, SpectralResult, SpectralSolver,
+};
 
 /// How the RMS was obtained.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, serde::Deserialize)]
@@ -111,6 +115,12 @@ pub struct Report {
     pub time_step: Option<f64>,
     /// Newmark: moments the linear model left its range.
     pub separation: Option<SeparationReport>,
+    /// The trip statistics (Rice rates, Davenport peaks, thresholds) from the spectral moments,
+    /// for either method: they are those of the stationary response. `None` when the spectral
+    /// solution failed (a Newmark run then says so in `warnings`).
+    pub trip: Option<TripReport>,
+    /// Where the linear model, or a time run's statistics, stop holding.
+    pub warnings: Vec<Warning>,
 }
 
 /// `Φ(−m/σ)`: the chance a zero-mean Gaussian of RMS `sigma` is below `−margin`.
@@ -157,7 +167,24 @@ impl Report {
             stage_errors: Vec::new(),
             time_step: None,
             separation: None,
+            trip: None,
+            warnings: Vec::new(),
         }
+    }
+
+    /// Sets the trip statistics from the channels' spectral moments (none: no trip) and the
+    /// warnings on the braces and tyres.
+    fn add_trip_and_warnings(
+        &mut self,
+        scenario: &Scenario,
+        channels: &[Channel],
+        spectral: Option<&ChannelMoments>,
+    ) {
+        let statics: Vec<Option<f64>> = self.channels.iter().map(|c| c.static_value).collect();
+        let rms: Vec<f64> = self.channels.iter().map(|c| c.rms).collect();
+        self.trip = spectral
+            .map(|m| trip_report(scenario, channels, &statics, &m.moments, m.relative_error));
+        self.warnings = load_warnings(channels, &rms, &statics, self.trip.as_ref());
     }
 
     /// The channel of `quantity` at `location`.
@@ -184,8 +211,8 @@ impl Report {
 
     /// The report as one JSON object: what `beamride rms --json` prints and the web page
     /// exports. Per point `disp`, `vel`, `acc`, `moment`, `rel_disp` (and `max_disp` for time
-    /// runs); per brace and tyre the static load, RMS, peak and sign-change probability; and
-    /// every channel by id.
+    /// runs); per brace and tyre the static load, RMS, peak and sign-change probability; every
+    /// channel by id; the trip statistics per channel (`trip`) and the `warnings`.
     pub fn to_json(&self, scenario: &Scenario) -> serde_json::Value {
         use serde_json::{Map, Value, json};
         let points: Vec<Value> = self
@@ -241,6 +268,8 @@ impl Report {
             "stage_errors": self.stage_errors,
             "time_step": self.time_step,
             "separation": self.separation,
+            "trip": self.trip,
+            "warnings": self.warnings,
         })
     }
 }
@@ -259,33 +288,58 @@ pub fn spectral_report_with(
 ) -> Result<Report, ScenarioError> {
     let channels = model.channels();
     let statics = Statics::solve(&model.structure)?;
-    let stages = channels.iter().map(|c| c.stage).max().map_or(0, |s| s + 1);
-    let by_stage: Vec<Vec<&crate::physics::model::dofs::Functional>> = (0..stages)
-        .map(|s| {
-            channels
-                .iter()
-                .filter(|c| c.stage == s)
-                .map(|c| &c.functional)
-                .collect()
-        })
-        .collect();
-    let slices: Vec<&[&crate::physics::model::dofs::Functional]> =
-        by_stage.iter().map(Vec::as_slice).collect();
-    let results = solver.variances_in_stages(&model.input, &slices, DEFAULT_TOLERANCE);
-    // Back into channel order.
-    let mut next = vec![0; stages];
-    let rms: Vec<f64> = channels
-        .iter()
-        .map(|c| {
-            let v = results[c.stage].variances[next[c.stage]];
-            next[c.stage] += 1;
-            v.sqrt()
-        })
-        .collect();
+    let spectral = ChannelMoments::of(model, &channels, solver);
+    let rms: Vec<f64> = spectral.moments.iter().map(|m| m.m0.sqrt()).collect();
     let mut report = Report::assemble(Method::Spectral, model, &channels, &statics, &rms, None);
-    report.relative_error = results.first().map(|r| r.relative_error);
-    report.stage_errors = results.iter().map(|r| r.relative_error).collect();
+    report.relative_error = spectral.stages.first().map(|r| r.relative_error);
+    report.stage_errors = spectral.stages.iter().map(|r| r.relative_error).collect();
+    report.add_trip_and_warnings(&model.scenario, &channels, Some(&spectral));
     Ok(report)
+}
+
+/// The spectral moments of a model's channels, in channel order, with the stage results.
+struct ChannelMoments {
+    /// Per refinement stage: its variances (in stage order) and error.
+    stages: Vec<SpectralResult>,
+    /// Per channel, in channel order; `m0` is the stage's variance, bit for bit.
+    moments: Vec<SpectralMoments>,
+    /// The moment stage's estimated relative error.
+    relative_error: f64,
+}
+
+impl ChannelMoments {
+    /// Integrates the channels stage by stage (the paper's quantities, then those added since),
+    /// then their moments.
+    fn of(model: &Model, channels: &[Channel], solver: &SpectralSolver) -> Self {
+        let stages = channels.iter().map(|c| c.stage).max().map_or(0, |s| s + 1);
+        let by_stage: Vec<Vec<&crate::physics::model::dofs::Functional>> = (0..stages)
+            .map(|s| {
+                channels
+                    .iter()
+                    .filter(|c| c.stage == s)
+                    .map(|c| &c.functional)
+                    .collect()
+            })
+            .collect();
+        let slices: Vec<&[&crate::physics::model::dofs::Functional]> =
+            by_stage.iter().map(Vec::as_slice).collect();
+        let staged = solver.moments_in_stages(&model.input, &slices, DEFAULT_TOLERANCE);
+        // Back into channel order.
+        let mut next = vec![0; stages];
+        let moments = channels
+            .iter()
+            .map(|c| {
+                let m = staged.moments[c.stage][next[c.stage]];
+                next[c.stage] += 1;
+                m
+            })
+            .collect();
+        Self {
+            stages: staged.variances,
+            moments,
+            relative_error: staged.relative_error,
+        }
+    }
 }
 
 /// A Newmark time run: `warm_up` s to let the start-up die out, then `duration` s measured.
@@ -296,8 +350,7 @@ pub fn spectral_report_with(
 /// (downwards, by less than one part in the step count) so that a whole number of steps fills
 /// the duration.
 pub fn newmark_report(model: &Model) -> Result<Report, ScenarioError> {
-    let s = &model.scenario;
-    let road = RoadProfile::generate(&s.road, s.run.speed * s.run.duration);
+    let road = RoadProfile::for_run(&model.scenario);
     newmark_report_on(model, &road)
 }
 
@@ -333,6 +386,23 @@ pub fn newmark_report_on(model: &Model, road: &RoadProfile) -> Result<Report, Sc
     );
     report.time_step = Some(grid.dt);
     report.separation = Some(SeparationReport::new(sim.separation(), grid.steps, t0));
+    // The trip statistics are the stationary ones: from the spectral moments.
+    match SpectralSolver::new(&model.structure) {
+        Ok(solver) => {
+            let spectral = ChannelMoments::of(model, &channels, &solver);
+            report.add_trip_and_warnings(s, &channels, Some(&spectral));
+            report.warnings.extend(run_warnings(
+                s,
+                road.period(),
+                slowest_decay(&solver.modes().eigenvalues),
+            ));
+        }
+        Err(e) => {
+            report.add_trip_and_warnings(s, &channels, None);
+            report.warnings.push(no_trip_statistics(&e.to_string()));
+            report.warnings.extend(run_warnings(s, road.period(), None));
+        }
+    }
     Ok(report)
 }
 

@@ -15,7 +15,7 @@ use crate::physics::model::Structure;
 use crate::physics::model::beam::ShapeFunctions;
 use crate::physics::model::dofs::{Functional, LinearForm, apply};
 use crate::physics::model::statics::Statics;
-use crate::physics::scenario::Scenario;
+use crate::physics::scenario::{MAX_AXLES, Scenario};
 
 const GAMMA: f64 = 0.5;
 const BETA: f64 = 0.25;
@@ -227,8 +227,6 @@ pub struct Simulation {
     tyres: Vec<(f64, f64)>,
     axles: Vec<usize>,
     road_now: Vec<RoadSample>,
-    /// `(r̄_i, dr̄_i/dt)` under each axle now, for [`Functional::evaluate`].
-    road_terms: Vec<(f64, f64)>,
     static_tyre_loads: Vec<f64>,
     static_brace_loads: Vec<f64>,
     /// Each brace's force as coefficients on `Z` and on `Ż`.
@@ -277,7 +275,6 @@ impl Simulation {
             tyres: structure.vehicle.tyres(),
             axles: structure.dofs.axle_dofs().collect(),
             road_now: vec![RoadSample::default(); na],
-            road_terms: vec![(0.0, 0.0); na],
             static_tyre_loads: statics.tyre_loads,
             static_brace_loads: statics.brace_loads,
             brace_forms,
@@ -333,6 +330,7 @@ impl Simulation {
 
     /// Writes the tyre loads `Kt·r̄ + Ct·v·r̄'` with the last axle at `rear` into the gain's
     /// load inputs (and remembers the road).
+    #[inline]
     fn road_loads(&mut self, road: &RoadProfile, rear: f64) {
         let n = self.stepper.n;
         let loads = &mut self.input[2 * n..];
@@ -376,25 +374,35 @@ impl Simulation {
         self.update_forces();
     }
 
+    #[inline]
     fn update_forces(&mut self) {
-        for w in 0..self.axles.len() {
-            let (kt, ct) = self.tyres[w];
-            let dof = self.axles[w];
-            let r = self.road_now[w];
-            self.road_terms[w] = (r.height, self.speed * r.slope);
-            let f = kt * (r.height - self.u[dof]) + ct * (self.speed * r.slope - self.v[dof]);
-            self.tyre_forces[w] = f;
-            if self.static_tyre_loads[w] + f < 0.0 {
-                self.separation.tyre_loss_steps[w] += 1;
-                self.separation.first_tyre_loss[w].get_or_insert(self.time);
+        // Every per-axle slice cut to the axle count up front, so the loops index without bounds
+        // checks (a two-axle loop is the step's hot path).
+        let (u, v, time, speed) = (&self.u, &self.v, self.time, self.speed);
+        let na = self.axles.len();
+        let sep = &mut self.separation;
+        let (tyres, axles, road_now) = (&self.tyres[..na], &self.axles[..na], &self.road_now[..na]);
+        let (forces, loads) = (&mut self.tyre_forces[..na], &self.static_tyre_loads[..na]);
+        for w in 0..na {
+            let (kt, ct) = tyres[w];
+            let (dof, r) = (axles[w], road_now[w]);
+            let f = kt * (r.height - u[dof]) + ct * (speed * r.slope - v[dof]);
+            forces[w] = f;
+            if loads[w] + f < 0.0 {
+                sep.tyre_loss_steps[w] += 1;
+                sep.first_tyre_loss[w].get_or_insert(time);
             }
         }
-        for (b, (du, dv)) in self.brace_forms.iter().enumerate() {
-            let fb = apply(du, &self.u) + apply(dv, &self.v);
-            self.brace_forces[b] = fb;
-            if self.static_brace_loads[b] + fb < 0.0 {
-                self.separation.brace_tension_steps[b] += 1;
-                self.separation.first_brace_tension[b].get_or_insert(self.time);
+        let nb = self.brace_forms.len();
+        let (forms, forces) = (&self.brace_forms[..nb], &mut self.brace_forces[..nb]);
+        let loads = &self.static_brace_loads[..nb];
+        for b in 0..nb {
+            let (du, dv) = &forms[b];
+            let f = apply(du, u) + apply(dv, v);
+            forces[b] = f;
+            if loads[b] + f < 0.0 {
+                sep.brace_tension_steps[b] += 1;
+                sep.first_brace_tension[b].get_or_insert(time);
             }
         }
     }
@@ -480,7 +488,12 @@ impl Simulation {
 
     /// Value of a functional now.
     pub fn observe(&self, f: &Functional) -> f64 {
-        f.evaluate(&self.u, &self.v, &self.a, &self.road_terms)
+        // `(r̄_i, dr̄_i/dt)` under each axle, on the stack: the step need not keep them.
+        let mut road = [(0.0, 0.0); MAX_AXLES];
+        for (term, r) in road.iter_mut().zip(&self.road_now) {
+            *term = (r.height, self.speed * r.slope);
+        }
+        f.evaluate(&self.u, &self.v, &self.a, &road[..self.road_now.len()])
     }
 
     /// Deflection, velocity and acceleration of the beam at the point of `s`.

@@ -24,7 +24,7 @@ use crate::physics::input::contact::footprint_filter;
 use crate::physics::input::excitation::RoadInput;
 use crate::physics::input::road::Harmonic;
 use crate::physics::model::Structure;
-use crate::physics::model::dofs::Functional;
+use crate::physics::model::dofs::{Functional, Weighting};
 
 /// Default relative tolerance on each variance (an RMS error of half of it, 0.005 %).
 pub const DEFAULT_TOLERANCE: f64 = 1e-4;
@@ -43,7 +43,34 @@ struct Projection {
 struct Projections {
     distinct: Vec<Projection>,
     /// For each functional: its projection and its weighting.
-    of: Vec<(usize, crate::physics::model::dofs::Weighting)>,
+    of: Vec<(usize, Weighting)>,
+}
+
+/// `|W|²` of the usual weightings at one angular frequency, computed once for all functionals
+/// (the same products as [`Weighting::power`], so the same bits).
+struct Powers {
+    w: f64,
+    derivatives: [f64; 3],
+}
+
+impl Powers {
+    fn at(w: f64) -> Self {
+        let w2 = w * w;
+        Self {
+            w,
+            derivatives: [1.0, w2, w2 * w2],
+        }
+    }
+
+    fn of(&self, weighting: Weighting) -> f64 {
+        match weighting {
+            Weighting::None => 1.0,
+            Weighting::Derivative(k) => match self.derivatives.get(usize::from(k)) {
+                Some(&p) => p,
+                None => weighting.power(self.w),
+            },
+        }
+    }
 }
 
 /// The frequency-domain solver of one structure.
@@ -52,6 +79,9 @@ pub struct SpectralSolver {
     modes: ComplexModes,
     tyres: Vec<(f64, f64)>,
     axles: Vec<usize>,
+    /// Modal load of mode `k` per unit force on axle `i`, at `k·na + i`: the entries of the
+    /// modal loads the road reaches, contiguous.
+    axle_loads: Vec<Complex64>,
     /// Each axle's distance ahead of the last one, m.
     leads: Vec<f64>,
 }
@@ -67,6 +97,32 @@ pub struct SpectralResult {
     pub relative_error: f64,
 }
 
+/// The spectral moments of one response, `m_k = ∫ ω^k·S(f) df` with `S` its one-sided PSD
+/// (unit²/Hz) and `ω = 2πf` (rad/s): `m0` is its variance, `m2` its rate's, `m4` its second
+/// rate's.
+#[derive(Clone, Copy, Debug, Default, PartialEq, serde::Serialize)]
+pub struct SpectralMoments {
+    /// `∫ S df`, unit².
+    pub m0: f64,
+    /// `∫ ω·S df`, unit²/s.
+    pub m1: f64,
+    /// `∫ ω²·S df`, unit²/s².
+    pub m2: f64,
+    /// `∫ ω⁴·S df`, unit²/s⁴.
+    pub m4: f64,
+}
+
+/// Result of [`SpectralSolver::moments_in_stages`].
+#[derive(Clone, Debug)]
+pub struct StagedMoments {
+    /// The variances, stage by stage, as [`SpectralSolver::variances_in_stages`] gives them.
+    pub variances: Vec<SpectralResult>,
+    /// The moments of every functional, stage by stage (`m0` the variance above).
+    pub moments: Vec<Vec<SpectralMoments>>,
+    /// Largest estimated relative error of an `m1`, `m2` or `m4`.
+    pub relative_error: f64,
+}
+
 impl SpectralResult {
     /// RMS values, `√σ²`.
     pub fn rms(&self) -> Vec<f64> {
@@ -77,10 +133,18 @@ impl SpectralResult {
 impl SpectralSolver {
     /// Decomposes the damped system of `structure`.
     pub fn new(structure: &Structure) -> Result<Self, ScenarioError> {
+        let modes = ComplexModes::new(&structure.mass, &structure.damping, &structure.stiffness)?;
+        let axles: Vec<usize> = structure.dofs.axle_dofs().collect();
+        let n = modes.dofs;
+        let axle_loads = (0..2 * n)
+            .flat_map(|k| axles.iter().map(move |&dof| k * n + dof))
+            .map(|j| modes.modal_loads[j])
+            .collect();
         Ok(Self {
-            modes: ComplexModes::new(&structure.mass, &structure.damping, &structure.stiffness)?,
+            modes,
             tyres: structure.vehicle.tyres(),
-            axles: structure.dofs.axle_dofs().collect(),
+            axles,
+            axle_loads,
             leads: structure.vehicle.leads(),
         })
     }
@@ -139,8 +203,13 @@ impl SpectralSolver {
     fn wheel_inputs(&self, input: &RoadInput, f: f64, u: &mut [Complex64]) {
         let filter = footprint_filter(f / input.speed, input.contact_length);
         // An axle `lead` ahead of the last one meets the road lead/v earlier.
-        for (ui, lead) in u.iter_mut().zip(&self.leads) {
-            *ui = Complex64::from_polar(filter, 2.0 * PI * f * lead / input.speed);
+        for (ui, &lead) in u.iter_mut().zip(&self.leads) {
+            *ui = if lead == 0.0 {
+                // The reference axle: no phase, and no trigonometry to pay for.
+                Complex64::new(filter, 0.0)
+            } else {
+                Complex64::from_polar(filter, 2.0 * PI * f * lead / input.speed)
+            };
         }
     }
 
@@ -148,19 +217,22 @@ impl SpectralSolver {
     fn modal_response(&self, u: &[Complex64], f: f64, q: &mut [Complex64]) {
         let w = 2.0 * PI * f;
         let iw = Complex64::new(0.0, w);
-        let n = self.modes.dofs;
+        let na = self.axles.len();
         let mut loads = [Complex64::new(0.0, 0.0); crate::physics::scenario::MAX_AXLES];
         for (l, (&(kt, ct), ui)) in loads.iter_mut().zip(self.tyres.iter().zip(u)) {
             *l = (kt + iw * ct) * ui;
         }
-        let loads = &loads[..self.axles.len()];
-        for (k, qk) in q.iter_mut().enumerate() {
-            let ml = &self.modes.modal_loads[k * n..];
-            let mut acc = ml[self.axles[0]] * loads[0];
-            for (&dof, load) in self.axles.iter().zip(loads).skip(1) {
-                acc += ml[dof] * load;
+        let (first, rest) = (loads[0], &loads[1..na]);
+        let modes = self
+            .axle_loads
+            .chunks_exact(na)
+            .zip(&self.modes.eigenvalues);
+        for (qk, (row, lambda)) in q.iter_mut().zip(modes) {
+            let mut acc = row[0] * first;
+            for (m, load) in row[1..].iter().zip(rest) {
+                acc += m * load;
             }
-            *qk = acc / (iw - self.modes.eigenvalues[k]);
+            *qk = acc / (iw - lambda);
         }
     }
 
@@ -245,6 +317,59 @@ impl SpectralSolver {
         stages: &[&[F]],
         tolerance: f64,
     ) -> Vec<SpectralResult> {
+        self.integrate_stages(input, stages, tolerance, false).0
+    }
+
+    /// As [`SpectralSolver::variances_in_stages`], then one stage more: the spectral moments
+    /// `m1`, `m2`, `m4` of every functional (`m_k = ∫ ω^k·|W·Hy|²·Sr df`, `ω = 2πf`), refined
+    /// on the same panels after every variance is frozen, so the variances are bit for bit those
+    /// of `variances_in_stages`; `m0` is the variance itself.
+    pub fn moments_in_stages<F: Borrow<Functional>>(
+        &self,
+        input: &RoadInput,
+        stages: &[&[F]],
+        tolerance: f64,
+    ) -> StagedMoments {
+        let (variances, moments) = self.integrate_stages(input, stages, tolerance, true);
+        let (higher, relative_error) = moments.unwrap_or_default();
+        let mut k = 0;
+        let moments = variances
+            .iter()
+            .map(|stage| {
+                stage
+                    .variances
+                    .iter()
+                    .map(|&m0| {
+                        let at = |j: usize| higher.get(3 * k + j).copied().unwrap_or(0.0);
+                        let m = SpectralMoments {
+                            m0,
+                            m1: at(0),
+                            m2: at(1),
+                            m4: at(2),
+                        };
+                        k += 1;
+                        m
+                    })
+                    .collect()
+            })
+            .collect();
+        StagedMoments {
+            variances,
+            moments,
+            relative_error,
+        }
+    }
+
+    /// The staged integration: the variances of each stage and, with `moments`, the moment
+    /// stage's values (`m1`, `m2`, `m4` of every functional in order) and its relative error.
+    #[allow(clippy::type_complexity)]
+    fn integrate_stages<F: Borrow<Functional>>(
+        &self,
+        input: &RoadInput,
+        stages: &[&[F]],
+        tolerance: f64,
+        moments: bool,
+    ) -> (Vec<SpectralResult>, Option<(Vec<f64>, f64)>) {
         let all: Vec<&Functional> = stages
             .iter()
             .flat_map(|s| s.iter().map(Borrow::borrow))
@@ -267,7 +392,11 @@ impl SpectralSolver {
         cuts.sort_by(f64::total_cmp);
         cuts.dedup_by(|x, y| (*x - *y).abs() < 1e-9 * (b - a));
 
-        let sizes: Vec<usize> = stages.iter().map(|s| s.len()).collect();
+        let mut sizes: Vec<usize> = stages.iter().map(|s| s.len()).collect();
+        let count = all.len();
+        if moments {
+            sizes.push(3 * count);
+        }
         let integrals = quadrature::integrate(&cuts, &sizes, tolerance, |ln_f, out| {
             let f = ln_f.exp();
             self.wheel_inputs(input, f, &mut u);
@@ -278,19 +407,36 @@ impl SpectralSolver {
             for (y, p) in y2.iter_mut().zip(&projections.distinct) {
                 *y = Self::evaluate(p, &q, &u, w).norm_sqr() * weight;
             }
+            let powers = Powers::at(w);
             for (o, &(p, weighting)) in out.iter_mut().zip(&projections.of) {
-                *o = y2[p] * weighting.power(w);
+                *o = y2[p] * powers.of(weighting);
+            }
+            if moments {
+                let (variances, higher) = out.split_at_mut(count);
+                let (w2, w4) = (w * w, w * w * w * w);
+                for (m, &v) in higher.chunks_exact_mut(3).zip(variances.iter()) {
+                    m[0] = v * w;
+                    m[1] = v * w2;
+                    m[2] = v * w4;
+                }
             }
         });
-        integrals
+        let evaluations = integrals.evaluations;
+        let mut results: Vec<SpectralResult> = integrals
             .stages
             .into_iter()
             .map(|s| SpectralResult {
                 variances: s.values,
-                evaluations: integrals.evaluations,
+                evaluations,
                 relative_error: s.relative_error,
             })
-            .collect()
+            .collect();
+        let higher = if moments {
+            results.pop().map(|m| (m.variances, m.relative_error))
+        } else {
+            None
+        };
+        (results, higher)
     }
 
     /// Variances of `functionals` on the discrete harmonics of one road realisation: the exact
@@ -315,8 +461,9 @@ impl SpectralSolver {
             for (y, p) in y2.iter_mut().zip(&projections.distinct) {
                 *y = Self::evaluate(p, &q, &u, w).norm_sqr() * power;
             }
+            let powers = Powers::at(w);
             for (v, &(p, weighting)) in out.iter_mut().zip(&projections.of) {
-                *v += y2[p] * weighting.power(w);
+                *v += y2[p] * powers.of(weighting);
             }
         }
         out

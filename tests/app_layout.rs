@@ -1,0 +1,176 @@
+//! No text is drawn over another, at the window sizes a class and an engineer use: the app is
+//! run at 1280 × 720, 1600 × 1000 and 1920 × 1080, on every tab, with the default scenario and
+//! with the brace-slack warning showing; every text shape the frame paints is collected (egui's
+//! output, walked down to the `Shape::Text` galleys and their clip rectangles) and
+//!
+//! - no two visible texts intersect (by more than 1 point either way);
+//! - no text is cut at the left or right edge of its clip rectangle (a caption running off the
+//!   panel, a legend clipped by its plot); a text cut at the top or bottom is in a scrolled area;
+//! - each tab label is one line (at 1280 × 720 the last one read "Mode s").
+#![allow(clippy::unwrap_used)]
+
+use beamride::app::views::plot_views;
+use beamride::app::{BeamrideApp, PlotTab};
+use egui::Rect;
+use egui::accesskit::Role;
+use egui_kittest::Harness;
+use egui_kittest::kittest::Queryable;
+
+mod common;
+use common::{PaintedText, harness_of_size, painted_texts};
+
+/// The window sizes, points.
+const SIZES: [(f32, f32); 3] = [(1280.0, 720.0), (1600.0, 1000.0), (1920.0, 1080.0)];
+/// How far two texts may overlap, or a text cross its clip edge, points.
+const TOLERANCE: f32 = 1.0;
+/// Frames checked on each tab.
+const FRAMES: usize = 3;
+/// The scenario with the brace-slack warning.
+const SLACK: &str = "speed=20&grade=D&k=3e7&contact=point";
+
+/// Where the text fields are: a field scrolls its text, so its text may be cut at its edges.
+fn text_fields(h: &Harness<'static, BeamrideApp>) -> Vec<Rect> {
+    let single = h.query_all_by_role(Role::TextInput);
+    let multi = h.query_all_by_role(Role::MultilineTextInput);
+    single.chain(multi).map(|n| n.rect().expand(2.0)).collect()
+}
+
+/// What is wrong with the texts of one frame, whose text fields are at `fields`.
+fn problems(texts: &[PaintedText], fields: &[Rect]) -> Vec<String> {
+    let shown: Vec<&PaintedText> = texts.iter().filter(|t| t.shows()).collect();
+    let mut out = Vec::new();
+    for (i, a) in shown.iter().enumerate() {
+        for b in &shown[i + 1..] {
+            let overlap = a.visible_pieces().find_map(|pa| {
+                b.visible_pieces().find_map(|pb| {
+                    let both = pa.intersect(pb);
+                    (both.width() > TOLERANCE && both.height() > TOLERANCE).then_some(both)
+                })
+            });
+            if let Some(both) = overlap {
+                out.push(format!(
+                    "{:?} at {:?} overlaps {:?} at {:?} by {:.1} × {:.1}",
+                    a.text,
+                    a.visible(),
+                    b.text,
+                    b.visible(),
+                    both.width(),
+                    both.height()
+                ));
+            }
+        }
+        let cut_left = a.clip.left() - a.rect.left();
+        let cut_right = a.rect.right() - a.clip.right();
+        let in_field = fields.iter().any(|f| f.contains(a.visible().center()));
+        if (cut_left > TOLERANCE || cut_right > TOLERANCE) && !in_field {
+            out.push(format!(
+                "{:?} at {:?} is cut by its clip rectangle {:?}",
+                a.text, a.rect, a.clip
+            ));
+        }
+    }
+    out
+}
+
+/// What is wrong with the last frame of `harness`, whose tabs are named `tabs`.
+fn frame_problems(harness: &Harness<'static, BeamrideApp>, tabs: &[&str]) -> Vec<String> {
+    let texts = painted_texts(&harness.output().shapes);
+    assert!(texts.len() > 50, "only {} texts", texts.len());
+    for t in &texts {
+        // The rows' boxes make up the text's box.
+        let rows = t.pieces.iter().fold(Rect::NOTHING, |a, p| a.union(*p));
+        assert!(
+            t.pieces.is_empty() || (rows.min - t.rect.min).length() < 1.5,
+            "{t:?}"
+        );
+    }
+    let mut out = problems(&texts, &text_fields(harness));
+    for tab in tabs {
+        let label: Vec<_> = texts.iter().filter(|t| t.text == *tab).collect();
+        if label.len() != 1 || label[0].rows != 1 || !label[0].shows() {
+            out.push(format!("the tab label {tab:?} is not one whole line"));
+        }
+    }
+    out
+}
+
+/// Runs `fragment` at each size on each tab and lists what is wrong, as `size tab: problem`.
+fn check(fragment: &str, settle: impl Fn(&mut Harness<'static, BeamrideApp>)) -> Vec<String> {
+    let names: Vec<(&str, &str)> = plot_views().iter().map(|v| (v.key(), v.name())).collect();
+    let tabs: Vec<&str> = names.iter().map(|(_, name)| *name).collect();
+    let mut out = Vec::new();
+    for (w, h) in SIZES {
+        let app = BeamrideApp::from_fragment(fragment);
+        assert!(app.message.is_none(), "{:?}", app.message);
+        let mut harness = harness_of_size(app, w, h);
+        settle(&mut harness);
+        for (key, _) in &names {
+            harness.state_mut().state.tab = PlotTab::of_key(key).unwrap();
+            harness.run_steps(2);
+            // A few frames of each tab: the scene moves, and its texts with it.
+            for frame in 0..FRAMES {
+                harness.run_steps(1);
+                let at = format!("{w}×{h} {fragment:?} tab {key} frame {frame}");
+                out.extend(
+                    frame_problems(&harness, &tabs)
+                        .into_iter()
+                        .map(|p| format!("{at}: {p}")),
+                );
+            }
+        }
+        // Later in the run: the road and the truck have moved on.
+        for frame in 0..FRAMES {
+            harness.run_steps(20);
+            let at = format!("{w}×{h} {fragment:?} later, frame {frame}");
+            out.extend(
+                frame_problems(&harness, &tabs)
+                    .into_iter()
+                    .map(|p| format!("{at}: {p}")),
+            );
+        }
+    }
+    out
+}
+
+fn assert_none(problems: &[String]) {
+    assert!(
+        problems.is_empty(),
+        "{} problems:\n{}",
+        problems.len(),
+        problems.join("\n")
+    );
+}
+
+#[test]
+fn no_text_overlaps_on_any_tab_at_any_size() {
+    assert_none(&check("", |h| h.run_steps(10)));
+}
+
+#[test]
+fn no_text_overlaps_with_the_brace_slack_warning() {
+    let warned = |h: &mut Harness<'static, BeamrideApp>| {
+        // Play until a brace has gone slack: then a warning line shows for the rest of the run.
+        for _ in 0..900 {
+            h.run_steps(1);
+            if h.state().live.sim().separation().any() {
+                break;
+            }
+        }
+        assert!(
+            h.state().live.sim().separation().any(),
+            "no brace went slack"
+        );
+        h.run_steps(1);
+        let texts = painted_texts(&h.output().shapes);
+        assert!(
+            texts.iter().any(|t| t.text.starts_with("WARNING")),
+            "no warning shows"
+        );
+    };
+    assert_none(&check(SLACK, warned));
+}
+
+#[test]
+fn no_text_overlaps_riding_with_the_truck() {
+    assert_none(&check("view=truck&bend=3000&ex=100", |h| h.run_steps(30)));
+}
