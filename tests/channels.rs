@@ -238,7 +238,7 @@ fn adding_channels_leaves_the_papers_bit_for_bit() {
             .collect();
         assert_eq!(bits(&in_report), bits(&roots));
         assert_eq!(report.stage_errors.len(), 2);
-        assert_eq!(report.relative_error, Some(report.stage_errors[0]));
+        assert_eq!(report.relative_error(), Some(report.stage_errors[0]));
     }
 }
 

@@ -52,7 +52,7 @@ proptest! {
         for c in &report.channels {
             prop_assert!(c.rms.is_finite() && c.rms >= 0.0, "{}: {}", c.id, c.rms);
         }
-        prop_assert!(report.relative_error.unwrap() <= 1e-3);
+        prop_assert!(report.relative_error().unwrap() <= 1e-3);
         let freqs = model.structure.modes().unwrap().frequencies_hz();
         prop_assert!(freqs.iter().all(|f| f.is_finite() && *f > 0.0));
     }

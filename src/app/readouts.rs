@@ -80,7 +80,7 @@ impl Readouts {
                     }
                 }
             });
-        if let Some(e) = report.relative_error {
+        if let Some(e) = report.relative_error() {
             ui.small(format!(
                 "spectral integration: estimated relative error {e:.1e}"
             ));

@@ -23,8 +23,9 @@ pub struct Model {
 impl Model {
     /// Validates `scenario` and builds its structure and road input.
     pub fn new(scenario: &Scenario) -> Result<Self, ScenarioError> {
+        // `Structure::new` has validated the scenario.
         let structure = Structure::new(scenario)?;
-        Self::with_structure(scenario, structure)
+        Self::assemble(scenario, structure)
     }
 
     /// As [`Model::new`] with the structure already built for a scenario of the same structure
@@ -34,6 +35,11 @@ impl Model {
         structure: Structure,
     ) -> Result<Self, ScenarioError> {
         scenario.validate()?;
+        Self::assemble(scenario, structure)
+    }
+
+    /// The model of a validated `scenario` on its `structure`.
+    fn assemble(scenario: &Scenario, structure: Structure) -> Result<Self, ScenarioError> {
         let input = RoadInput::new(scenario, &structure)?;
         let points = scenario
             .observation_points()

@@ -106,10 +106,8 @@ pub struct Report {
     pub channels: Vec<ChannelValue>,
     /// Footprint length used, m.
     pub contact_length: f64,
-    /// Spectral: largest estimated relative error of a variance of the paper's quantities.
-    /// Newmark: none.
-    pub relative_error: Option<f64>,
-    /// Spectral: that of every refinement stage (the paper's quantities, then the added ones).
+    /// Spectral: the largest estimated relative error of a variance in each refinement stage
+    /// (the paper's quantities, then the added ones). Newmark: empty.
     pub stage_errors: Vec<f64>,
     /// Newmark: time step used, s.
     pub time_step: Option<f64>,
@@ -163,7 +161,6 @@ impl Report {
             points: model.points.clone(),
             channels: values,
             contact_length: model.contact_length(),
-            relative_error: None,
             stage_errors: Vec::new(),
             time_step: None,
             separation: None,
@@ -185,6 +182,12 @@ impl Report {
         self.trip = spectral
             .map(|m| trip_report(scenario, channels, &statics, &m.moments, m.relative_error));
         self.warnings = load_warnings(channels, &rms, &statics, self.trip.as_ref());
+    }
+
+    /// Spectral: the largest estimated relative error of a variance of the paper's quantities
+    /// (the first stage). Newmark: none.
+    pub fn relative_error(&self) -> Option<f64> {
+        self.stage_errors.first().copied()
     }
 
     /// The channel of `quantity` at `location`.
@@ -264,7 +267,7 @@ impl Report {
             "tyres": forces(Quantity::TyreForce),
             "channels": self.channels,
             "contact_length": self.contact_length,
-            "relative_error": self.relative_error,
+            "relative_error": self.relative_error(),
             "stage_errors": self.stage_errors,
             "time_step": self.time_step,
             "separation": self.separation,
@@ -291,7 +294,6 @@ pub fn spectral_report_with(
     let spectral = ChannelMoments::of(model, &channels, solver);
     let rms: Vec<f64> = spectral.moments.iter().map(|m| m.m0.sqrt()).collect();
     let mut report = Report::assemble(Method::Spectral, model, &channels, &statics, &rms, None);
-    report.relative_error = spectral.stages.first().map(|r| r.relative_error);
     report.stage_errors = spectral.stages.iter().map(|r| r.relative_error).collect();
     report.add_trip_and_warnings(&model.scenario, &channels, Some(&spectral));
     Ok(report)
