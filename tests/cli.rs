@@ -1,26 +1,11 @@
 //! The `beamride` binary: JSON forms parse and carry the physics; bad input fails cleanly.
 #![allow(clippy::unwrap_used, clippy::needless_range_loop)]
 
-use std::process::Command;
-
 use serde_json::Value;
 
-fn beamride(args: &[&str]) -> std::process::Output {
-    Command::new(env!("CARGO_BIN_EXE_beamride"))
-        .args(args)
-        .output()
-        .unwrap()
-}
+mod common;
 
-fn json(args: &[&str]) -> Value {
-    let out = beamride(args);
-    assert!(
-        out.status.success(),
-        "beamride {args:?} failed: {}",
-        String::from_utf8_lossy(&out.stderr)
-    );
-    serde_json::from_slice(&out.stdout).unwrap()
-}
+use common::{beamride, json};
 
 /// Runs the binary with `args` plus `--out FILE.csv` and returns the header and the numeric rows
 /// of the CSV it wrote.

@@ -5,7 +5,6 @@
 #![allow(clippy::unwrap_used)]
 
 use std::f64::consts::PI;
-use std::process::Command;
 
 use beamride::app::BeamrideApp;
 use beamride::physics::{
@@ -13,36 +12,10 @@ use beamride::physics::{
     SpectralSolver, Threshold, WarningKind, newmark_report, spectral_report,
 };
 use egui_kittest::kittest::Queryable;
-use serde_json::Value;
 
 mod common;
 
-/// Grade D at 20 m/s on soft (3e7 N/m) braces with point contact: braces that go slack.
-fn rough() -> Scenario {
-    let mut s = Scenario::default();
-    s.road.grade = RoadClass::D;
-    s.run.speed = 20.0;
-    s.set_brace_stiffness(3e7);
-    s.contact.model = ContactModel::Point;
-    s
-}
-
-fn beamride(args: &[&str]) -> std::process::Output {
-    Command::new(env!("CARGO_BIN_EXE_beamride"))
-        .args(args)
-        .output()
-        .unwrap()
-}
-
-fn json(args: &[&str]) -> Value {
-    let out = beamride(args);
-    assert!(
-        out.status.success(),
-        "beamride {args:?} failed: {}",
-        String::from_utf8_lossy(&out.stderr)
-    );
-    serde_json::from_slice(&out.stdout).unwrap()
-}
+use common::{beamride, json, rough};
 
 fn relative(a: f64, b: f64) -> f64 {
     (a - b).abs() / a.abs().max(b.abs())

@@ -26,20 +26,12 @@
 //! on the spread (likewise) are added to the sampling bounds.
 #![allow(clippy::unwrap_used)]
 
-use beamride::physics::{
-    ContactModel, Model, RoadClass, RoadProfile, Scenario, Simulation, TimeGrid, TripReport,
-    spectral_report,
-};
+mod common;
 
-/// Grade D at 20 m/s on soft (3e7 N/m) braces with point contact: braces that go slack.
-fn rough() -> Scenario {
-    let mut s = Scenario::default();
-    s.road.grade = RoadClass::D;
-    s.run.speed = 20.0;
-    s.set_brace_stiffness(3e7);
-    s.contact.model = ContactModel::Point;
-    s
-}
+use beamride::physics::{
+    Model, RoadProfile, Scenario, Simulation, TimeGrid, TripReport, spectral_report,
+};
+use common::rough;
 
 /// The trip statistics and static loads of `s` (trip = its measured duration).
 fn predicted(s: &Scenario) -> (TripReport, Vec<Option<f64>>) {

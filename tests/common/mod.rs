@@ -1,11 +1,15 @@
-//! What the headless UI tests share.
+//! What the headless UI tests and the CLI tests share.
 // Each test file uses a part of this.
 #![allow(dead_code)]
 
+use std::process::Command;
+
 use beamride::app::BeamrideApp;
+use beamride::physics::{ContactModel, RoadClass, Scenario};
 use egui::epaint::{ClippedShape, Shape};
 use egui::{Rect, vec2};
 use egui_kittest::Harness;
+use serde_json::Value;
 
 /// The whole app in a 1600 × 1200 headless window, two frames in (the first builds the layout,
 /// the second shows it settled).
@@ -110,4 +114,33 @@ pub fn painted_texts(shapes: &[ClippedShape]) -> Vec<PaintedText> {
         collect(&s.shape, s.clip_rect, &mut out);
     }
     out
+}
+
+/// Runs the `beamride` binary with `args`.
+pub fn beamride(args: &[&str]) -> std::process::Output {
+    Command::new(env!("CARGO_BIN_EXE_beamride"))
+        .args(args)
+        .output()
+        .unwrap()
+}
+
+/// Runs the binary and parses its stdout as JSON, failing with its stderr if it failed.
+pub fn json(args: &[&str]) -> Value {
+    let out = beamride(args);
+    assert!(
+        out.status.success(),
+        "beamride {args:?} failed: {}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    serde_json::from_slice(&out.stdout).unwrap()
+}
+
+/// Grade D at 20 m/s on soft (3e7 N/m) braces with point contact: braces that go slack.
+pub fn rough() -> Scenario {
+    let mut s = Scenario::default();
+    s.road.grade = RoadClass::D;
+    s.run.speed = 20.0;
+    s.set_brace_stiffness(3e7);
+    s.contact.model = ContactModel::Point;
+    s
 }
