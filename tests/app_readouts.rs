@@ -90,7 +90,10 @@ fn running_rms_is_collected() {
     assert_eq!(channels.len(), app.live.report().channels.len());
     for (c, s) in channels.iter().zip(stats) {
         assert!(s.count > 0, "{}", c.id);
-        let free_end = c.quantity == Quantity::BendingMoment && c.location == Location::Point(0);
+        let free_end = matches!(
+            c.quantity,
+            Quantity::BendingMoment | Quantity::BendingStress
+        ) && c.location == Location::Point(0);
         if free_end {
             assert_eq!(s.rms(), 0.0);
         } else {

@@ -160,8 +160,11 @@ fn spectral_and_newmark_agree_on_a_tandem_rear_axle() {
         assert_eq!((&a.id, &b.id, &b5.id), (&c.id, &c.id, &c.id));
         let d = discrete[k].sqrt();
         if a.rms == 0.0 {
-            // The free end's bending moment: nothing is beyond the section.
-            assert_eq!(c.quantity, Quantity::BendingMoment);
+            // The free end's bending moment and stress: nothing is beyond the section.
+            assert!(matches!(
+                c.quantity,
+                Quantity::BendingMoment | Quantity::BendingStress
+            ));
             assert_eq!((b.rms, b5.rms, d), (0.0, 0.0, 0.0));
             continue;
         }

@@ -162,7 +162,13 @@ fn adding_channels_leaves_the_papers_bit_for_bit() {
         let model = Model::new(&s).unwrap();
         let solver = SpectralSolver::new(&model.structure).unwrap();
         let channels = model.channels();
-        assert!(channels.iter().all(|c| c.stage <= 1));
+        assert!(channels.iter().all(|c| c.stage <= 2));
+        // The stresses come last, in a stage of their own.
+        assert!(
+            channels
+                .iter()
+                .all(|c| (c.stage == 2) == (c.quantity == Quantity::BendingStress))
+        );
         let stage = |k: usize| -> Vec<&Functional> {
             channels
                 .iter()
@@ -178,7 +184,7 @@ fn adding_channels_leaves_the_papers_bit_for_bit() {
                 .filter(|c| c.stage == 1)
                 .all(|c| c.quantity == Quantity::RelativeDisplacement)
         );
-        assert_eq!(paper.len() + added.len(), channels.len());
+        assert_eq!(paper.len() + added.len() + stage(2).len(), channels.len());
         for tol in [DEFAULT_TOLERANCE, 1e-7] {
             let staged = solver.variances_in_stages(&model.input, &[&paper, &added], tol);
             let alone = solver.variances(&model.input, &paper, tol);
@@ -237,7 +243,7 @@ fn adding_channels_leaves_the_papers_bit_for_bit() {
             .map(|(v, _)| v.rms)
             .collect();
         assert_eq!(bits(&in_report), bits(&roots));
-        assert_eq!(report.stage_errors.len(), 2);
+        assert_eq!(report.stage_errors.len(), 3);
         assert_eq!(report.relative_error(), Some(report.stage_errors[0]));
     }
 }
@@ -258,9 +264,13 @@ fn channel_ids_are_unique_and_every_channel_has_a_label_and_a_unit() {
     for s in [Scenario::default(), tandem, points] {
         let model = Model::new(&s).unwrap();
         let channels = model.channels();
-        assert_eq!(channels, standard_channels(&model.structure, &model.points));
+        assert_eq!(
+            channels,
+            standard_channels(&model.channel_basis(), &model.points)
+        );
         let (np, na) = (model.points.len(), s.vehicle.axles.len());
-        assert_eq!(channels.len(), 5 * np + 2 + na);
+        // Per point 6 quantities; two braces, the tyres; the stress at the critical section.
+        assert_eq!(channels.len(), 6 * np + 2 + na + 1);
         let ids: HashSet<&str> = channels.iter().map(|c| c.id.as_str()).collect();
         assert_eq!(ids.len(), channels.len(), "duplicate ids");
         let locations: HashSet<_> = channels.iter().map(|c| (c.quantity, c.location)).collect();
@@ -277,10 +287,13 @@ fn channel_ids_are_unique_and_every_channel_has_a_label_and_a_unit() {
                 }
                 Location::Brace(i) => assert!(c.quantity == Quantity::BraceForce && i < 2),
                 Location::Axle(i) => assert!(c.quantity == Quantity::TyreForce && i < na),
+                Location::CriticalSection => assert_eq!(c.quantity, Quantity::BendingStress),
             }
         }
         for q in Quantity::ALL {
-            let expected = if q.at_point() {
+            let expected = if q == Quantity::BendingStress {
+                np + 1
+            } else if q.at_point() {
                 np
             } else if q == Quantity::BraceForce {
                 2
@@ -303,8 +316,16 @@ fn channel_ids_are_unique_and_every_channel_has_a_label_and_a_unit() {
             assert!(!v.label.is_empty() && !v.unit.is_empty());
             assert!(v.rms.is_finite() && v.rms >= 0.0);
             assert_eq!(report.by_id(&v.id), Some(v));
-            // Static values where there is one: a brace's compression, a tyre's load.
-            assert_eq!(v.static_value.is_some(), !v.quantity.at_point(), "{}", v.id);
+            // Static values where there is one: a brace's compression, a tyre's load, the
+            // moment and stress of the beam's weight.
+            let has_static = matches!(
+                v.quantity,
+                Quantity::BraceForce
+                    | Quantity::TyreForce
+                    | Quantity::BendingMoment
+                    | Quantity::BendingStress
+            );
+            assert_eq!(v.static_value.is_some(), has_static, "{}", v.id);
         }
         // The JSON carries every channel by id, with its unit.
         let json = report.to_json(&s);

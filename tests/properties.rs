@@ -91,3 +91,91 @@ proptest! {
         prop_assert_eq!(back, s);
     }
 }
+
+/// Masses and stiffnesses far outside any truck's (1e20 kg/m, 1e-308 kg) are errors naming the
+/// field; at the edges of the accepted ranges, one at a time, the model builds and solves, or
+/// names the field: it never ends in an unnamed numerical failure.
+#[test]
+fn extreme_masses_and_stiffnesses_are_named() {
+    type Set = fn(&mut Scenario, f64);
+    let fields: [(&str, Set, f64, f64); 9] = [
+        (
+            "beam.mass_per_length",
+            |s, x| s.beam.mass_per_length = x,
+            0.01,
+            1e6,
+        ),
+        (
+            "beam.flexural_rigidity",
+            |s, x| s.beam.flexural_rigidity = x,
+            1.0,
+            1e13,
+        ),
+        (
+            "vehicle.body_mass",
+            |s, x| s.vehicle.body_mass = x,
+            1.0,
+            1e7,
+        ),
+        (
+            "vehicle.body_pitch_inertia",
+            |s, x| s.vehicle.body_pitch_inertia = x,
+            1.0,
+            1e10,
+        ),
+        (
+            "vehicle.axles[0].mass",
+            |s, x| s.vehicle.axles[0].mass = x,
+            0.1,
+            1e6,
+        ),
+        (
+            "vehicle.axles[1].suspension_stiffness",
+            |s, x| s.vehicle.axles[1].suspension_stiffness = x,
+            1.0,
+            1e14,
+        ),
+        (
+            "vehicle.axles[0].tyre_stiffness",
+            |s, x| s.vehicle.axles[0].tyre_stiffness = x,
+            1.0,
+            1e14,
+        ),
+        (
+            "braces.rear.stiffness",
+            |s, x| s.braces.rear.stiffness = x,
+            1.0,
+            1e14,
+        ),
+        ("beam.length", |s, x| s.beam.length = x, 0.1, 200.0),
+    ];
+    for (field, set, lo, hi) in fields {
+        for bad in [1e-308, 1e20, lo * 0.5, hi * 2.0] {
+            let mut s = Scenario::default();
+            set(&mut s, bad);
+            let err = Model::new(&s).unwrap_err();
+            let named = match &err {
+                ScenarioError::OutOfRange { field: f, .. }
+                | ScenarioError::Inconsistent { field: f, .. } => f.as_str(),
+                other => panic!("{field} = {bad:e}: unnamed {other}"),
+            };
+            // A short beam moves the braces off it: that names the braces.
+            assert!(
+                named == field || (field == "beam.length" && named.starts_with("braces.")),
+                "{field} = {bad:e}: {err}"
+            );
+        }
+        for edge in [lo, hi] {
+            let mut s = Scenario::default();
+            set(&mut s, edge);
+            match Model::new(&s).and_then(|m| spectral_report(&m)) {
+                Ok(r) => assert!(
+                    r.channels.iter().all(|c| c.rms.is_finite()),
+                    "{field} = {edge:e}"
+                ),
+                Err(ScenarioError::Numerical(e)) => panic!("{field} = {edge:e}: unnamed {e}"),
+                Err(_) => {}
+            }
+        }
+    }
+}

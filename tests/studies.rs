@@ -17,7 +17,7 @@ use num_complex::Complex64;
 fn free_end_moment(r: &Report, c: &beamride::physics::ChannelValue) -> bool {
     let length = Scenario::default().beam.length;
     match (c.quantity, c.location) {
-        (Quantity::BendingMoment, Location::Point(i)) => {
+        (Quantity::BendingMoment | Quantity::BendingStress, Location::Point(i)) => {
             let x = r.points[i].x;
             x == 0.0 || x == length
         }
@@ -37,9 +37,9 @@ fn all_rms(r: &Report) -> Vec<f64> {
         }
     }
     // The paper's channels and those added since are all there: 3 points × (displacement,
-    // velocity, acceleration, moment, relative displacement) less the free end, 2 braces,
-    // 2 tyres.
-    assert_eq!(v.len(), 3 * 5 - 1 + 2 + 2);
+    // velocity, acceleration, moment, relative displacement, stress) less the free end's moment
+    // and stress, 2 braces, 2 tyres, and the stress at the section of largest static moment.
+    assert_eq!(v.len(), 3 * 6 - 2 + 2 + 2 + 1);
     v
 }
 

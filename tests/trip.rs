@@ -230,7 +230,7 @@ fn the_trip_statistics_follow_rice_and_davenport() {
         assert!(relative(c.alpha2, m.m2 / (m.m0 * m.m4).sqrt()) < 1e-14);
         assert!(relative(c.alpha1, m.m1 / (m.m0 * m.m2).sqrt()) < 1e-14);
         let v = report.by_id(&c.id).unwrap();
-        if let Some(st) = v.static_value {
+        if let (Some(st), Some(_)) = (v.static_value, c.critical_event) {
             let x = c.critical.as_ref().unwrap();
             let rate = nu0 * (-st * st / (2.0 * m.m0)).exp();
             assert!(relative(x.rate, rate) < 1e-12, "{}", c.id);
@@ -404,11 +404,22 @@ fn rms_and_trip_commands_carry_the_trip_section() {
         String::from_utf8_lossy(&out.stderr)
     );
     let page = std::fs::read_to_string(dir.join("trip.md")).unwrap();
-    std::fs::remove_dir_all(&dir).ok();
     assert!(page.starts_with("# beamride trip report"));
     assert!(page.contains("## Braces and tyres") && page.contains("## Warnings"));
     assert!(page.contains("goes slack"), "{page}");
-    assert_eq!(String::from_utf8_lossy(&out.stdout), page);
+    // The file is the printed page with the figures appended, each written beside it.
+    let printed = String::from_utf8_lossy(&out.stdout);
+    assert!(page.starts_with(printed.as_ref()));
+    for name in [
+        "stress_psd.svg",
+        "peak_distribution.svg",
+        "damage_by_frequency.svg",
+    ] {
+        assert!(page.contains(&format!("]({name})")), "{name}");
+        let svg = std::fs::read_to_string(dir.join(name)).unwrap();
+        assert!(svg.starts_with("<svg") && svg.contains("</svg>"), "{name}");
+    }
+    std::fs::remove_dir_all(&dir).ok();
     let j = json(&["trip", "--json", "--trip-duration", "600"]);
     assert_eq!(j["trip"]["duration"].as_f64().unwrap(), 600.0);
 }

@@ -73,6 +73,11 @@ impl Controls {
         egui::CollapsingHeader::new("Road realisation and obstacle")
             .default_open(true)
             .show(ui, |ui| road_ui(ui, &mut state.scenario, live));
+        egui::CollapsingHeader::new("Trip, stress and fatigue")
+            .default_open(false)
+            .show(ui, |ui| {
+                super::trip_controls::trip_ui(ui, &mut state.scenario)
+            });
         requests
     }
 }

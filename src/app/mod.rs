@@ -36,6 +36,7 @@ pub mod state;
 pub mod sweep;
 pub mod sweep_chart;
 pub mod time_plot;
+pub mod trip_controls;
 pub mod trip_readout;
 pub mod view;
 pub mod views;

@@ -58,18 +58,31 @@ impl Readouts {
                 ui.label(RichText::new("time run").italics());
                 ui.label(RichText::new("exact").italics());
                 ui.end_row();
-                for (i, p) in report.points.iter().enumerate() {
-                    ui.label(
-                        RichText::new(format!("{} ({:.2} m)", p.name, p.x))
-                            .color(point_colour(i))
-                            .strong(),
-                    );
+                // Each point, then the section of largest static moment (its stress).
+                let sections = report
+                    .points
+                    .iter()
+                    .enumerate()
+                    .map(|(i, p)| {
+                        (
+                            Location::Point(i),
+                            format!("{} ({:.2} m)", p.name, p.x),
+                            point_colour(i),
+                        )
+                    })
+                    .chain(std::iter::once((
+                        Location::CriticalSection,
+                        format!("largest static moment ({:.2} m)", report.critical_section),
+                        ui.visuals().text_color(),
+                    )));
+                for (at, title, colour) in sections {
+                    ui.label(RichText::new(title).color(colour).strong());
                     ui.end_row();
                     let at_point = report
                         .channels
                         .iter()
                         .zip(running)
-                        .filter(|(c, _)| c.location == Location::Point(i));
+                        .filter(|(c, _)| c.location == at);
                     for (c, run) in at_point {
                         let q = c.quantity;
                         ui.label(format!("  {}", heading(q)))

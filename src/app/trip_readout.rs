@@ -1,4 +1,5 @@
 //! The trip readout: the trip's length, the expected largest dynamic bending moment over it,
+//! the expected peak tensile stress (red past the user's limit) and the fatigue damage,
 //! how often each brace goes slack and each tyre leaves the road per hour, the user's
 //! thresholds, and the report's warnings in red. Everything comes from the live spectral
 //! report's trip statistics ([`crate::physics::TripReport`]); the trip's length from the
@@ -6,7 +7,9 @@
 
 use egui::{Color32, RichText, Ui};
 
-use crate::physics::{HOUR, SIGN_CHANGES_PER_HOUR, TripChannel, largest_expected_moment};
+use crate::physics::{
+    HOUR, SIGN_CHANGES_PER_HOUR, TripChannel, largest_expected_moment, largest_expected_stress,
+};
 
 use super::live::Live;
 
@@ -71,6 +74,57 @@ impl TripReadout {
                     "The largest dynamic bending moment expected over the trip, ± its standard \
                  deviation, at the point where it is largest",
                 );
+        }
+        if let Some(c) = largest_expected_stress(trip)
+            && let Some(total) = c.expected_peak_total
+        {
+            let limit = live.scenario().beam.section.tensile_strength;
+            let text = RichText::new(format!(
+                "expected peak tensile stress: {:.3} MPa at {}{}",
+                total * 1e-6,
+                c.id,
+                limit.map_or(String::new(), |f| format!(" (limit {:.2} MPa)", f * 1e-6))
+            ));
+            ui.label(if limit.is_some_and(|f| total > f) {
+                text.color(WARNING_RED).strong()
+            } else {
+                text
+            })
+            .on_hover_text(format!(
+                "Static stress of the beam's weight on its braces plus the expected largest \
+                 dynamic stress, σ = M/W at the extreme fibre; the section is {}",
+                if report.section.assumed {
+                    "the assumed concrete rectangle fitted to EI and ρA"
+                } else {
+                    "the scenario's"
+                }
+            ));
+            if let Some(x) = &c.critical {
+                let text = RichText::new(format!(
+                    "P(passes the limit in the trip) {:.3}",
+                    x.probability_in_trip
+                ));
+                ui.label(if x.probability_in_trip > 0.5 {
+                    text.color(WARNING_RED)
+                } else {
+                    text
+                });
+            }
+            if let Some(d) = c.damage {
+                let text = RichText::new(format!(
+                    "fatigue damage of the trip: {:.2e} (Dirlik; narrow band {:.2e})",
+                    d.dirlik_trip, d.narrow_band_trip
+                ));
+                ui.label(if d.dirlik_trip >= 1.0 {
+                    text.color(WARNING_RED).strong()
+                } else {
+                    text
+                })
+                .on_hover_text(
+                    "Palmgren–Miner: 1 uses up the fatigue life the S–N curve allows; the \
+                     narrow-band value is an upper bound",
+                );
+            }
         }
         for (event, title) in [
             ("slack", "slack events per hour"),

@@ -7,7 +7,7 @@ use std::path::{Path, PathBuf};
 use anyhow::Context as _;
 use clap::{Args, ValueEnum};
 
-use crate::physics::{ContactModel, Method, RoadClass, Scenario, Study, Threshold};
+use crate::physics::{ContactModel, Method, RoadClass, Scenario, SnCurve, Study, Threshold};
 
 /// Contact model on the command line.
 #[derive(Clone, Copy, Debug, ValueEnum)]
@@ -100,6 +100,15 @@ pub struct ScenarioArgs {
     /// after the scenario's `[[trip.thresholds]]`.
     #[arg(long = "threshold", value_name = "ID=LEVEL", value_parser = parse_threshold)]
     thresholds: Vec<Threshold>,
+    /// The tensile stress the trip must not reach, Pa (for plain concrete its cracking stress,
+    /// e.g. 2.9e6 for C30/37): the report gives the chance it does. TOML: `[beam.section]
+    /// tensile_strength = …`.
+    #[arg(long, value_name = "PA")]
+    tensile_strength: Option<f64>,
+    /// The S–N curve for fatigue damage as SLOPE,RANGE,CYCLES: `N = CYCLES·(RANGE/S)^SLOPE`,
+    /// RANGE in Pa (e.g. `3,71e6,2e6`, EN 1993-1-9's detail 71). TOML: `[fatigue] slope,     /// reference_range, reference_cycles`.
+    #[arg(long, value_name = "M,PA,N", value_parser = parse_sn_curve)]
+    sn_curve: Option<SnCurve>,
     /// Observation point, m from the beam's left end, added after the scenario's (the paper's
     /// #1, #2, #3 when it lists none); repeatable. TOML: `[[points]] x = …`.
     #[arg(long = "point", value_name = "X")]
@@ -231,6 +240,26 @@ pub fn parse_threshold(s: &str) -> Result<Threshold, String> {
     })
 }
 
+/// Parses an S–N curve `SLOPE,RANGE,CYCLES` (`3,71e6,2e6`).
+pub fn parse_sn_curve(s: &str) -> Result<SnCurve, String> {
+    let parts: Vec<&str> = s.split(',').map(str::trim).collect();
+    let [slope, range, cycles] = parts.as_slice() else {
+        return Err(format!(
+            "{s:?}: expected SLOPE,RANGE,CYCLES, e.g. 3,71e6,2e6 (m, the stress range in Pa at \
+             the cycle count)"
+        ));
+    };
+    let number = |name: &str, t: &str| -> Result<f64, String> {
+        t.parse()
+            .map_err(|_| format!("{s:?}: the {name} {t:?} is not a number"))
+    };
+    Ok(SnCurve {
+        slope: number("slope", slope)?,
+        reference_range: number("range", range)?,
+        reference_cycles: number("cycle count", cycles)?,
+    })
+}
+
 /// Parses a study name.
 pub fn parse_study(s: &str) -> Result<Study, String> {
     s.parse()
@@ -299,6 +328,12 @@ impl ScenarioArgs {
             s.trip.duration = None;
         }
         s.trip.thresholds.extend(self.thresholds.iter().cloned());
+        if let Some(f) = self.tensile_strength {
+            s.beam.section.tensile_strength = Some(f);
+        }
+        if let Some(c) = self.sn_curve {
+            s.fatigue = Some(c);
+        }
         self.obstacle.apply(&mut s);
         self.tyre.apply(&mut s);
         s.validate()?;

@@ -28,3 +28,51 @@ pub enum ScenarioError {
     #[error("numerical failure: {0}")]
     Numerical(String),
 }
+
+// The checks every parameter goes through, each naming its field.
+
+pub(crate) fn range_error(field: impl Into<String>, value: f64, allowed: &str) -> ScenarioError {
+    ScenarioError::OutOfRange {
+        field: field.into(),
+        value,
+        allowed: allowed.to_owned(),
+    }
+}
+
+pub(crate) fn finite(field: impl Into<String>, value: f64) -> Result<(), ScenarioError> {
+    if value.is_finite() {
+        Ok(())
+    } else {
+        Err(range_error(field, value, "a finite number"))
+    }
+}
+
+pub(crate) fn positive(field: impl Into<String>, value: f64) -> Result<(), ScenarioError> {
+    if value.is_finite() && value > 0.0 {
+        Ok(())
+    } else {
+        Err(range_error(field, value, "a finite number > 0"))
+    }
+}
+
+pub(crate) fn non_negative(field: impl Into<String>, value: f64) -> Result<(), ScenarioError> {
+    if value.is_finite() && value >= 0.0 {
+        Ok(())
+    } else {
+        Err(range_error(field, value, "a finite number ≥ 0"))
+    }
+}
+
+pub(crate) fn in_range(
+    field: impl Into<String>,
+    value: f64,
+    lo: f64,
+    hi: f64,
+    allowed: &str,
+) -> Result<(), ScenarioError> {
+    if value.is_finite() && value >= lo && value <= hi {
+        Ok(())
+    } else {
+        Err(range_error(field, value, allowed))
+    }
+}

@@ -3,7 +3,8 @@
 //! Knows nothing of any UI: the app and the CLI call into it. Layered, each layer using only
 //! those above it in this list (`tests/module_layers.rs` checks it):
 //!
-//! - parameters: `error` (the one error type), `road_class` (ISO 8608 classes), `scenario`
+//! - parameters: `error` (the one error type and the range checks), `road_class` (ISO 8608
+//!   classes), `section` (the beam's cross-section, material and S–N curve), `scenario`
 //!   (every parameter, defaults from the paper's Table 1 with errata, validation), `eigen`
 //!   (generalised and state-space eigenproblems);
 //! - `model`: the structure alone — DOFs and linear forms, beam, vehicle, braces, Rayleigh
@@ -22,6 +23,7 @@ mod model;
 mod output;
 mod road_class;
 mod scenario;
+mod section;
 mod solve;
 
 pub use eigen::{ComplexModes, Modes, undamped_modes};
@@ -34,8 +36,12 @@ pub use model::dofs::{Dofs, Functional, LinearForm, Weighting};
 pub use model::rayleigh::{Rayleigh, beam_on_fixed_braces};
 pub use model::statics::Statics;
 pub use model::{Connection, ConnectionKind, Structure};
-pub use output::channels::{Channel, Location, ObservationPoint, Quantity, standard_channels};
+pub use output::channels::{
+    Channel, ChannelBasis, Location, ObservationPoint, Quantity, standard_channels,
+};
+pub use output::fatigue::{Damage, Dirlik, dirlik_damage_rate, narrow_band_damage_rate, peak_rate};
 pub use output::model::Model;
+pub use output::rainflow::{Cycle, Rainflow, miner_damage, rainflow};
 pub use output::report::{
     ChannelValue, Method, Report, SeparationReport, exceedance_probability, newmark_report,
     newmark_report_on, report, spectral_report, spectral_report_with,
@@ -43,8 +49,8 @@ pub use output::report::{
 pub use output::studies::{self, Shared, Spacing, Study, StudyRow, Sweep};
 pub use output::trip::{
     Crossing, EULER_GAMMA, HOUR, TripChannel, TripReport, alpha1, davenport_peak_factor,
-    irregularity_factor, largest_expected_moment, level_upcrossing_rate, poisson_exceedance,
-    trip_channel, trip_report, zero_upcrossing_rate,
+    irregularity_factor, largest_expected_moment, largest_expected_stress, level_upcrossing_rate,
+    poisson_exceedance, trip_channel, trip_report, zero_upcrossing_rate,
 };
 pub use output::warnings::{
     RMS_OVER_STATIC, SETTLING_DECAYS, SIGN_CHANGES_PER_HOUR, Warning, WarningKind, load_warnings,
@@ -56,6 +62,10 @@ pub use scenario::{
     DEFAULT_TRIP_DURATION, GRAVITY, MAX_AXLES, MAX_ELEMENTS, MAX_POINTS, MAX_THRESHOLDS,
     MAX_TRIP_DURATION, Obstacle, PointParams, RoadParams, RunParams, Scenario, Threshold,
     TripParams, TyreData, VehicleParams,
+};
+pub use section::{
+    CONCRETE_DENSITY, CONCRETE_YOUNGS_MODULUS, MASS_TOLERANCE, STIFFNESS_TOLERANCE, Section,
+    SectionParams, SectionShape, SnCurve,
 };
 pub use solve::integrator::{RunningStats, Separation, Simulation, TimeGrid};
 pub use solve::spectral::{

@@ -6,8 +6,9 @@
 
 use serde::{Deserialize, Serialize};
 
-use super::error::ScenarioError;
+use super::error::{ScenarioError, finite, in_range, non_negative, positive, range_error};
 use super::road_class::RoadClass;
+use super::section::{SectionParams, SnCurve};
 
 /// Standard gravity, m/s².
 pub const GRAVITY: f64 = 9.81;
@@ -26,6 +27,9 @@ pub struct BeamParams {
     pub elements: usize,
     /// Rayleigh damping ratio `ζ` at the first two modes of the beam on its braces (paper: 0.02).
     pub damping_ratio: f64,
+    /// The cross-section and material, for stress (default: the assumed concrete rectangle
+    /// fitted to `EI` and `ρA`).
+    pub section: SectionParams,
 }
 
 impl Default for BeamParams {
@@ -36,6 +40,7 @@ impl Default for BeamParams {
             mass_per_length: 230.95,
             elements: 4,
             damping_ratio: 0.02,
+            section: SectionParams::default(),
         }
     }
 }
@@ -387,6 +392,9 @@ pub struct Scenario {
     pub points: Vec<PointParams>,
     /// The trip the peak and crossing statistics are for.
     pub trip: TripParams,
+    /// The S–N curve fatigue damage is computed for; none: no damage.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub fatigue: Option<SnCurve>,
 }
 
 /// The paper's time step, s.
@@ -478,7 +486,14 @@ impl Scenario {
     /// and `C`: only the road input (speed, road, contact, run) may differ. The one answer to
     /// "does this edit need a new solver?".
     pub fn same_structure(&self, other: &Self) -> bool {
-        self.beam == other.beam && self.braces == other.braces && self.vehicle == other.vehicle
+        // The section turns moments into stresses; it changes none of M, K, C.
+        let bare = |b: &BeamParams| BeamParams {
+            section: SectionParams::default(),
+            ..b.clone()
+        };
+        bare(&self.beam) == bare(&other.beam)
+            && self.braces == other.braces
+            && self.vehicle == other.vehicle
     }
 
     /// The observation points in use, `(label, x)`: the scenario's, or the paper's #1 (`x = L`),
@@ -533,15 +548,34 @@ impl Scenario {
     /// Checks every field; the error names the field, its value and the allowed range.
     pub fn validate(&self) -> Result<(), ScenarioError> {
         let b = &self.beam;
-        positive("beam.length", b.length)?;
-        positive("beam.flexural_rigidity", b.flexural_rigidity)?;
-        positive("beam.mass_per_length", b.mass_per_length)?;
+        // Physical ranges, wide enough for any package a truck carries: beyond them the mass
+        // and stiffness matrices span so many decades that the eigensolvers fail, and that
+        // failure would name no field.
+        in_range("beam.length", b.length, 0.1, 200.0, "0.1 to 200 m")?;
+        in_range(
+            "beam.flexural_rigidity",
+            b.flexural_rigidity,
+            1.0,
+            1e13,
+            "1 to 1e13 N·m²",
+        )?;
+        in_range(
+            "beam.mass_per_length",
+            b.mass_per_length,
+            0.01,
+            1e6,
+            "0.01 to 1e6 kg/m",
+        )?;
         if b.elements == 0 || b.elements > MAX_ELEMENTS {
             return Err(ScenarioError::OutOfRange {
                 field: "beam.elements".into(),
                 value: b.elements as f64,
                 allowed: format!("1 to {MAX_ELEMENTS}"),
             });
+        }
+        b.section.section(b.flexural_rigidity, b.mass_per_length)?;
+        if let Some(curve) = &self.fatigue {
+            curve.validate()?;
         }
         if b.damping_ratio <= 0.0 || b.damping_ratio >= 1.0 {
             return Err(range_error(
@@ -573,7 +607,13 @@ impl Scenario {
                      on them, which the Rayleigh damping fit cannot take)"
                 ),
             )?;
-            non_negative(field("damping"), brace.damping)?;
+            in_range(
+                field("damping"),
+                brace.damping,
+                0.0,
+                1e10,
+                "0 to 1e10 N·s/m",
+            )?;
             in_range(field("body_ratio"), brace.body_ratio, 0.0, 10.0, "0 to 10")?;
         }
         if (br.front.beam_position - br.rear.beam_position).abs() < 1e-6 * b.length {
@@ -588,8 +628,14 @@ impl Scenario {
         }
 
         let v = &self.vehicle;
-        positive("vehicle.body_mass", v.body_mass)?;
-        positive("vehicle.body_pitch_inertia", v.body_pitch_inertia)?;
+        in_range("vehicle.body_mass", v.body_mass, 1.0, 1e7, "1 to 1e7 kg")?;
+        in_range(
+            "vehicle.body_pitch_inertia",
+            v.body_pitch_inertia,
+            1.0,
+            1e10,
+            "1 to 1e10 kg·m²",
+        )?;
         if v.axles.len() < 2 || v.axles.len() > MAX_AXLES {
             return Err(ScenarioError::OutOfRange {
                 field: "vehicle.axles".into(),
@@ -606,11 +652,35 @@ impl Scenario {
                 100.0,
                 "-100 to 100 m from the body's centre of mass",
             )?;
-            positive(field("mass"), axle.mass)?;
-            positive(field("suspension_stiffness"), axle.suspension_stiffness)?;
-            non_negative(field("suspension_damping"), axle.suspension_damping)?;
-            positive(field("tyre_stiffness"), axle.tyre_stiffness)?;
-            non_negative(field("tyre_damping"), axle.tyre_damping)?;
+            in_range(field("mass"), axle.mass, 0.1, 1e6, "0.1 to 1e6 kg")?;
+            in_range(
+                field("suspension_stiffness"),
+                axle.suspension_stiffness,
+                1.0,
+                1e14,
+                "1 to 1e14 N/m",
+            )?;
+            in_range(
+                field("suspension_damping"),
+                axle.suspension_damping,
+                0.0,
+                1e10,
+                "0 to 1e10 N·s/m",
+            )?;
+            in_range(
+                field("tyre_stiffness"),
+                axle.tyre_stiffness,
+                1.0,
+                1e14,
+                "1 to 1e14 N/m",
+            )?;
+            in_range(
+                field("tyre_damping"),
+                axle.tyre_damping,
+                0.0,
+                1e10,
+                "0 to 1e10 N·s/m",
+            )?;
             if i > 0 && axle.position >= v.axles[i - 1].position - 1e-3 {
                 return Err(ScenarioError::Inconsistent {
                     field: field("position"),
@@ -884,50 +954,4 @@ fn upgrade_two_axle_form(user: &mut toml::Table) -> Result<(), ScenarioError> {
     }
     v.insert("axles".into(), toml::Value::Array(axles));
     Ok(())
-}
-
-fn range_error(field: impl Into<String>, value: f64, allowed: &str) -> ScenarioError {
-    ScenarioError::OutOfRange {
-        field: field.into(),
-        value,
-        allowed: allowed.to_owned(),
-    }
-}
-
-fn finite(field: impl Into<String>, value: f64) -> Result<(), ScenarioError> {
-    if value.is_finite() {
-        Ok(())
-    } else {
-        Err(range_error(field, value, "a finite number"))
-    }
-}
-
-fn positive(field: impl Into<String>, value: f64) -> Result<(), ScenarioError> {
-    if value.is_finite() && value > 0.0 {
-        Ok(())
-    } else {
-        Err(range_error(field, value, "a finite number > 0"))
-    }
-}
-
-fn non_negative(field: impl Into<String>, value: f64) -> Result<(), ScenarioError> {
-    if value.is_finite() && value >= 0.0 {
-        Ok(())
-    } else {
-        Err(range_error(field, value, "a finite number ≥ 0"))
-    }
-}
-
-fn in_range(
-    field: impl Into<String>,
-    value: f64,
-    lo: f64,
-    hi: f64,
-    allowed: &str,
-) -> Result<(), ScenarioError> {
-    if value.is_finite() && value >= lo && value <= hi {
-        Ok(())
-    } else {
-        Err(range_error(field, value, allowed))
-    }
 }

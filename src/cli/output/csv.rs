@@ -4,7 +4,10 @@
 //! statistics add, per channel, its zero up-crossing rate (`p1_disp_nu0_hz`, `brace1_nu0_hz`)
 //! and its expected largest value over the trip (`p3_moment_trip_peak_n_m`,
 //! `tyre1_trip_peak_n`), and per brace and tyre its sign changes per hour
-//! (`brace1_slack_per_h`, `tyre2_lift_off_per_h`).
+//! (`brace1_slack_per_h`, `tyre2_lift_off_per_h`); per stress its static value, expected
+//! largest total, chance of passing the tensile strength and fatigue damage per hour
+//! (`crit_stress_trip_peak_total_pa`, `crit_damage_dirlik_per_h`; empty without a strength or
+//! an S–N curve).
 
 use std::path::Path;
 
@@ -47,7 +50,7 @@ fn channel_columns(c: &ChannelValue, timed: bool) -> Vec<Column> {
     let unit = c.quantity.unit_key();
     let mut out = Vec::new();
     match c.location {
-        Location::Point(_) => {
+        Location::Point(_) | Location::CriticalSection => {
             out.push(Column {
                 header: format!("{loc}_{}_rms_{unit}", c.quantity.key()),
                 cell: pick(|c| Some(c.rms)),
@@ -66,6 +69,35 @@ fn channel_columns(c: &ChannelValue, timed: bool) -> Vec<Column> {
                 header: format!("{loc}_{}_trip_peak_{unit}", c.quantity.key()),
                 cell: trip(|t| t.expected_peak),
             });
+            if c.quantity == Quantity::BendingStress {
+                let key = c.quantity.key();
+                out.push(Column {
+                    header: format!("{loc}_{key}_static_{unit}"),
+                    cell: pick(|c| c.static_value),
+                });
+                out.push(Column {
+                    header: format!("{loc}_{key}_trip_peak_total_{unit}"),
+                    cell: trip(|t| t.expected_peak_total),
+                });
+                out.push(Column {
+                    header: format!("{loc}_{key}_p_over_limit"),
+                    cell: trip(|t| t.critical.as_ref().map(|x| x.probability_in_trip)),
+                });
+                out.push(Column {
+                    header: format!("{loc}_damage_dirlik_per_h"),
+                    cell: trip(|t| t.damage.map(|d| d.dirlik_per_hour)),
+                });
+                out.push(Column {
+                    header: format!("{loc}_damage_narrow_band_per_h"),
+                    cell: trip(|t| t.damage.map(|d| d.narrow_band_per_hour)),
+                });
+                if timed {
+                    out.push(Column {
+                        header: format!("{loc}_damage_rainflow_per_h"),
+                        cell: pick(|c| c.rainflow_damage_per_hour),
+                    });
+                }
+            }
         }
         Location::Brace(_) | Location::Axle(_) => {
             let probability = if c.quantity == Quantity::TyreForce {

@@ -6,6 +6,7 @@ pub mod figures;
 pub mod progress;
 pub mod svg;
 pub mod trip;
+pub mod trip_figures;
 
 use std::fmt::Write as _;
 
@@ -89,6 +90,27 @@ pub fn report_table(s: &Scenario, r: &Report) -> String {
         match f.peak {
             Some(p) => line!("   peak {p:>10.1} N"),
             None => line!(),
+        }
+    }
+    if let Some(c) = r.channel(Quantity::BendingStress, Location::CriticalSection) {
+        part!(
+            "stress at x = {:.3} m (largest static moment): static {:.3} MPa   RMS {:.4} MPa",
+            r.critical_section,
+            c.static_value.unwrap_or(f64::NAN) * 1e-6,
+            c.rms * 1e-6
+        );
+        match c.peak {
+            Some(p) => line!("   peak {:.4} MPa", p * 1e-6),
+            None => line!(),
+        }
+        line!("section: {}", trip::section_text(r));
+    }
+    for c in r.of(Quantity::BendingStress) {
+        if let Some(d) = c.rainflow_damage_per_hour {
+            line!(
+                "{:<8} fatigue damage per hour by rainflow counting of the run: {d:.3e}",
+                c.location.key()
+            );
         }
     }
     out

@@ -5,7 +5,7 @@ use std::fmt::Write as _;
 
 use crate::physics::{
     Crossing, Quantity, Report, Scenario, TripChannel, TripReport, largest_expected_moment,
-    three_digits,
+    largest_expected_stress, three_digits,
 };
 
 /// `si` in the display unit of `quantity`, with its decimals.
@@ -72,6 +72,12 @@ pub fn trip_table(s: &Scenario, r: &Report) -> String {
         if let (Some(event), Some(x)) = (c.critical_event, &c.critical) {
             notes.push(crossing_text(event, x));
         }
+        if let Some(d) = c.damage {
+            notes.push(format!(
+                "damage/h {:.2e} (Dirlik), {:.2e} (narrow band)",
+                d.dirlik_per_hour, d.narrow_band_per_hour
+            ));
+        }
         for x in &c.thresholds {
             notes.push(format!(
                 "> {} {}: {}/h, P(trip peak exceeds) {:.3}",
@@ -120,6 +126,22 @@ pub fn trip_key_lines(s: &Scenario, r: &Report) -> Vec<String> {
             m.zero_upcrossing_rate
         ));
     }
+    if let Some(c) = largest_expected_stress(t)
+        && let Some(total) = c.expected_peak_total
+    {
+        let mut line = format!(
+            "  largest tensile stress (static + expected peak): {:.3} MPa at {}",
+            total * 1e-6,
+            c.id
+        );
+        if let Some(x) = &c.critical {
+            let _ = write!(line, ", P(passes the limit) {:.4}", x.probability_in_trip);
+        }
+        if let Some(d) = c.damage {
+            let _ = write!(line, ", fatigue damage {}", damage_text(d.dirlik_trip));
+        }
+        lines.push(line);
+    }
     for c in t
         .channels
         .iter()
@@ -144,6 +166,122 @@ pub fn trip_key_lines(s: &Scenario, r: &Report) -> Vec<String> {
         lines.push(format!("  slack / lift-off events: {}", events.join(", ")));
     }
     lines
+}
+
+/// The section in words: `assumed: concrete rectangle 0.272 m wide, 0.353 m high (fitted to EI
+/// and ρA), W = 5.664e-3 m³`.
+pub fn section_text(r: &Report) -> String {
+    let sec = &r.section;
+    let dims = match (sec.width, sec.height) {
+        (Some(b), Some(h)) => format!(" {b:.3} m wide, {h:.3} m high"),
+        _ => String::new(),
+    };
+    let what = if sec.assumed {
+        format!(
+            "assumed: a solid concrete rectangle{dims} fitted to EI and ρA (set [beam.section] \
+             for the real one)"
+        )
+    } else {
+        format!("{}{dims}", sec.shape.key().replace('_', " "))
+    };
+    format!("{what}, W = {:.4e} m³", sec.section_modulus)
+}
+
+/// A damage value with its reciprocal, the number of such trips the S–N curve allows.
+fn damage_text(d: f64) -> String {
+    if d > 0.0 {
+        format!("{:.3e} (1 in {} trips)", d, three_digits(1.0 / d))
+    } else {
+        "0".to_owned()
+    }
+}
+
+/// The stress and fatigue part of the trip page.
+fn stress_section(out: &mut String, s: &Scenario, r: &Report, t: &TripReport) {
+    macro_rules! line {
+        ($($t:tt)*) => {{ let _ = writeln!(out, $($t)*); }};
+    }
+    let stresses: Vec<&TripChannel> = t
+        .channels
+        .iter()
+        .filter(|c| c.quantity == Quantity::BendingStress)
+        .collect();
+    if stresses.is_empty() {
+        return;
+    }
+    line!("## Stress");
+    line!();
+    line!(
+        "Bending stress at the extreme fibre, σ = M/W, for the section: {}. The static stress \
+         is the beam's weight on its braces; the largest static moment is at x = {:.3} m \
+         (`crit`). Positive: tension at the bottom fibre.",
+        section_text(r),
+        r.critical_section
+    );
+    line!();
+    let limit = s.beam.section.tensile_strength;
+    line!(
+        "| | x [m] | static [MPa] | RMS [MPa] | expected peak total [MPa] | {} |",
+        match limit {
+            Some(f) => format!("P(passes {:.3} MPa in the trip)", f * 1e-6),
+            None => "P(passes the tensile strength)".to_owned(),
+        }
+    );
+    line!("|---|---:|---:|---:|---:|---:|");
+    for c in &stresses {
+        let x = match c.location {
+            crate::physics::Location::Point(i) => r.points.get(i).map_or(f64::NAN, |p| p.x),
+            _ => r.critical_section,
+        };
+        line!(
+            "| {} | {x:.3} | {:.3} | {:.4} | {} | {} |",
+            c.id,
+            // `+ 0.0` writes a static −0 (a free end) as 0.
+            c.static_value.unwrap_or(0.0) * 1e-6 + 0.0,
+            c.rms * 1e-6,
+            c.expected_peak_total
+                .map_or("-".to_owned(), |p| format!("{:.3}", p * 1e-6)),
+            c.critical.as_ref().map_or_else(
+                || "set beam.section.tensile_strength".to_owned(),
+                |x| format!("{:.4}", x.probability_in_trip)
+            )
+        );
+    }
+    line!();
+    line!("## Fatigue");
+    line!();
+    let Some(curve) = &s.fatigue else {
+        line!(
+            "No S–N curve is set: give `[fatigue]` (slope, reference_range, reference_cycles) \
+             for the damage."
+        );
+        line!();
+        return;
+    };
+    line!(
+        "Palmgren–Miner damage on N = {:.3e}·({:.1} MPa / S)^{} from the stress spectrum: \
+         Dirlik's rainflow-range distribution, and the narrow-band (Rayleigh) bound beside it. \
+         1 is the whole fatigue life.",
+        curve.reference_cycles,
+        curve.reference_range * 1e-6,
+        curve.slope
+    );
+    line!();
+    line!("| | damage per hour (Dirlik) | narrow band | this trip (Dirlik) | narrow band |");
+    line!("|---|---:|---:|---:|---:|");
+    for c in &stresses {
+        if let Some(d) = c.damage {
+            line!(
+                "| {} | {:.3e} | {:.3e} | {} | {:.3e} |",
+                c.id,
+                d.dirlik_per_hour,
+                d.narrow_band_per_hour,
+                damage_text(d.dirlik_trip),
+                d.narrow_band_trip
+            );
+        }
+    }
+    line!();
 }
 
 /// A Markdown cell: `|` escaped.
@@ -218,7 +356,11 @@ pub fn trip_page(s: &Scenario, r: &Report) -> String {
          trip) | expected peak [N] |"
     );
     line!("|---|---:|---:|---:|---:|---:|---:|---:|");
-    for c in t.channels.iter().filter(|c| c.critical.is_some()) {
+    for c in t
+        .channels
+        .iter()
+        .filter(|c| matches!(c.quantity, Quantity::BraceForce | Quantity::TyreForce))
+    {
         let Some(x) = &c.critical else { continue };
         let label = r.by_id(&c.id).map_or(c.id.clone(), |v| v.label.clone());
         let st = -x.level;
@@ -253,6 +395,8 @@ pub fn trip_page(s: &Scenario, r: &Report) -> String {
         );
     }
     line!();
+
+    stress_section(&mut out, s, r, t);
 
     let thresholds: Vec<(&TripChannel, &Crossing)> = t
         .channels

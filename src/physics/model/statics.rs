@@ -62,3 +62,61 @@ impl Statics {
         structure.beam.deflection(self.displacement.as_slice(), x)
     }
 }
+
+impl Statics {
+    /// Static bending moment at `x` (sagging positive, as the dynamic
+    /// [`Structure::bending_moment`]), N·m, from the equilibrium of the beam beyond `x`: its
+    /// weight and the braces' static loads there, `−ρA·g·(L − x)²/2 + Σ_{l_i > x} (l_i − x)·R_i`.
+    pub fn bending_moment(&self, structure: &Structure, x: f64) -> f64 {
+        let beam = &structure.beam;
+        let x = x.clamp(0.0, beam.length);
+        let q = beam.mass_per_length * GRAVITY;
+        let mut m = -q * (beam.length - x).powi(2) / 2.0;
+        for (b, r) in structure.braces.iter().zip(&self.brace_loads) {
+            let arm = b.brace.beam_position - x;
+            if arm > 0.0 {
+                m += arm * r;
+            }
+        }
+        m
+    }
+
+    /// The section of the largest static bending moment in magnitude, m from the left end: at a
+    /// brace, or where the shear `ρA·g·(L − x) − Σ_{l_i > x} R_i` vanishes between braces (the
+    /// moment is a parabola between them), whichever is larger; the first of equals.
+    pub fn largest_moment_section(&self, structure: &Structure) -> f64 {
+        let beam = &structure.beam;
+        let q = beam.mass_per_length * GRAVITY;
+        let mut cuts: Vec<f64> = structure
+            .braces
+            .iter()
+            .map(|b| b.brace.beam_position)
+            .collect();
+        cuts.extend([0.0, beam.length]);
+        cuts.sort_by(f64::total_cmp);
+        let mut candidates = cuts.clone();
+        for w in cuts.windows(2) {
+            let mid = 0.5 * (w[0] + w[1]);
+            let beyond: f64 = structure
+                .braces
+                .iter()
+                .zip(&self.brace_loads)
+                .filter(|(b, _)| b.brace.beam_position > mid)
+                .map(|(_, r)| r)
+                .sum();
+            let x = beam.length - beyond / q;
+            if x > w[0] && x < w[1] {
+                candidates.push(x);
+            }
+        }
+        candidates.sort_by(f64::total_cmp);
+        let mut best = (0.0, f64::NEG_INFINITY);
+        for x in candidates {
+            let m = self.bending_moment(structure, x).abs();
+            if m > best.1 {
+                best = (x, m);
+            }
+        }
+        best.0
+    }
+}

@@ -8,7 +8,9 @@
 use serde::Serialize;
 
 use crate::physics::model::Structure;
-use crate::physics::model::dofs::{Functional, Weighting};
+use crate::physics::model::dofs::{Functional, LinearForm, Weighting};
+use crate::physics::model::statics::Statics;
+use crate::physics::section::Section;
 
 /// What a channel measures.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Serialize)]
@@ -28,11 +30,14 @@ pub enum Quantity {
     BraceForce,
     /// Dynamic road load on an axle's tyre, N (positive: the road pushes up).
     TyreForce,
+    /// Bending stress at the extreme fibre, `σ = M/W`, Pa (positive: tension at the bottom
+    /// fibre, where a sagging moment pulls; the top fibre carries `−σ`).
+    BendingStress,
 }
 
 impl Quantity {
     /// Every quantity, in report order.
-    pub const ALL: [Self; 7] = [
+    pub const ALL: [Self; 8] = [
         Self::Displacement,
         Self::Velocity,
         Self::Acceleration,
@@ -40,6 +45,7 @@ impl Quantity {
         Self::RelativeDisplacement,
         Self::BraceForce,
         Self::TyreForce,
+        Self::BendingStress,
     ];
 
     /// Short key, used in channel ids and CSV columns.
@@ -51,6 +57,7 @@ impl Quantity {
             Self::BendingMoment => "moment",
             Self::RelativeDisplacement => "rel_disp",
             Self::BraceForce | Self::TyreForce => "force",
+            Self::BendingStress => "stress",
         }
     }
 
@@ -64,6 +71,7 @@ impl Quantity {
             Self::RelativeDisplacement => "displacement relative to the truck bed",
             Self::BraceForce => "brace force",
             Self::TyreForce => "tyre force",
+            Self::BendingStress => "bending stress",
         }
     }
 
@@ -75,6 +83,7 @@ impl Quantity {
             Self::Acceleration => "m/s²",
             Self::BendingMoment => "N·m",
             Self::BraceForce | Self::TyreForce => "N",
+            Self::BendingStress => "Pa",
         }
     }
 
@@ -86,6 +95,7 @@ impl Quantity {
             Self::Acceleration => "m_s2",
             Self::BendingMoment => "n_m",
             Self::BraceForce | Self::TyreForce => "n",
+            Self::BendingStress => "pa",
         }
     }
 
@@ -93,15 +103,17 @@ impl Quantity {
     pub fn display(self) -> (f64, &'static str) {
         match self {
             Self::Displacement | Self::RelativeDisplacement => (1e3, "mm"),
+            Self::BendingStress => (1e-6, "MPa"),
             other => (1.0, other.unit()),
         }
     }
 
     /// Decimals a reader is shown in the [`Quantity::display`] unit (0.1 µm, 0.01 mm/s,
-    /// 0.1 mm/s², 1 N·m, 1 N).
+    /// 0.1 mm/s², 1 N·m, 1 N, 1 kPa).
     pub fn decimals(self) -> usize {
         match self {
             Self::Displacement | Self::RelativeDisplacement | Self::Acceleration => 4,
+            Self::BendingStress => 3,
             Self::Velocity => 5,
             Self::BendingMoment | Self::BraceForce | Self::TyreForce => 0,
         }
@@ -133,6 +145,10 @@ impl Quantity {
             }
             Self::BraceForce => "The dynamic compression of a brace (positive: pushes the beam up)",
             Self::TyreForce => "The dynamic road load on a tyre (positive: the road pushes up)",
+            Self::BendingStress => {
+                "The bending stress at the extreme fibre, M/W (positive: tension at the bottom \
+                 fibre); its static value is that of the beam's weight on the braces"
+            }
         }
     }
 
@@ -152,6 +168,9 @@ pub enum Location {
     Brace(usize),
     /// Axle `i` (0 front).
     Axle(usize),
+    /// The beam's section of largest static bending moment (see
+    /// [`Statics::largest_moment_section`]).
+    CriticalSection,
 }
 
 impl Location {
@@ -161,6 +180,7 @@ impl Location {
             Self::Point(i) => format!("p{}", i + 1),
             Self::Brace(i) => format!("brace{}", i + 1),
             Self::Axle(i) => format!("tyre{}", i + 1),
+            Self::CriticalSection => "crit".to_owned(),
         }
     }
 }
@@ -190,6 +210,9 @@ pub struct Channel {
     /// Refinement stage of the spectral integration: channels of a later stage never change
     /// the values of an earlier one (see `quadrature`).
     pub stage: usize,
+    /// The static value the dynamic part rides on, in the channel's unit: a brace's
+    /// compression, a tyre's load, the stress of the beam's weight on its braces.
+    pub static_value: Option<f64>,
 }
 
 impl Channel {
@@ -199,6 +222,7 @@ impl Channel {
         name: &str,
         functional: Functional,
         stage: usize,
+        static_value: Option<f64>,
     ) -> Self {
         let label = if quantity.at_point() {
             format!("{name} {}", quantity.name())
@@ -212,6 +236,7 @@ impl Channel {
             location,
             functional,
             stage,
+            static_value,
         }
     }
 
@@ -225,11 +250,42 @@ impl Channel {
 /// those of the paper's quantities alone, whatever is added).
 const PAPER_STAGE: usize = 0;
 const ADDED_STAGE: usize = 1;
+const STRESS_STAGE: usize = 2;
 
-/// Every channel reported for `points` on `structure`, in report order: per point
-/// displacement, velocity, acceleration; per point the bending moment; each brace; each tyre;
-/// per point the displacement relative to the truck bed.
-pub fn standard_channels(structure: &Structure, points: &[ObservationPoint]) -> Vec<Channel> {
+/// `f` scaled by `a`: every coefficient of every form times `a`.
+fn scaled(f: &Functional, a: f64) -> Functional {
+    let times =
+        |form: &LinearForm| -> LinearForm { form.iter().map(|&(j, c)| (j, a * c)).collect() };
+    Functional {
+        displacement: times(&f.displacement),
+        velocity: times(&f.velocity),
+        acceleration: times(&f.acceleration),
+        road: f.road.iter().map(|&(k, c)| (a * k, a * c)).collect(),
+        weighting: f.weighting,
+    }
+}
+
+/// What the channels of a structure are computed from besides its functionals: the statics
+/// their static values come from and the section that turns moments into stresses.
+#[derive(Clone, Copy, Debug)]
+pub struct ChannelBasis<'a> {
+    /// The structure.
+    pub structure: &'a Structure,
+    /// Its static equilibrium under gravity.
+    pub statics: &'a Statics,
+    /// The beam's section.
+    pub section: &'a Section,
+    /// The section of largest static moment, m from the left end.
+    pub critical_section: f64,
+}
+
+/// Every channel reported for `points`, in report order: per point displacement, velocity,
+/// acceleration; per point the bending moment; each brace; each tyre; per point the
+/// displacement relative to the truck bed; per point, then at the critical section, the
+/// bending stress.
+pub fn standard_channels(basis: &ChannelBasis, points: &[ObservationPoint]) -> Vec<Channel> {
+    let structure = basis.structure;
+    let statics = basis.statics;
     let mut out = Vec::new();
     for (i, p) in points.iter().enumerate() {
         let w = structure.beam_deflection(p.x);
@@ -240,10 +296,11 @@ pub fn standard_channels(structure: &Structure, points: &[ObservationPoint]) -> 
             &p.name,
             w.clone(),
             PAPER_STAGE,
+            None,
         ));
         for (q, k) in [(Quantity::Velocity, 1), (Quantity::Acceleration, 2)] {
             let f = w.clone().weighted(Weighting::Derivative(k));
-            out.push(Channel::new(q, at, &p.name, f, PAPER_STAGE));
+            out.push(Channel::new(q, at, &p.name, f, PAPER_STAGE, None));
         }
     }
     for (i, p) in points.iter().enumerate() {
@@ -253,6 +310,7 @@ pub fn standard_channels(structure: &Structure, points: &[ObservationPoint]) -> 
             &p.name,
             structure.bending_moment(p.x),
             PAPER_STAGE,
+            Some(statics.bending_moment(structure, p.x)),
         ));
     }
     for i in 0..structure.braces.len() {
@@ -262,6 +320,7 @@ pub fn standard_channels(structure: &Structure, points: &[ObservationPoint]) -> 
             &format!("brace {}", i + 1),
             structure.brace_force(i),
             PAPER_STAGE,
+            statics.brace_loads.get(i).copied(),
         ));
     }
     for i in 0..structure.axle_count() {
@@ -271,6 +330,7 @@ pub fn standard_channels(structure: &Structure, points: &[ObservationPoint]) -> 
             &format!("tyre {}", i + 1),
             structure.tyre_force(i),
             PAPER_STAGE,
+            statics.tyre_loads.get(i).copied(),
         ));
     }
     for (i, p) in points.iter().enumerate() {
@@ -280,6 +340,27 @@ pub fn standard_channels(structure: &Structure, points: &[ObservationPoint]) -> 
             &p.name,
             structure.relative_deflection(p.x),
             ADDED_STAGE,
+            None,
+        ));
+    }
+    let w = basis.section.section_modulus;
+    let sections = points
+        .iter()
+        .enumerate()
+        .map(|(i, p)| (Location::Point(i), p.name.clone(), p.x))
+        .chain(std::iter::once((
+            Location::CriticalSection,
+            "max static moment".to_owned(),
+            basis.critical_section,
+        )));
+    for (at, name, x) in sections {
+        out.push(Channel::new(
+            Quantity::BendingStress,
+            at,
+            &name,
+            scaled(&structure.bending_moment(x), 1.0 / w),
+            STRESS_STAGE,
+            Some(statics.bending_moment(structure, x) / w),
         ));
     }
     out

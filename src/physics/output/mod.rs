@@ -1,8 +1,10 @@
 //! What is reported: the built model, named channels, reports by either method, the trip
-//! statistics and the warnings they carry, and the paper's parameter studies.
+//! statistics (with stress and fatigue) and the warnings they carry, and the paper's parameter studies.
 
 pub(crate) mod channels;
+pub(crate) mod fatigue;
 pub(crate) mod model;
+pub(crate) mod rainflow;
 pub(crate) mod report;
 pub mod studies;
 pub(crate) mod trip;

@@ -1,11 +1,13 @@
 //! A scenario built: its structure and its road input side by side, and its observation
 //! points. What the reports, studies, the CLI and the app start from.
 
-use super::channels::{Channel, ObservationPoint, standard_channels};
+use super::channels::{Channel, ChannelBasis, ObservationPoint, standard_channels};
 use crate::physics::error::ScenarioError;
 use crate::physics::input::excitation::RoadInput;
 use crate::physics::model::Structure;
+use crate::physics::model::statics::Statics;
 use crate::physics::scenario::Scenario;
+use crate::physics::section::Section;
 
 /// A validated scenario with its structure (`M`, `K`, `C`) and its road input.
 #[derive(Clone, Debug)]
@@ -18,6 +20,12 @@ pub struct Model {
     pub input: RoadInput,
     /// The observation points in use.
     pub points: Vec<ObservationPoint>,
+    /// Static equilibrium under gravity.
+    pub statics: Statics,
+    /// The beam's section.
+    pub section: Section,
+    /// The section of largest static bending moment, m from the left end.
+    pub critical_section: f64,
 }
 
 impl Model {
@@ -46,11 +54,18 @@ impl Model {
             .into_iter()
             .map(|(name, x)| ObservationPoint { name, x })
             .collect();
+        let statics = Statics::solve(&structure)?;
+        let b = &scenario.beam;
+        let section = b.section.section(b.flexural_rigidity, b.mass_per_length)?;
+        let critical_section = statics.largest_moment_section(&structure);
         let model = Self {
             scenario: scenario.clone(),
             structure,
             input,
             points,
+            statics,
+            section,
+            critical_section,
         };
         model.check_thresholds()?;
         Ok(model)
@@ -85,6 +100,16 @@ impl Model {
 
     /// Every channel the standard report carries.
     pub fn channels(&self) -> Vec<Channel> {
-        standard_channels(&self.structure, &self.points)
+        standard_channels(&self.channel_basis(), &self.points)
+    }
+
+    /// What the channels are computed from besides their functionals.
+    pub fn channel_basis(&self) -> ChannelBasis<'_> {
+        ChannelBasis {
+            structure: &self.structure,
+            statics: &self.statics,
+            section: &self.section,
+            critical_section: self.critical_section,
+        }
     }
 }

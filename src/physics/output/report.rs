@@ -6,12 +6,13 @@ use serde::Serialize;
 
 use super::channels::{Channel, Location, ObservationPoint, Quantity};
 use super::model::Model;
+use super::rainflow::Rainflow;
 use super::trip::{TripReport, trip_report};
 use super::warnings::{Warning, load_warnings, no_trip_statistics, run_warnings, slowest_decay};
 use crate::physics::error::ScenarioError;
 use crate::physics::input::road::RoadProfile;
-use crate::physics::model::statics::Statics;
 use crate::physics::scenario::Scenario;
+use crate::physics::section::Section;
 use crate::physics::solve::integrator::{RunningStats, Separation, Simulation, TimeGrid};
 use crate::physics::solve::spectral::{
     DEFAULT_TOLERANCE, SpectralMoments, SpectralResult, SpectralSolver,
@@ -46,10 +47,14 @@ pub struct ChannelValue {
     /// Largest absolute dynamic value (time runs only).
     #[serde(skip_serializing_if = "Option::is_none")]
     pub peak: Option<f64>,
-    /// The static value the dynamic part rides on (brace compression, tyre load), where the
-    /// channel has one.
+    /// The static value the dynamic part rides on (brace compression, tyre load, the moment
+    /// and stress of the beam's weight), where the channel has one.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub static_value: Option<f64>,
+    /// Time runs of a stress when an S–N curve is set: the fatigue damage per hour from
+    /// rainflow counting (ASTM E1049) of the measured record.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub rainflow_damage_per_hour: Option<f64>,
 }
 
 impl ChannelValue {
@@ -106,6 +111,10 @@ pub struct Report {
     pub channels: Vec<ChannelValue>,
     /// Footprint length used, m.
     pub contact_length: f64,
+    /// The beam's section the stresses are for.
+    pub section: Section,
+    /// The section of largest static bending moment (the `crit` channels), m from the left end.
+    pub critical_section: f64,
     /// Spectral: the largest estimated relative error of a variance in each refinement stage
     /// (the paper's quantities, then the added ones). Newmark: empty.
     pub stage_errors: Vec<f64>,
@@ -134,7 +143,6 @@ impl Report {
         method: Method,
         model: &Model,
         channels: &[Channel],
-        statics: &Statics,
         rms: &[f64],
         peaks: Option<&[f64]>,
     ) -> Self {
@@ -149,11 +157,8 @@ impl Report {
                 unit: c.unit(),
                 rms: rms[k],
                 peak: peaks.map(|p| p[k]),
-                static_value: match c.location {
-                    Location::Brace(i) => statics.brace_loads.get(i).copied(),
-                    Location::Axle(i) => statics.tyre_loads.get(i).copied(),
-                    Location::Point(_) => None,
-                },
+                static_value: c.static_value,
+                rainflow_damage_per_hour: None,
             })
             .collect();
         Self {
@@ -161,6 +166,8 @@ impl Report {
             points: model.points.clone(),
             channels: values,
             contact_length: model.contact_length(),
+            section: model.section,
+            critical_section: model.critical_section,
             stage_errors: Vec::new(),
             time_step: None,
             separation: None,
@@ -179,8 +186,7 @@ impl Report {
     ) {
         let statics: Vec<Option<f64>> = self.channels.iter().map(|c| c.static_value).collect();
         let rms: Vec<f64> = self.channels.iter().map(|c| c.rms).collect();
-        self.trip = spectral
-            .map(|m| trip_report(scenario, channels, &statics, &m.moments, m.relative_error));
+        self.trip = spectral.map(|m| trip_report(scenario, channels, &m.moments, m.relative_error));
         self.warnings = load_warnings(channels, &rms, &statics, self.trip.as_ref());
     }
 
@@ -267,6 +273,8 @@ impl Report {
             "tyres": forces(Quantity::TyreForce),
             "channels": self.channels,
             "contact_length": self.contact_length,
+            "section": self.section,
+            "critical_section": self.critical_section,
             "relative_error": self.relative_error(),
             "stage_errors": self.stage_errors,
             "time_step": self.time_step,
@@ -290,10 +298,9 @@ pub fn spectral_report_with(
     solver: &SpectralSolver,
 ) -> Result<Report, ScenarioError> {
     let channels = model.channels();
-    let statics = Statics::solve(&model.structure)?;
     let spectral = ChannelMoments::of(model, &channels, solver);
     let rms: Vec<f64> = spectral.moments.iter().map(|m| m.m0.sqrt()).collect();
-    let mut report = Report::assemble(Method::Spectral, model, &channels, &statics, &rms, None);
+    let mut report = Report::assemble(Method::Spectral, model, &channels, &rms, None);
     report.stage_errors = spectral.stages.iter().map(|r| r.relative_error).collect();
     report.add_trip_and_warnings(&model.scenario, &channels, Some(&spectral));
     Ok(report)
@@ -369,23 +376,32 @@ pub fn newmark_report_on(model: &Model, road: &RoadProfile) -> Result<Report, Sc
     sim.reset_separation();
     let t0 = sim.time();
     let mut stats = vec![RunningStats::default(); channels.len()];
+    // Rainflow counters for the stresses, only when there is an S–N curve to count them for.
+    let mut counters: Vec<Option<Rainflow>> = channels
+        .iter()
+        .map(|c| (s.fatigue.is_some() && c.quantity == Quantity::BendingStress).then(Rainflow::new))
+        .collect();
     for _ in 0..grid.steps {
         sim.step(road);
-        for (st, c) in stats.iter_mut().zip(&channels) {
-            st.push(sim.observe(&c.functional));
+        for ((st, c), counter) in stats.iter_mut().zip(&channels).zip(&mut counters) {
+            let x = sim.observe(&c.functional);
+            st.push(x);
+            if let Some(counter) = counter {
+                counter.push(x);
+            }
         }
     }
-    let statics = Statics::solve(&model.structure)?;
     let rms: Vec<f64> = stats.iter().map(RunningStats::rms).collect();
     let peaks: Vec<f64> = stats.iter().map(|s| s.max_abs).collect();
-    let mut report = Report::assemble(
-        Method::Newmark,
-        model,
-        &channels,
-        &statics,
-        &rms,
-        Some(&peaks),
-    );
+    let mut report = Report::assemble(Method::Newmark, model, &channels, &rms, Some(&peaks));
+    if let Some(curve) = &s.fatigue {
+        let hours = grid.steps as f64 * grid.dt / super::trip::HOUR;
+        for (value, counter) in report.channels.iter_mut().zip(&counters) {
+            if let Some(counter) = counter {
+                value.rainflow_damage_per_hour = Some(counter.damage(curve) / hours);
+            }
+        }
+    }
     report.time_step = Some(grid.dt);
     report.separation = Some(SeparationReport::new(sim.separation(), grid.steps, t0));
     // The trip statistics are the stationary ones: from the spectral moments.

@@ -13,6 +13,7 @@ use std::f64::consts::PI;
 use serde::Serialize;
 
 use super::channels::{Channel, Location, Quantity};
+use super::fatigue::Damage;
 use crate::physics::scenario::Scenario;
 use crate::physics::solve::spectral::SpectralMoments;
 
@@ -90,6 +91,7 @@ pub struct Crossing {
 }
 
 impl Crossing {
+    /// The crossings of dynamic `level`.
     fn new(m: &SpectralMoments, level: f64, duration: f64) -> Self {
         let rate = level_upcrossing_rate(m, level);
         Self {
@@ -97,6 +99,28 @@ impl Crossing {
             rate,
             expected_in_trip: rate * duration,
             probability_in_trip: poisson_exceedance(rate, duration),
+        }
+    }
+
+    /// The crossings at which a total `static_value + x` reaches `+limit` or `−limit`
+    /// (`limit > 0`): up-crossings of `limit − s` and down-crossings of `−limit − s`, at rates
+    /// `ν(limit − s) + ν(limit + s)` for the symmetric response. Its `level` is the nearer of
+    /// the two dynamic levels. When the static value alone passes the limit, the chance in the
+    /// trip is 1.
+    fn to_limit(m: &SpectralMoments, static_value: f64, limit: f64, duration: f64) -> Self {
+        let s = static_value;
+        let rate =
+            level_upcrossing_rate(m, limit - s.abs()) + level_upcrossing_rate(m, limit + s.abs());
+        let level = if s < 0.0 { -limit - s } else { limit - s };
+        Self {
+            level,
+            rate,
+            expected_in_trip: rate * duration,
+            probability_in_trip: if s.abs() >= limit {
+                1.0
+            } else {
+                poisson_exceedance(rate, duration)
+            },
         }
     }
 
@@ -132,16 +156,29 @@ pub struct TripChannel {
     pub expected_peak: Option<f64>,
     /// Standard deviation of that largest value.
     pub peak_spread: Option<f64>,
+    /// The static value the dynamic part rides on, where the channel has one.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub static_value: Option<f64>,
+    /// Expected largest total value in magnitude, `|static| + expected peak`: a brace's
+    /// largest compression, a tyre's largest load, the largest tensile stress at the fibre the
+    /// weight puts in tension.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub expected_peak_total: Option<f64>,
     /// For a brace or a tyre, the event that its total force changes sign (`"slack"`: a brace in
-    /// tension, `"lift-off"`: a tyre off the road).
+    /// tension, `"lift-off"`: a tyre off the road); for a stress with a tensile strength set,
+    /// that the total stress passes it at either fibre (`"over limit"`).
     #[serde(skip_serializing_if = "Option::is_none")]
     pub critical_event: Option<&'static str>,
-    /// Its crossings: of the dynamic level `−static`, where the total changes sign.
+    /// Its crossings: of the dynamic level `−static`, where the total changes sign; for a
+    /// stress, of the tensile strength (see [`Crossing::to_limit`]).
     #[serde(skip_serializing_if = "Option::is_none")]
     pub critical: Option<Crossing>,
     /// Crossings of the user's thresholds on this channel (`trip.thresholds`).
     #[serde(skip_serializing_if = "Vec::is_empty")]
     pub thresholds: Vec<Crossing>,
+    /// For a stress when an S–N curve is set: the fatigue damage (Dirlik, narrow band).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub damage: Option<Damage>,
 }
 
 /// The trip statistics of every channel of a report.
@@ -168,23 +205,22 @@ impl TripReport {
 }
 
 /// The event of a brace's or a tyre's total force changing sign.
-fn critical_event(quantity: Quantity) -> Option<&'static str> {
+fn critical_event(quantity: Quantity, tensile_strength: Option<f64>) -> Option<&'static str> {
     match quantity {
         Quantity::BraceForce => Some("slack"),
         Quantity::TyreForce => Some("lift-off"),
+        Quantity::BendingStress if tensile_strength.is_some() => Some("over limit"),
         _ => None,
     }
 }
 
-/// The trip statistics of one channel with moments `m` over `duration` s; `static_value` the
-/// static load a brace or tyre force rides on, `thresholds` the user's levels.
-pub fn trip_channel(
-    channel: &Channel,
-    static_value: Option<f64>,
-    m: &SpectralMoments,
-    duration: f64,
-    thresholds: &[f64],
-) -> TripChannel {
+/// The trip statistics over the trip of `scenario` of one channel with moments `m`: its
+/// thresholds, its critical crossing and, for a stress, the tensile strength and fatigue damage
+/// the scenario sets.
+pub fn trip_channel(channel: &Channel, m: &SpectralMoments, scenario: &Scenario) -> TripChannel {
+    let duration = scenario.trip_duration();
+    let static_value = channel.static_value;
+    let tensile_strength = scenario.beam.section.tensile_strength;
     let nu0 = zero_upcrossing_rate(m);
     let sigma = m.m0.max(0.0).sqrt();
     let peak = if sigma > 0.0 {
@@ -192,11 +228,15 @@ pub fn trip_channel(
     } else {
         Some((0.0, 0.0))
     };
-    let event = critical_event(channel.quantity);
-    let critical = match (event, static_value) {
-        (Some(_), Some(s)) => Some(Crossing::new(m, -s, duration)),
+    let event = critical_event(channel.quantity, tensile_strength);
+    let critical = match (channel.quantity, event, static_value) {
+        (Quantity::BendingStress, Some(_), Some(s)) => {
+            tensile_strength.map(|f| Crossing::to_limit(m, s, f, duration))
+        }
+        (_, Some(_), Some(s)) => Some(Crossing::new(m, -s, duration)),
         _ => None,
     };
+    let expected_peak = peak.map(|(mean, _)| mean * sigma);
     TripChannel {
         id: channel.id.clone(),
         quantity: channel.quantity,
@@ -207,49 +247,58 @@ pub fn trip_channel(
         zero_upcrossing_rate: nu0,
         alpha1: alpha1(m),
         alpha2: irregularity_factor(m),
-        expected_peak: peak.map(|(mean, _)| mean * sigma),
+        expected_peak,
         peak_spread: peak.map(|(_, sd)| sd * sigma),
+        static_value,
+        expected_peak_total: static_value.zip(expected_peak).map(|(s, p)| s.abs() + p),
         critical_event: event,
         critical,
-        thresholds: thresholds
+        thresholds: scenario
+            .trip
+            .thresholds
             .iter()
-            .map(|&a| Crossing::new(m, a, duration))
+            .filter(|t| t.channel == channel.id)
+            .map(|t| Crossing::new(m, t.level, duration))
             .collect(),
+        damage: match (channel.quantity, &scenario.fatigue) {
+            (Quantity::BendingStress, Some(curve)) => Some(Damage::new(m, curve, duration)),
+            _ => None,
+        },
     }
 }
 
-/// The trip of `scenario` for `channels` with their static values (a brace's or tyre's static
-/// load, else `None`) and their spectral moments, all in the same order;
+/// The trip of `scenario` for `channels` and their spectral moments, in the same order;
 /// `moments_relative_error` the moment stage's estimated error.
 pub fn trip_report(
     scenario: &Scenario,
     channels: &[Channel],
-    static_values: &[Option<f64>],
     moments: &[SpectralMoments],
     moments_relative_error: f64,
 ) -> TripReport {
-    let duration = scenario.trip_duration();
     let channels = channels
         .iter()
-        .zip(static_values)
         .zip(moments)
-        .map(|((c, &static_value), m)| {
-            let levels: Vec<f64> = scenario
-                .trip
-                .thresholds
-                .iter()
-                .filter(|t| t.channel == c.id)
-                .map(|t| t.level)
-                .collect();
-            trip_channel(c, static_value, m, duration, &levels)
-        })
+        .map(|(c, m)| trip_channel(c, m, scenario))
         .collect();
     TripReport {
-        duration,
+        duration: scenario.trip_duration(),
         distance: scenario.trip_distance(),
         moments_relative_error,
         channels,
     }
+}
+
+/// The stress channel with the largest expected total (static + dynamic) tensile stress over
+/// the trip, if any.
+pub fn largest_expected_stress(trip: &TripReport) -> Option<&TripChannel> {
+    trip.channels
+        .iter()
+        .filter(|c| c.quantity == Quantity::BendingStress)
+        .max_by(|a, b| {
+            a.expected_peak_total
+                .unwrap_or(0.0)
+                .total_cmp(&b.expected_peak_total.unwrap_or(0.0))
+        })
 }
 
 /// The bending-moment channel with the largest expected trip peak, if any.
