@@ -4,7 +4,7 @@
 
 use beamride::app::fragment::{from_fragment, to_fragment};
 use beamride::app::{BeamrideApp, State};
-use beamride::physics::{ContactModel, Obstacle, RoadClass, Scenario};
+use beamride::physics::{ContactModel, Obstacle, RoadClass, Scenario, SectionShape};
 use egui_kittest::kittest::Queryable;
 
 mod common;
@@ -127,6 +127,52 @@ fn a_trip_round_trips() {
             "#trip.thresholds.0.channel=p3.moment&trip.thresholds.0.level=0",
             "level",
         ),
+    ] {
+        let message = from_fragment(bad).unwrap_err().to_string();
+        assert!(message.contains(culprit), "{bad}: {message}");
+    }
+}
+
+/// A section, a tensile strength and an S–N curve travel in a link and a TOML file and come
+/// back equal; bad ones name the field.
+#[test]
+fn a_section_and_an_sn_curve_round_trip() {
+    let state = from_fragment(
+        "#beam.section.shape=tube&beam.section.diameter=0.4&beam.section.wall=0.02\
+         &beam.section.youngs_modulus=7e10&beam.section.density=2700\
+         &beam.section.tensile_strength=2.5e8&fatigue.slope=4&fatigue.reference_range=1e8\
+         &trip.distance=3e5",
+    )
+    .unwrap();
+    let s = &state.scenario;
+    assert_eq!(s.beam.section.shape, SectionShape::Tube);
+    assert_eq!(s.beam.section.tensile_strength, Some(2.5e8));
+    let curve = s.fatigue.unwrap();
+    // A field left out keeps the default curve's.
+    assert_eq!(
+        (curve.slope, curve.reference_range, curve.reference_cycles),
+        (4.0, 1e8, 2e6)
+    );
+    let frag = to_fragment(&state);
+    assert_eq!(from_fragment(&frag).unwrap().scenario, *s, "{frag}");
+    assert_eq!(Scenario::from_toml(&s.to_toml()).unwrap(), *s);
+
+    for (bad, culprit) in [
+        (
+            "#beam.section.shape=tube&beam.section.diameter=0.4",
+            "beam.section.wall",
+        ),
+        (
+            "#beam.section.shape=rectangle&beam.section.width=0.3&beam.section.height=0.3",
+            "beam.section.youngs_modulus",
+        ),
+        ("#beam.section.shape=oval", "shape"),
+        (
+            "#beam.section.tensile_strength=-1",
+            "beam.section.tensile_strength",
+        ),
+        ("#fatigue.slope=0.5", "fatigue.slope"),
+        ("#fatigue.reference_range=nan", "fatigue.reference_range"),
     ] {
         let message = from_fragment(bad).unwrap_err().to_string();
         assert!(message.contains(culprit), "{bad}: {message}");

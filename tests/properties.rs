@@ -179,3 +179,20 @@ fn extreme_masses_and_stiffnesses_are_named() {
         }
     }
 }
+
+/// Every TOML example of the README is a valid scenario (so the README stays true).
+#[test]
+fn the_readmes_scenario_examples_are_valid() {
+    let readme =
+        std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/README.md")).unwrap();
+    let blocks: Vec<&str> = readme
+        .split("```toml\n")
+        .skip(1)
+        .filter_map(|b| b.split("```").next())
+        .collect();
+    assert!(blocks.len() >= 4, "{} TOML blocks", blocks.len());
+    for b in blocks {
+        let s = Scenario::from_toml(b).unwrap_or_else(|e| panic!("{e}\n{b}"));
+        Model::new(&s).unwrap_or_else(|e| panic!("{e}\n{b}"));
+    }
+}

@@ -480,3 +480,30 @@ fn the_app_shows_the_trip() {
     assert!(shows("slack events per hour"));
     assert!(shows("goes slack"));
 }
+
+/// With a tensile strength and an S–N curve, the app's trip readout shows the expected peak
+/// tensile stress (in red past the strength, the value the report gives) and the trip's damage.
+#[test]
+fn the_app_shows_stress_and_fatigue() {
+    let frag = "#beam.section.tensile_strength=2.9e6&fatigue.slope=3&trip.duration=7200";
+    let app = BeamrideApp::from_fragment(frag);
+    let report = app.live.report().clone();
+    let h = common::harness(app);
+    let shows = |text: &str| h.query_all_by_label_contains(text).next().is_some();
+    let trip = report.trip.as_ref().unwrap();
+    let crit = trip.by_id("crit.stress").unwrap();
+    let total = crit.expected_peak_total.unwrap();
+    assert!(
+        shows(&format!(
+            "expected peak tensile stress: {:.3} MPa",
+            total * 1e-6
+        )),
+        "{total}"
+    );
+    assert!(shows("(limit 2.90 MPa)"));
+    assert!(shows("P(passes the limit in the trip)"));
+    let damage = crit.damage.unwrap();
+    assert!(shows(&format!("{:.2e} (Dirlik", damage.dirlik_trip)));
+    // Two hours of one hour's damage rate.
+    assert!((damage.dirlik_trip - 2.0 * damage.dirlik_per_hour).abs() < 1e-12 * damage.dirlik_trip);
+}
