@@ -109,6 +109,11 @@ pub struct ScenarioArgs {
     /// RANGE in Pa (e.g. `3,71e6,2e6`, EN 1993-1-9's detail 71). TOML: `[fatigue] slope,     /// reference_range, reference_cycles`.
     #[arg(long, value_name = "M,PA,N", value_parser = parse_sn_curve)]
     sn_curve: Option<SnCurve>,
+    /// Time runs let the tyres leave the road and the beam lift off its braces (contacts that
+    /// push but never pull); the report adds lift-offs, air time, gaps and landing impacts, and
+    /// the linear run's RMS beside. TOML: `[run] nonlinear = true`.
+    #[arg(long)]
+    nonlinear: bool,
     /// Observation point, m from the beam's left end, added after the scenario's (the paper's
     /// #1, #2, #3 when it lists none); repeatable. TOML: `[[points]] x = …`.
     #[arg(long = "point", value_name = "X")]
@@ -333,6 +338,9 @@ impl ScenarioArgs {
         }
         if let Some(c) = self.sn_curve {
             s.fatigue = Some(c);
+        }
+        if self.nonlinear {
+            s.run.nonlinear = true;
         }
         self.obstacle.apply(&mut s);
         self.tyre.apply(&mut s);

@@ -43,8 +43,8 @@ pub use output::fatigue::{Damage, Dirlik, dirlik_damage_rate, narrow_band_damage
 pub use output::model::Model;
 pub use output::rainflow::{Cycle, Rainflow, miner_damage, rainflow};
 pub use output::report::{
-    ChannelValue, Method, Report, SeparationReport, exceedance_probability, newmark_report,
-    newmark_report_on, report, spectral_report, spectral_report_with,
+    ChannelValue, ContactReport, Method, Report, SeparationReport, exceedance_probability,
+    newmark_report, newmark_report_on, report, spectral_report, spectral_report_with,
 };
 pub use output::studies::{self, Shared, Spacing, Study, StudyRow, Sweep};
 pub use output::trip::{
@@ -71,3 +71,4 @@ pub use solve::integrator::{RunningStats, Separation, Simulation, TimeGrid};
 pub use solve::spectral::{
     DEFAULT_TOLERANCE, SpectralMoments, SpectralResult, SpectralSolver, StagedMoments,
 };
+pub use solve::unilateral::{ContactEvents, MAX_CONTACTS};

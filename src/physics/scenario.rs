@@ -320,6 +320,10 @@ pub struct RunParams {
     pub duration: f64,
     /// Time run before the measurement starts, so the start-up transient dies out, s.
     pub warm_up: f64,
+    /// Time runs let the tyres leave the road and the beam lift off its braces (unilateral
+    /// contacts), instead of the linear model's contacts that also pull.
+    #[serde(skip_serializing_if = "std::ops::Not::not")]
+    pub nonlinear: bool,
 }
 
 impl Default for RunParams {
@@ -329,6 +333,7 @@ impl Default for RunParams {
             time_step: None,
             duration: 200.0,
             warm_up: 20.0,
+            nonlinear: false,
         }
     }
 }

@@ -105,6 +105,41 @@ pub fn report_table(s: &Scenario, r: &Report) -> String {
         }
         line!("section: {}", trip::section_text(r));
     }
+    if let Some(contacts) = &r.contacts {
+        line!(
+            "nonlinear run: tyres and braces push but never pull (RMS beside: the linear run on \
+             the same road)"
+        );
+        for c in contacts {
+            let e = &c.events;
+            line!(
+                "{:<8} lift-offs {:>6} ({}/h)   open {:.2} % of the time, longest {:.3} s   \
+                 largest gap {:.2} mm   peak landing impact {:.0} N   peak force {:.0} N",
+                c.name,
+                e.lift_offs,
+                crate::physics::three_digits(c.lift_offs_per_hour),
+                100.0 * c.open_fraction,
+                e.longest_open,
+                1e3 * e.largest_gap,
+                e.peak_impact,
+                e.peak_force
+            );
+        }
+        for c in r.channels.iter().filter(|c| c.quantity.at_point()) {
+            if let (Some(lin), Some(peak), Some(lin_peak)) = (c.linear_rms, c.peak, c.linear_peak) {
+                let q = c.quantity;
+                line!(
+                    "{:<22} RMS {:>10} (linear {:>10})   peak {:>10} (linear {:>10}) {}",
+                    c.id,
+                    q.format(c.rms),
+                    q.format(lin),
+                    q.format(peak),
+                    q.format(lin_peak),
+                    q.display().1
+                );
+            }
+        }
+    }
     for c in r.of(Quantity::BendingStress) {
         if let Some(d) = c.rainflow_damage_per_hour {
             line!(

@@ -112,6 +112,11 @@ pub struct Functional {
     pub road: Vec<(f64, f64)>,
     /// The frequency weighting.
     pub weighting: Weighting,
+    /// Coefficients on each unilateral contact's departure from its linear force (the tyres
+    /// in axle order, then the braces): in a time run whose contacts may open
+    /// (`Simulation::set_unilateral`) the value gains `Σ coefficient·(actual − linear force)`;
+    /// the linear model, and so the spectral solver, never sees it.
+    pub contacts: LinearForm,
 }
 
 impl Functional {

@@ -80,18 +80,21 @@ impl Structure {
             .filter(|(_, g)| **g != 0.0)
             .map(|(j, g)| (j, -rho_a * g))
             .collect();
+        let mut contacts: LinearForm = Vec::new();
         for (i, b) in self.braces.iter().enumerate() {
             let arm = b.brace.beam_position - x;
             if arm > 0.0 {
                 let f = self.brace_force(i);
                 displacement.extend(f.displacement.iter().map(|&(j, c)| (j, arm * c)));
                 velocity.extend(f.velocity.iter().map(|&(j, c)| (j, arm * c)));
+                contacts.extend(f.contacts.iter().map(|&(j, c)| (j, arm * c)));
             }
         }
         Functional {
             displacement,
             velocity,
             acceleration,
+            contacts,
             ..Functional::default()
         }
     }
@@ -108,6 +111,7 @@ impl Structure {
             } else {
                 Vec::new()
             },
+            contacts: vec![(self.dofs.axles + i, 1.0)],
             ..Functional::default()
         }
     }
@@ -124,6 +128,7 @@ impl Structure {
             displacement: vec![(dof, -kt)],
             velocity: vec![(dof, -ct)],
             road,
+            contacts: vec![(i, 1.0)],
             ..Functional::default()
         }
     }

@@ -262,6 +262,7 @@ fn scaled(f: &Functional, a: f64) -> Functional {
         acceleration: times(&f.acceleration),
         road: f.road.iter().map(|&(k, c)| (a * k, a * c)).collect(),
         weighting: f.weighting,
+        contacts: times(&f.contacts),
     }
 }
 

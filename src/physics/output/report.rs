@@ -17,6 +17,7 @@ use crate::physics::solve::integrator::{RunningStats, Separation, Simulation, Ti
 use crate::physics::solve::spectral::{
     DEFAULT_TOLERANCE, SpectralMoments, SpectralResult, SpectralSolver,
 };
+use crate::physics::solve::unilateral::ContactEvents;
 
 /// How the RMS was obtained.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, serde::Deserialize)]
@@ -55,6 +56,27 @@ pub struct ChannelValue {
     /// rainflow counting (ASTM E1049) of the measured record.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub rainflow_damage_per_hour: Option<f64>,
+    /// Nonlinear time runs: the RMS of the same run with the linear model's contacts (same
+    /// road, same steps), so the difference shows what linearity hid.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub linear_rms: Option<f64>,
+    /// Nonlinear time runs: the linear run's largest absolute value.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub linear_peak: Option<f64>,
+}
+
+/// What one unilateral contact did in a nonlinear time run.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct ContactReport {
+    /// `tyre 1`, `brace 2`.
+    pub name: String,
+    /// Its events over the measured record.
+    #[serde(flatten)]
+    pub events: ContactEvents,
+    /// Lift-offs per hour of the record.
+    pub lift_offs_per_hour: f64,
+    /// Fraction of the record it was open.
+    pub open_fraction: f64,
 }
 
 impl ChannelValue {
@@ -122,6 +144,8 @@ pub struct Report {
     pub time_step: Option<f64>,
     /// Newmark: moments the linear model left its range.
     pub separation: Option<SeparationReport>,
+    /// Nonlinear Newmark runs: what each tyre (axle order) and brace did.
+    pub contacts: Option<Vec<ContactReport>>,
     /// The trip statistics (Rice rates, Davenport peaks, thresholds) from the spectral moments,
     /// for either method: they are those of the stationary response. `None` when the spectral
     /// solution failed (a Newmark run then says so in `warnings`).
@@ -159,6 +183,8 @@ impl Report {
                 peak: peaks.map(|p| p[k]),
                 static_value: c.static_value,
                 rainflow_damage_per_hour: None,
+                linear_rms: None,
+                linear_peak: None,
             })
             .collect();
         Self {
@@ -171,6 +197,7 @@ impl Report {
             stage_errors: Vec::new(),
             time_step: None,
             separation: None,
+            contacts: None,
             trip: None,
             warnings: Vec::new(),
         }
@@ -279,6 +306,7 @@ impl Report {
             "stage_errors": self.stage_errors,
             "time_step": self.time_step,
             "separation": self.separation,
+            "contacts": self.contacts,
             "trip": self.trip,
             "warnings": self.warnings,
         })
@@ -370,12 +398,24 @@ pub fn newmark_report_on(model: &Model, road: &RoadProfile) -> Result<Report, Sc
     let channels = model.channels();
     let start = grid.start_position(s.run.speed);
     let mut sim = Simulation::new(&model.structure, &model.input, grid.dt, road, start)?;
+    // A nonlinear run keeps a linear twin on the same road, for the comparison.
+    let mut twin = if s.run.nonlinear {
+        let twin = sim.clone();
+        sim.set_unilateral(&model.structure, true);
+        Some(twin)
+    } else {
+        None
+    };
     for _ in 0..grid.warm_steps {
         sim.step(road);
+        if let Some(t) = &mut twin {
+            t.step(road);
+        }
     }
     sim.reset_separation();
     let t0 = sim.time();
     let mut stats = vec![RunningStats::default(); channels.len()];
+    let mut twin_stats = vec![RunningStats::default(); channels.len()];
     // Rainflow counters for the stresses, only when there is an S–N curve to count them for.
     let mut counters: Vec<Option<Rainflow>> = channels
         .iter()
@@ -388,6 +428,12 @@ pub fn newmark_report_on(model: &Model, road: &RoadProfile) -> Result<Report, Sc
             st.push(x);
             if let Some(counter) = counter {
                 counter.push(x);
+            }
+        }
+        if let Some(t) = &mut twin {
+            t.step(road);
+            for (st, c) in twin_stats.iter_mut().zip(&channels) {
+                st.push(t.observe(&c.functional));
             }
         }
     }
@@ -403,6 +449,32 @@ pub fn newmark_report_on(model: &Model, road: &RoadProfile) -> Result<Report, Sc
         }
     }
     report.time_step = Some(grid.dt);
+    if twin.is_some() {
+        for (value, st) in report.channels.iter_mut().zip(&twin_stats) {
+            value.linear_rms = Some(st.rms());
+            value.linear_peak = Some(st.max_abs);
+        }
+    }
+    if let Some(events) = sim.contact_events() {
+        let hours = grid.steps as f64 * grid.dt / super::trip::HOUR;
+        let na = model.structure.axle_count();
+        report.contacts = Some(
+            events
+                .iter()
+                .enumerate()
+                .map(|(i, e)| ContactReport {
+                    name: if i < na {
+                        format!("tyre {}", i + 1)
+                    } else {
+                        format!("brace {}", i - na + 1)
+                    },
+                    events: *e,
+                    lift_offs_per_hour: e.lift_offs as f64 / hours,
+                    open_fraction: e.open_steps as f64 / grid.steps.max(1) as f64,
+                })
+                .collect(),
+        );
+    }
     report.separation = Some(SeparationReport::new(sim.separation(), grid.steps, t0));
     // The trip statistics are the stationary ones: from the spectral moments.
     match SpectralSolver::new(&model.structure) {

@@ -11,11 +11,13 @@ use nalgebra::{DMatrix, DVector};
 use crate::physics::error::ScenarioError;
 use crate::physics::input::excitation::RoadInput;
 use crate::physics::input::road::{RoadProfile, RoadSample};
+use crate::physics::model::ConnectionKind;
 use crate::physics::model::Structure;
 use crate::physics::model::beam::ShapeFunctions;
 use crate::physics::model::dofs::{Functional, LinearForm, apply};
 use crate::physics::model::statics::Statics;
 use crate::physics::scenario::{MAX_AXLES, Scenario};
+use crate::physics::solve::unilateral::{ContactEvents, ContactLaw, MAX_CONTACTS, Unilateral};
 
 const GAMMA: f64 = 0.5;
 const BETA: f64 = 0.25;
@@ -27,6 +29,8 @@ pub struct Newmark {
     dt: f64,
     /// `K̂⁻¹·[M | C | e_1 | … | e_na]` in row blocks (see `GainBlocks`).
     gain: GainBlocks,
+    /// The factored effective stiffness `K̂`, for the unilateral contacts' `K̂⁻¹·a_i`.
+    k_hat: nalgebra::linalg::Cholesky<f64, nalgebra::Dyn>,
     a0: f64,
     a1: f64,
     a2: f64,
@@ -66,6 +70,7 @@ impl Newmark {
             n,
             dt,
             gain: GainBlocks::new(&chol.solve(&rhs)),
+            k_hat: chol,
             a0,
             a1,
             a2,
@@ -237,6 +242,11 @@ pub struct Simulation {
     brace_forces: Vec<f64>,
     /// Road coordinate of the last axle's tyre, m (the others are ahead by `leads`).
     rear_position: f64,
+    /// The tyres and braces as unilateral contacts, when they may open.
+    unilateral: Option<Unilateral>,
+    /// Each contact's (tyres, then braces) actual dynamic force minus its linear one, N: 0 while
+    /// closed, `−static − linear` while open.
+    excess: Vec<f64>,
 }
 
 impl Simulation {
@@ -282,6 +292,8 @@ impl Simulation {
             tyre_forces: vec![0.0; na],
             brace_forces: vec![0.0; braces],
             rear_position,
+            unilateral: None,
+            excess: vec![0.0; na + braces],
         };
         sim.start(structure, road)?;
         Ok(sim)
@@ -358,6 +370,18 @@ impl Simulation {
             *c = st.a1 * u + st.a4 * v + st.a5 * a;
         }
         st.gain.apply(&self.input, &mut self.u_next);
+        if let Some(uni) = &mut self.unilateral {
+            let mut road = [(0.0, 0.0); MAX_AXLES];
+            for (term, r) in road.iter_mut().zip(&self.road_now) {
+                *term = (r.height, self.speed * r.slope);
+            }
+            uni.correct(
+                &mut self.u_next,
+                &self.input[n..2 * n],
+                &road[..self.road_now.len()],
+            );
+        }
+        let st = &self.stepper;
         let state = self
             .u
             .iter_mut()
@@ -372,6 +396,88 @@ impl Simulation {
         self.time = t_next;
         self.rear_position = rear_next;
         self.update_forces();
+        self.record_contacts();
+    }
+
+    /// Hands the step's contact forces to the unilateral contacts' event log.
+    fn record_contacts(&mut self) {
+        let Some(uni) = &mut self.unilateral else {
+            return;
+        };
+        let na = self.axles.len();
+        let mut spring = [0.0; MAX_CONTACTS];
+        let mut total = [0.0; MAX_CONTACTS];
+        for (i, law) in uni.laws().iter().enumerate() {
+            let rho = law.axle.map_or(0.0, |w| self.road_now[w].height);
+            spring[i] = law.static_force - law.stiffness * (apply(&law.form, &self.u) - rho);
+            let dynamic = if i < na {
+                self.tyre_forces[i]
+            } else {
+                self.brace_forces[i - na]
+            };
+            total[i] = law.static_force + dynamic;
+        }
+        let nc = uni.laws().len();
+        uni.record(self.time, self.stepper.dt, &spring[..nc], &total[..nc]);
+    }
+
+    /// Lets the tyres leave the road and the beam lift off its braces (`on`), or holds them
+    /// as the linear model does. Built for `structure`, the one this simulation runs.
+    pub fn set_unilateral(&mut self, structure: &Structure, on: bool) {
+        if !on {
+            self.unilateral = None;
+            self.excess.fill(0.0);
+            self.update_forces();
+            return;
+        }
+        let mut laws = Vec::new();
+        for (w, &dof) in self.axles.iter().enumerate() {
+            let (kt, ct) = self.tyres[w];
+            laws.push(ContactLaw {
+                form: vec![(dof, 1.0)],
+                stiffness: kt,
+                damping: ct,
+                static_force: self.static_tyre_loads[w],
+                axle: Some(w),
+            });
+        }
+        for c in &structure.connections {
+            if let ConnectionKind::Brace(i) = c.kind {
+                laws.push(ContactLaw {
+                    form: c.elongation.clone(),
+                    stiffness: c.stiffness,
+                    damping: c.damping,
+                    static_force: self.static_brace_loads[i],
+                    axle: None,
+                });
+            }
+        }
+        let k_hat = &self.stepper.k_hat;
+        let n = self.stepper.n;
+        let solve = |a: &[f64]| -> Vec<f64> {
+            k_hat
+                .solve(&DVector::from_column_slice(a))
+                .as_slice()
+                .to_vec()
+        };
+        self.unilateral = Some(Unilateral::new(laws, n, self.stepper.a1, solve));
+        self.update_forces();
+    }
+
+    /// The unilateral contacts' events since the last [`Simulation::reset_separation`] (tyres
+    /// in axle order, then braces); none when the contacts are held.
+    pub fn contact_events(&self) -> Option<&[ContactEvents]> {
+        self.unilateral.as_ref().map(Unilateral::events)
+    }
+
+    /// Whether contact `i` (tyres, then braces) is open now.
+    pub fn contact_open(&self, i: usize) -> bool {
+        self.unilateral.as_ref().is_some_and(|u| u.is_open(i))
+    }
+
+    /// Gap of contact `i` now (0 when closed or held), m.
+    pub fn contact_gap(&self, i: usize) -> f64 {
+        self.unilateral.as_ref().map_or(0.0, |u| u.gap(i))
     }
 
     #[inline]
@@ -393,6 +499,18 @@ impl Simulation {
                 sep.first_tyre_loss[w].get_or_insert(time);
             }
         }
+        if let Some(uni) = &self.unilateral {
+            // An open tyre carries nothing: its dynamic force is minus its static load.
+            for w in 0..na {
+                let actual = if uni.is_open(w) { -loads[w] } else { forces[w] };
+                self.excess[w] = actual - forces[w];
+                if uni.is_open(w) {
+                    sep.tyre_loss_steps[w] += 1;
+                    sep.first_tyre_loss[w].get_or_insert(time);
+                }
+                forces[w] = actual;
+            }
+        }
         let nb = self.brace_forms.len();
         let (forms, forces) = (&self.brace_forms[..nb], &mut self.brace_forces[..nb]);
         let loads = &self.static_brace_loads[..nb];
@@ -403,6 +521,18 @@ impl Simulation {
             if loads[b] + f < 0.0 {
                 sep.brace_tension_steps[b] += 1;
                 sep.first_brace_tension[b].get_or_insert(time);
+            }
+        }
+        if let Some(uni) = &self.unilateral {
+            for b in 0..nb {
+                let open = uni.is_open(na + b);
+                let actual = if open { -loads[b] } else { forces[b] };
+                self.excess[na + b] = actual - forces[b];
+                if open {
+                    sep.brace_tension_steps[b] += 1;
+                    sep.first_brace_tension[b].get_or_insert(time);
+                }
+                forces[b] = actual;
             }
         }
     }
@@ -481,9 +611,13 @@ impl Simulation {
         &self.separation
     }
 
-    /// Forgets the separation counts (e.g. after a warm-up).
+    /// Forgets the separation counts and the contact events (e.g. after a warm-up).
     pub fn reset_separation(&mut self) {
         self.separation.clear();
+        let time = self.time;
+        if let Some(uni) = &mut self.unilateral {
+            uni.reset_events(time);
+        }
     }
 
     /// Value of a functional now.
@@ -493,7 +627,11 @@ impl Simulation {
         for (term, r) in road.iter_mut().zip(&self.road_now) {
             *term = (r.height, self.speed * r.slope);
         }
-        f.evaluate(&self.u, &self.v, &self.a, &road[..self.road_now.len()])
+        let linear = f.evaluate(&self.u, &self.v, &self.a, &road[..self.road_now.len()]);
+        if self.unilateral.is_none() {
+            return linear;
+        }
+        linear + apply(&f.contacts, &self.excess)
     }
 
     /// Deflection, velocity and acceleration of the beam at the point of `s`.

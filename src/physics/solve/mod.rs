@@ -4,3 +4,4 @@
 pub(crate) mod integrator;
 pub(crate) mod quadrature;
 pub(crate) mod spectral;
+pub(crate) mod unilateral;
