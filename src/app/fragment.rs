@@ -12,11 +12,14 @@
 //! (`vehicle.axles.0.mass=2000` changes the front axle and keeps the rear one); an index past
 //! them adds an entry, which must then be given in full. The two-axle keys of earlier links
 //! (`vehicle.front.tyre_stiffness=4e6`, `vehicle.wheelbase=4.5`) are still read.
+//!
+//! The presentation travels too (`theme=light`, `scale=1.5`, `full=1`); a link without those
+//! keys leaves the presentation of the app that opens it as it is ([`sets_presentation`]).
 
 use crate::physics::{MAX_AXLES, MAX_POINTS, Scenario, ScenarioError};
 
 use super::bending::BENDING_RANGE;
-use super::state::{Playback, PlotTab, State, Viewpoint};
+use super::state::{Playback, PlotTab, Presentation, SCALE_RANGE, State, Theme, Viewpoint};
 use super::views::plot_view_keys;
 
 /// Short fragment keys and the scenario field each stands for.
@@ -46,6 +49,14 @@ const AUTO: &str = "auto";
 const TAB: &str = "tab";
 /// Both brace stiffnesses at once.
 const BOTH_BRACES: &str = "k";
+/// The panels' theme (`theme=light`; absent: dark).
+const THEME: &str = "theme";
+/// The UI scale (`scale=1.5`; absent: 1).
+const SCALE: &str = "scale";
+/// The full-scene mode (`full=1`; absent: off).
+const FULL: &str = "full";
+/// The keys of the presentation: a link without them leaves the presentation as it is.
+const PRESENTATION_KEYS: [&str; 3] = [THEME, SCALE, FULL];
 
 /// A fragment that cannot be read.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
@@ -208,6 +219,17 @@ pub fn to_fragment(state: &State) -> String {
     }
     if state.tab != PlotTab::default() {
         parts.push(format!("{TAB}={}", state.tab.key()));
+    }
+    let shown = &state.presentation;
+    let plain = Presentation::default();
+    if shown.theme != plain.theme {
+        parts.push(format!("{THEME}={}", shown.theme.key()));
+    }
+    if shown.scale != plain.scale {
+        parts.push(format!("{SCALE}={}", number(shown.scale)));
+    }
+    if shown.full_scene != plain.full_scene {
+        parts.push(format!("{FULL}={}", u8::from(shown.full_scene)));
     }
     parts.join("&")
 }
@@ -472,6 +494,26 @@ pub fn from_fragment(fragment: &str) -> Result<State, FragmentError> {
                     bad(&format!("expected one of {}", plot_view_keys().join(", ")))
                 })?;
             }
+            THEME => {
+                state.presentation.theme = Theme::of_key(&text).ok_or_else(|| {
+                    bad(&format!(
+                        "expected {} or {}",
+                        Theme::Dark.key(),
+                        Theme::Light.key()
+                    ))
+                })?;
+            }
+            SCALE => {
+                let (lo, hi) = SCALE_RANGE;
+                state.presentation.scale = playback_value(key, &text, lo, hi)?;
+            }
+            FULL => {
+                state.presentation.full_scene = match text.as_str() {
+                    "1" => true,
+                    "0" => false,
+                    _ => return Err(bad("expected 1 or 0")),
+                };
+            }
             BOTH_BRACES => {
                 let v = value_of(&text);
                 insert(&mut table, "braces.front.stiffness", v.clone()).map_err(|e| bad(&e))?;
@@ -517,10 +559,42 @@ pub fn from_fragment(fragment: &str) -> Result<State, FragmentError> {
     Ok(state)
 }
 
+/// Whether a fragment names any presentation setting (theme, scale, full scene): opening a
+/// link that does not keeps the presentation the class is looking at.
+pub fn sets_presentation(fragment: &str) -> bool {
+    let fragment = fragment.strip_prefix('#').unwrap_or(fragment);
+    fragment
+        .split('&')
+        .filter_map(|e| e.split_once('=').map(|(k, _)| k))
+        .any(|k| PRESENTATION_KEYS.contains(&k))
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
     use crate::physics::PointParams;
+
+    #[test]
+    fn presentation_keys_round_trip() {
+        let state = State {
+            presentation: Presentation {
+                theme: Theme::Light,
+                scale: 1.5,
+                full_scene: true,
+            },
+            ..State::default()
+        };
+        let frag = to_fragment(&state);
+        assert_eq!(frag, "theme=light&scale=1.5&full=1");
+        assert!(sets_presentation(&frag));
+        assert_eq!(from_fragment(&frag).ok(), Some(state));
+        assert!(!sets_presentation("speed=20&grade=D"));
+        assert_eq!(to_fragment(&State::default()), "");
+        for bad in ["theme=blue", "scale=5", "scale=0.1", "full=yes"] {
+            let message = error(bad);
+            assert!(message.contains(bad), "{bad}: {message}");
+        }
+    }
 
     fn error(fragment: &str) -> String {
         match from_fragment(fragment) {

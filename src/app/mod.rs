@@ -9,6 +9,8 @@
 //! - the plot tabs, each a [`view::View`] registered in [`views::plot_views`]: [`time_plot`],
 //!   [`psd_plot`], [`design_chart`] and [`speed_chart`] (both a [`sweep_chart`]), [`modes_view`];
 //!   [`plot_size`]: how large they draw their plots;
+//! - [`lessons`]: named links with a paragraph for a teacher, opened from the top bar;
+//!   [`presentation`]: light theme, UI scale, full scene and the narrow (phone) layout;
 //! - [`sweep`]: parameter sweeps (`physics::studies`) spread over frames; [`quantity`]: picking
 //!   a [`crate::physics::Quantity`]; [`frame_timer`]: the frame-time readout;
 //! - `web` (wasm only): entry point, exported state functions, browser file and URL access.
@@ -23,9 +25,11 @@ pub mod design_chart;
 pub mod draw;
 pub mod fragment;
 pub mod frame_timer;
+pub mod lessons;
 pub mod live;
 pub mod modes_view;
 pub mod plot_size;
+pub mod presentation;
 pub mod psd_plot;
 pub mod quantity;
 pub mod readouts;
@@ -160,6 +164,14 @@ pub struct BeamrideApp {
     exported_revision: Option<u64>,
     /// Wall-clock seconds the modes view has animated.
     animation_time: f64,
+    /// The lesson whose paragraph shows (an index into [`lessons::LESSONS`]), until dismissed.
+    pub lesson: Option<usize>,
+    /// The UI scale last given to egui ([`presentation::apply`]).
+    applied_scale: Option<f64>,
+    /// In a narrow window: whether the controls show (in a window over the scene).
+    pub show_controls: bool,
+    /// In a narrow window: whether the readouts show.
+    pub show_readouts: bool,
     #[cfg(target_arch = "wasm32")]
     hash_written: String,
     #[cfg(target_arch = "wasm32")]
@@ -199,6 +211,10 @@ impl BeamrideApp {
             timer: frame_timer::FrameTimer::default(),
             exported_revision: None,
             animation_time: 0.0,
+            lesson: None,
+            applied_scale: None,
+            show_controls: false,
+            show_readouts: false,
             #[cfg(target_arch = "wasm32")]
             hash_written: String::new(),
             #[cfg(target_arch = "wasm32")]
@@ -321,72 +337,196 @@ impl BeamrideApp {
                 };
                 self.state.separate_braces = state.separate_braces;
                 self.state.tab = state.tab;
+                // A link without presentation keys (a lesson) keeps what the class looks at.
+                if fragment::sets_presentation(frag) {
+                    self.state.presentation = state.presentation;
+                }
                 self.message = None;
             }
             Err(e) => self.message = Some(e.to_string()),
         }
     }
 
+    /// Opens lesson `index` of [`lessons::LESSONS`]: its link, with the truck back at the
+    /// start (so a lesson's bump lies ahead) and its paragraph showing until dismissed.
+    pub fn open_lesson(&mut self, index: usize) {
+        let Some(lesson) = lessons::LESSONS.get(index) else {
+            return;
+        };
+        self.open_fragment(lesson.link);
+        if self.message.is_some() {
+            return;
+        }
+        self.sync();
+        if let Err(e) = self.live.restart() {
+            self.message = Some(e.to_string());
+        }
+        self.lesson = Some(index);
+    }
+
     /// The whole window's contents.
     pub fn show(&mut self, ui: &mut egui::Ui) {
+        presentation::apply(
+            ui.ctx(),
+            &mut self.state.presentation,
+            &mut self.applied_scale,
+        );
         if ui.input(|i| i.key_pressed(egui::Key::Space)) && !ui.ctx().egui_wants_keyboard_input() {
             self.state.playback.playing = !self.state.playback.playing;
         }
-        egui::Panel::top("top_bar").show(ui, |ui| self.top_bar_ui(ui));
-        egui::Panel::left("controls")
-            .default_size(300.0)
-            .show(ui, |ui| {
-                egui::ScrollArea::vertical().show(ui, |ui| {
-                    let requests = self.controls.ui(ui, &mut self.state, &self.live);
-                    if requests.restart
-                        && let Err(e) = self.live.restart()
-                    {
-                        self.message = Some(e.to_string());
-                    }
-                    egui::CollapsingHeader::new("Share and save")
-                        .default_open(true)
-                        .show(ui, |ui| {
-                            if let Some(r) = self.sharing.ui(ui, &self.state) {
-                                self.handle(r);
-                            }
-                        });
-                });
+        presentation::keys(ui, &mut self.state.presentation);
+        if self.state.presentation.full_scene {
+            egui::CentralPanel::default().show(ui, |ui| {
+                presentation::leave_full_scene_ui(ui, &mut self.state.presentation);
+                self.central_ui(ui);
             });
-        egui::Panel::right("readouts")
-            .default_size(400.0)
-            .show(ui, |ui| {
-                egui::ScrollArea::vertical().show(ui, |ui| {
-                    if let Some(note) = self.live.restart_note() {
-                        ui.colored_label(egui::Color32::from_rgb(150, 80, 0), note);
+            return;
+        }
+        let narrow = presentation::is_narrow(ui.ctx());
+        egui::Panel::top("top_bar").show(ui, |ui| self.top_bar_ui(ui, narrow));
+        if let Some(lesson) = self.lesson.and_then(|i| lessons::LESSONS.get(i)) {
+            egui::Panel::top("lesson").show(ui, |ui| {
+                ui.horizontal(|ui| {
+                    ui.strong(format!("Lesson: {}", lesson.title));
+                    if ui.small_button("close").clicked() {
+                        self.lesson = None;
                     }
-                    self.readouts.ui(ui, &self.live);
                 });
+                ui.label(lesson.text);
             });
+        }
+        if narrow {
+            self.narrow_windows(ui.ctx());
+        } else {
+            egui::Panel::left("controls")
+                .default_size(300.0)
+                .show(ui, |ui| {
+                    egui::ScrollArea::vertical().show(ui, |ui| self.controls_panel_ui(ui));
+                });
+            egui::Panel::right("readouts")
+                .default_size(400.0)
+                .show(ui, |ui| {
+                    egui::ScrollArea::vertical().show(ui, |ui| self.readouts_panel_ui(ui));
+                });
+        }
         egui::CentralPanel::default().show(ui, |ui| self.central_ui(ui));
     }
 
-    fn top_bar_ui(&mut self, ui: &mut egui::Ui) {
-        ui.horizontal(|ui| {
-            ui.heading("beamride");
-            ui.label("a beam-shaped package on two braces on a truck, over an ISO 8608 road");
-            ui.with_layout(egui::Layout::right_to_left(egui::Align::Center), |ui| {
-                let t = &self.timer;
-                ui.label(format!(
-                    "frame {:.2} ms median, {:.2} mean (worst {:.2} of the last {}; simulation \
-                     {:.2} ms, {} steps)",
-                    1e3 * t.median(),
-                    1e3 * t.mean(),
-                    1e3 * t.worst(),
-                    t.frames(),
-                    1e3 * t.simulation(),
-                    self.live.last_steps()
-                ))
-                .on_hover_text(
-                    "Time of the app's own work per frame: simulation steps, charts and building \
-                     the UI (smoothed; worst of the last second)",
-                );
+    /// In a narrow window the panels float over the scene, each opened from the top bar:
+    /// beside it they would leave the scene a sliver.
+    fn narrow_windows(&mut self, ctx: &egui::Context) {
+        let screen = ctx.content_rect();
+        let width = (screen.width() - 16.0).clamp(200.0, 360.0);
+        let height = (screen.height() - 80.0).max(200.0);
+        let window = |title: &'static str| {
+            egui::Window::new(title)
+                .default_pos(screen.left_top() + egui::vec2(8.0, 48.0))
+                .default_width(width)
+                .max_width(width)
+                .max_height(height)
+                .collapsible(false)
+                .vscroll(true)
+        };
+        let mut open = self.show_controls;
+        window("Scenario")
+            .open(&mut open)
+            .show(ctx, |ui| self.controls_panel_ui(ui));
+        self.show_controls = open;
+        let mut open = self.show_readouts;
+        window("Results")
+            .open(&mut open)
+            .show(ctx, |ui| self.readouts_panel_ui(ui));
+        self.show_readouts = open;
+    }
+
+    fn controls_panel_ui(&mut self, ui: &mut egui::Ui) {
+        let requests = self.controls.ui(ui, &mut self.state, &self.live);
+        if requests.restart
+            && let Err(e) = self.live.restart()
+        {
+            self.message = Some(e.to_string());
+        }
+        egui::CollapsingHeader::new("Share and save")
+            .default_open(true)
+            .show(ui, |ui| {
+                if let Some(r) = self.sharing.ui(ui, &self.state) {
+                    self.handle(r);
+                }
             });
-        });
+    }
+
+    fn readouts_panel_ui(&mut self, ui: &mut egui::Ui) {
+        if let Some(note) = self.live.restart_note() {
+            ui.colored_label(egui::Color32::from_rgb(150, 80, 0), note);
+        }
+        self.readouts.ui(ui, &self.live);
+    }
+
+    fn lessons_menu_ui(&mut self, ui: &mut egui::Ui) {
+        let mut chosen = None;
+        ui.menu_button("Lessons", |ui| {
+            for (i, lesson) in lessons::LESSONS.iter().enumerate() {
+                if ui.button(lesson.title).on_hover_text(lesson.text).clicked() {
+                    chosen = Some(i);
+                    ui.close();
+                }
+            }
+        })
+        .response
+        .on_hover_text("Set the app up to show one effect, with a note on what to watch");
+        if let Some(i) = chosen {
+            self.open_lesson(i);
+        }
+    }
+
+    fn top_bar_ui(&mut self, ui: &mut egui::Ui, narrow: bool) {
+        if narrow {
+            // A phone: the menus and the panels' switches, wrapped; no subtitle or timings.
+            ui.horizontal_wrapped(|ui| {
+                ui.heading("beamride");
+                self.lessons_menu_ui(ui);
+                ui.menu_button("Present", |ui| {
+                    presentation::menu_ui(ui, &mut self.state.presentation);
+                });
+                ui.toggle_value(&mut self.show_controls, "Controls");
+                ui.toggle_value(&mut self.show_readouts, "Readouts");
+            });
+        } else {
+            let t = &self.timer;
+            let timings = format!(
+                "frame {:.2} ms median, {:.2} mean (worst {:.2} of the last {}; simulation \
+                 {:.2} ms, {} steps)",
+                1e3 * t.median(),
+                1e3 * t.mean(),
+                1e3 * t.worst(),
+                t.frames(),
+                1e3 * t.simulation(),
+                self.live.last_steps()
+            );
+            // The timings first, so the subtitle is what is cut short when room runs out.
+            egui::containers::Sides::new()
+                .shrink_left()
+                .truncate()
+                .show(
+                    ui,
+                    |ui| {
+                        ui.heading("beamride");
+                        self.lessons_menu_ui(ui);
+                        ui.menu_button("Present", |ui| {
+                            presentation::menu_ui(ui, &mut self.state.presentation);
+                        });
+                        ui.label(
+                            "a beam-shaped package on two braces on a truck, over an ISO 8608 road",
+                        );
+                    },
+                    |ui| {
+                        ui.label(timings).on_hover_text(
+                            "Time of the app's own work per frame: simulation steps, charts and \
+                             building the UI (smoothed; worst of the last second)",
+                        );
+                    },
+                );
+        }
         if let Some(m) = self.message.clone() {
             ui.horizontal(|ui| {
                 ui.colored_label(egui::Color32::from_rgb(200, 30, 30), format!("Note: {m}"));

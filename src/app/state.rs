@@ -79,4 +79,60 @@ pub struct State {
     pub separate_braces: bool,
     /// The plot shown.
     pub tab: PlotTab,
+    /// How the window is shown in front of a class (theme, scale, full scene).
+    pub presentation: Presentation,
+}
+
+/// The colour theme of the panels (the scene draws its own sky and road either way).
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum Theme {
+    /// egui's dark panels.
+    #[default]
+    Dark,
+    /// Light panels: dark text on white reads better on a projector.
+    Light,
+}
+
+impl Theme {
+    /// Both themes, in the order a control offers them.
+    pub const ALL: [Self; 2] = [Self::Dark, Self::Light];
+
+    /// The theme's name in a link (`theme=light`).
+    pub fn key(self) -> &'static str {
+        match self {
+            Self::Dark => "dark",
+            Self::Light => "light",
+        }
+    }
+
+    /// The theme named `key` in a link, if any.
+    pub fn of_key(key: &str) -> Option<Self> {
+        Self::ALL.into_iter().find(|t| t.key() == key)
+    }
+}
+
+/// Smallest and largest UI scale offered (a factor on egui's zoom).
+pub const SCALE_RANGE: (f64, f64) = (0.75, 2.0);
+
+/// How the window is shown in front of a class.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(default)]
+pub struct Presentation {
+    /// The panels' colour theme.
+    pub theme: Theme,
+    /// Factor on the size of everything (egui's zoom factor), within [`SCALE_RANGE`].
+    pub scale: f64,
+    /// Whether only the scene and plots show: no side panels, no top bar.
+    pub full_scene: bool,
+}
+
+impl Default for Presentation {
+    fn default() -> Self {
+        Self {
+            theme: Theme::Dark,
+            scale: 1.0,
+            full_scene: false,
+        }
+    }
 }
