@@ -130,3 +130,53 @@ fn no_contact_ever_pulls() {
         "the rough road opens contacts: {opened} of {steps}"
     );
 }
+
+/// The app at grade D, 20 m/s, point contact, 3e7 N/m braces with separating contacts: over
+/// hundreds of frames the scene never draws a wheel below the road under it or a brace's top
+/// above the beam it holds (screen y grows downwards), wheels do lift off and braces do open,
+/// and the readouts' switch travels in the link.
+#[test]
+fn the_scene_never_draws_a_wheel_in_the_road_or_a_brace_in_the_beam() {
+    let frag = "#speed=20&grade=D&k=3e7&contact=point&run.nonlinear=true";
+    let app = beamride::app::BeamrideApp::from_fragment(frag);
+    assert!(app.message.is_none(), "{:?}", app.message);
+    assert!(app.state.scenario.run.nonlinear);
+    let back = beamride::app::fragment::to_fragment(&app.state);
+    assert!(back.contains("run.nonlinear=true"), "{back}");
+    assert_eq!(
+        beamride::app::fragment::from_fragment(&back)
+            .unwrap()
+            .scenario,
+        app.state.scenario
+    );
+    let mut h = common::harness_of_size(app, 1600.0, 1000.0);
+    let (mut lifted, mut opened) = (0, 0);
+    for _ in 0..400 {
+        h.run_steps(1);
+        let drawn = h.state().scene().drawn().clone();
+        assert_eq!(drawn.wheels.len(), 2);
+        for (centre, radius, road) in &drawn.wheels {
+            let bottom = centre.y + radius;
+            assert!(
+                bottom <= road.y + 0.5,
+                "wheel bottom {bottom} below the road {}",
+                road.y
+            );
+            if bottom < road.y - 0.5 {
+                lifted += 1;
+            }
+        }
+        for (top, beam) in drawn.brace_tops.iter().zip(&drawn.braces) {
+            assert!(
+                top.y >= beam.y - 0.5,
+                "brace top {} above the beam {}",
+                top.y,
+                beam.y
+            );
+            if top.y > beam.y + 0.5 {
+                opened += 1;
+            }
+        }
+    }
+    assert!(lifted > 0 && opened > 0, "lifted {lifted}, opened {opened}");
+}

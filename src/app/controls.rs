@@ -166,6 +166,12 @@ fn drive_ui(ui: &mut Ui, s: &mut Scenario) {
             .fixed_decimals(1),
     )
     .on_hover_text("Vehicle speed v. The road's frequencies in time are v·n");
+    ui.checkbox(&mut s.run.nonlinear, "tyres and braces may separate")
+        .on_hover_text(
+            "The animation's time run lets a tyre leave the road and the beam lift off its \
+             braces (they push but never pull) instead of the linear model's contacts, which \
+             also pull; the exact (spectral) values stay those of the linear model",
+        );
     ui.horizontal(|ui| {
         let label = ui.label("road grade").on_hover_text(
             "ISO 8608 class: A (very good) to H (very poor); each class has 4× the roughness \

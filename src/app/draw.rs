@@ -282,6 +282,10 @@ pub struct Pose<'a> {
     pub brace_load: Vec<(f64, f64)>,
     /// The beam coloured by its bending moment (none: plain).
     pub moment: Option<MomentColours<'a>>,
+    /// A run whose contacts may open: each contact's gap (tyres front first, then braces), m;
+    /// empty for the linear model. A wheel then sits on the road and lifts off by its gap, and
+    /// an open brace stands short of the beam by it.
+    pub gaps: Vec<f64>,
 }
 
 impl Pose<'_> {
@@ -294,6 +298,7 @@ impl Pose<'_> {
             brace_slack: Vec::new(),
             brace_load: Vec::new(),
             moment: None,
+            gaps: Vec::new(),
         }
     }
 }
@@ -305,6 +310,11 @@ pub struct Drawn {
     pub beam: Vec<Pos2>,
     /// Where each brace holds the beam, front first.
     pub braces: Vec<Pos2>,
+    /// Where each brace's spring ends, front first: at the beam, or short of it by an open
+    /// brace's gap.
+    pub brace_tops: Vec<Pos2>,
+    /// Each wheel, front first: its centre, its radius and the road point under it.
+    pub wheels: Vec<(Pos2, f32, Pos2)>,
 }
 
 /// A text to place in a drawing: where it may go, in order of preference (a point and the
@@ -432,10 +442,17 @@ pub fn vehicle(
 
     // Wheels, tyre springs, footprints, suspension.
     let lc = model.contact_length();
+    let mut wheels = Vec::with_capacity(axles.len());
     for (w, &x) in axles.iter().enumerate() {
-        let centre_y = r + ex * (z(dofs.axle(w)) - reference.at(x));
         let road_y = ex * (pose.road_under.get(w).copied().unwrap_or(0.0) - reference.at(x));
+        // Unilateral contacts: the tyre rolls on the road and lifts off by its gap (its
+        // deflection, a few cm, is not exaggerated into the road).
+        let centre_y = match pose.gaps.get(w) {
+            Some(&gap) => r + road_y + ex * gap,
+            None => r + ex * (z(dofs.axle(w)) - reference.at(x)),
+        };
         let centre = to(x, centre_y);
+        wheels.push((centre, (r as f32) * px_per_m, to(x, road_y)));
         let tyre_colour = if pose.tyre_off.get(w).copied().unwrap_or(false) {
             TENSION
         } else {
@@ -552,6 +569,8 @@ pub fn vehicle(
     let mut drawn = Drawn {
         beam: bottom.clone(),
         braces: Vec::with_capacity(structure.braces.len()),
+        brace_tops: Vec::with_capacity(structure.braces.len()),
+        wheels,
     };
     painter.add(Shape::line(top, edge));
     painter.add(Shape::line(bottom, edge));
@@ -564,6 +583,13 @@ pub fn vehicle(
         let from = to(d, BODY_TOP + body_at(d));
         let onto = to(xb + offset, beam_y(xb));
         drawn.braces.push(onto);
+        // An open brace stands short of the beam by its gap.
+        let na = structure.axle_count();
+        let top = match pose.gaps.get(na + i) {
+            Some(&gap) if gap > 0.0 => to(xb + offset, beam_y(xb) - ex * gap),
+            _ => onto,
+        };
+        drawn.brace_tops.push(top);
         let load = pose.brace_load.get(i).copied();
         let slack = pose.brace_slack.get(i).copied().unwrap_or(false);
         let colour = match load {
@@ -574,13 +600,13 @@ pub fn vehicle(
         spring(
             painter,
             from,
-            onto,
+            top,
             0.09 * px_per_m,
             5,
             Stroke::new(2.2, colour),
         );
         painter.circle_filled(from, 3.5, colour);
-        painter.circle_filled(onto, 3.5, colour);
+        painter.circle_filled(top, 3.5, colour);
         let (text, text_colour) = match load {
             Some((total, _)) => (
                 format!("brace {}: {:.1} kN", i + 1, 1e-3 * total),

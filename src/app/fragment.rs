@@ -234,11 +234,13 @@ pub fn to_fragment(state: &State) -> String {
     parts.join("&")
 }
 
-/// A TOML value from fragment text: an integer, a float, else a string (a text in double
-/// quotes is always a string, without them).
+/// A TOML value from fragment text: `true` or `false`, an integer, a float, else a string (a
+/// text in double quotes is always a string, without them).
 fn value_of(text: &str) -> toml::Value {
     if let Some(quoted) = text.strip_prefix('"').and_then(|t| t.strip_suffix('"')) {
         toml::Value::String(quoted.to_owned())
+    } else if let Ok(b) = text.parse::<bool>() {
+        toml::Value::Boolean(b)
     } else if let Ok(i) = text.parse::<i64>() {
         toml::Value::Integer(i)
     } else if let Ok(f) = text.parse::<f64>() {

@@ -274,7 +274,8 @@ impl Live {
         let damped = solver.modes().damped_frequencies();
         let road = RoadProfile::generate(&scenario.road, 0.0);
         let dt = scenario.time_step();
-        let sim = Simulation::new(&model.structure, &model.input, dt, &road, 0.0)?;
+        let mut sim = Simulation::new(&model.structure, &model.input, dt, &road, 0.0)?;
+        sim.set_unilateral(&model.structure, scenario.run.nonlinear);
         let psd = psd_curves(&model, &solver);
         let mut beam = BeamSamples::new(&model.structure);
         beam.update_rms(&model.structure, &solver, &model.input);
@@ -344,6 +345,7 @@ impl Live {
             None
         } else {
             let mut sim = Simulation::new(&model.structure, &model.input, dt, road, rear)?;
+            sim.set_unilateral(&model.structure, scenario.run.nonlinear);
             let continued = same_structure && sim.continue_from(&self.sim);
             Some((sim, continued))
         };
@@ -381,7 +383,13 @@ impl Live {
                 }
                 self.sim = sim;
             }
-            None => self.sim.set_input(&model.input),
+            None => {
+                self.sim.set_input(&model.input);
+                if scenario.run.nonlinear != self.scenario.run.nonlinear {
+                    self.sim
+                        .set_unilateral(&model.structure, scenario.run.nonlinear);
+                }
+            }
         }
         self.dt = dt;
         self.history_every = history_every(dt);
@@ -416,6 +424,8 @@ impl Live {
     pub fn restart(&mut self) -> Result<(), ScenarioError> {
         let m = &self.model;
         self.sim = Simulation::new(&m.structure, &m.input, self.dt, &self.road, 0.0)?;
+        self.sim
+            .set_unilateral(&m.structure, self.scenario.run.nonlinear);
         self.restart = None;
         self.history.clear();
         self.accumulator = 0.0;
@@ -593,13 +603,34 @@ impl Live {
 
     /// Whether each axle's tyre (front first) is off the road right now.
     pub fn tyre_off_road(&self) -> Vec<bool> {
+        if self.sim.contact_events().is_some() {
+            return (0..self.sim.tyre_forces().len())
+                .map(|w| self.sim.contact_open(w))
+                .collect();
+        }
         let (s, d) = (self.sim.static_tyre_loads(), self.sim.tyre_forces());
         s.iter().zip(d).map(|(s, d)| s + d < 0.0).collect()
+    }
+
+    /// In a run whose contacts may open, each contact's gap now (tyres front first, then
+    /// braces), m; empty for the linear model.
+    pub fn contact_gaps(&self) -> Vec<f64> {
+        if self.sim.contact_events().is_none() {
+            return Vec::new();
+        }
+        let n = self.sim.tyre_forces().len() + self.sim.brace_forces().len();
+        (0..n).map(|i| self.sim.contact_gap(i)).collect()
     }
 
     /// Whether each brace (front first) is in tension (slack, for a brace that can only push)
     /// right now.
     pub fn brace_slack(&self) -> Vec<bool> {
+        if self.sim.contact_events().is_some() {
+            let na = self.sim.tyre_forces().len();
+            return (0..self.sim.brace_forces().len())
+                .map(|b| self.sim.contact_open(na + b))
+                .collect();
+        }
         let (s, d) = (self.sim.static_brace_loads(), self.sim.brace_forces());
         s.iter().zip(d).map(|(s, d)| s + d < 0.0).collect()
     }

@@ -541,6 +541,7 @@ impl Scene {
                 values: &self.moments,
                 scale: samples.moment_scale(),
             }),
+            gaps: live.contact_gaps(),
         };
         let look = Look {
             rigid: ex,
