@@ -288,6 +288,7 @@ fn channel_ids_are_unique_and_every_channel_has_a_label_and_a_unit() {
                 Location::Brace(i) => assert!(c.quantity == Quantity::BraceForce && i < 2),
                 Location::Axle(i) => assert!(c.quantity == Quantity::TyreForce && i < na),
                 Location::CriticalSection => assert_eq!(c.quantity, Quantity::BendingStress),
+                Location::Strap(_) => assert_eq!(c.quantity, Quantity::StrapForce),
             }
         }
         for q in Quantity::ALL {
@@ -297,6 +298,8 @@ fn channel_ids_are_unique_and_every_channel_has_a_label_and_a_unit() {
                 np
             } else if q == Quantity::BraceForce {
                 2
+            } else if q == Quantity::StrapForce {
+                s.straps.len()
             } else {
                 na
             };

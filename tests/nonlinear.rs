@@ -180,3 +180,91 @@ fn the_scene_never_draws_a_wheel_in_the_road_or_a_brace_in_the_beam() {
     }
     assert!(lifted > 0 && opened > 0, "lifted {lifted}, opened {opened}");
 }
+
+/// Two straps tightened to 10 kN each: at rest each pulls exactly its pretension, and the
+/// braces carry the beam's weight plus both pretensions with the moments balanced.
+#[test]
+fn a_strap_pulls_its_pretension_at_rest() {
+    let s = Scenario {
+        straps: vec![strap(1.0, 10e3), strap(7.66, 10e3)],
+        ..Scenario::default()
+    };
+    let model = Model::new(&s).unwrap();
+    let st = &model.statics;
+    assert_eq!(st.strap_loads, vec![10e3, 10e3]);
+    let weight = s.beam.mass_per_length * beamride::physics::GRAVITY * s.beam.length;
+    let braces: f64 = st.brace_loads.iter().sum();
+    assert!(
+        close(braces, weight + 20e3, 1e-9),
+        "{braces} vs {}",
+        weight + 20e3
+    );
+    // Moments about the beam's left end: braces up, weight and straps down.
+    let l = s.beam.length;
+    let up = st.brace_loads[0] * s.braces.front.beam_position
+        + st.brace_loads[1] * s.braces.rear.beam_position;
+    let down = weight * l / 2.0 + 10e3 * (1.0 + 7.66);
+    assert!(close(up, down, 1e-9), "{up} vs {down}");
+    // The static moment is zero at both free ends.
+    let m = |x: f64| st.bending_moment(&model.structure, x);
+    assert!(m(0.0).abs() < 1e-6 * weight * l && m(l).abs() < 1e-6 * weight * l);
+}
+
+fn strap(x: f64, pretension: f64) -> beamride::physics::Strap {
+    beamride::physics::Strap {
+        beam_position: x,
+        stiffness: 5e5,
+        damping: 0.0,
+        pretension,
+    }
+}
+
+/// On grade D the unstrapped beam is thrown off its braces; two pretensioned straps hold it
+/// down: the braces' largest gap and landing impact fall many times over, and the straps
+/// themselves stay taut.
+#[test]
+fn straps_hold_the_beam_down() {
+    let mut s = Scenario::default();
+    s.road.grade = RoadClass::D;
+    s.run.nonlinear = true;
+    s.run.duration = 60.0;
+    let free = newmark_report(&Model::new(&s).unwrap()).unwrap();
+    s.straps = vec![strap(1.0, 10e3), strap(7.66, 10e3)];
+    let strapped = newmark_report(&Model::new(&s).unwrap()).unwrap();
+    let (f, t) = (free.contacts.unwrap(), strapped.contacts.unwrap());
+    assert_eq!((f.len(), t.len()), (4, 6));
+    assert_eq!(t[4].name, "strap 1");
+    for b in 2..4 {
+        assert!(
+            t[b].events.largest_gap < 0.1 * f[b].events.largest_gap,
+            "{}: {} vs {}",
+            f[b].name,
+            t[b].events.largest_gap,
+            f[b].events.largest_gap
+        );
+        assert!(t[b].events.peak_impact < 0.5 * f[b].events.peak_impact);
+    }
+    assert!(t[4..].iter().all(|c| c.open_fraction < 0.01), "{t:?}");
+}
+
+/// Bad strap input names the field: a negative pretension, a strap off the beam.
+#[test]
+fn bad_straps_are_named() {
+    for (toml, field) in [
+        (
+            "[[straps]]\nbeam_position = 2.0\nstiffness = 5e5\npretension = -10\n",
+            "straps[0].pretension",
+        ),
+        (
+            "[[straps]]\nbeam_position = 9.5\nstiffness = 5e5\npretension = 10\n",
+            "straps[0].beam_position",
+        ),
+        (
+            "[[straps]]\nbeam_position = 2.0\nstiffness = -1\npretension = 10\n",
+            "straps[0].stiffness",
+        ),
+    ] {
+        let e = Scenario::from_toml(toml).unwrap_err().to_string();
+        assert!(e.contains(field), "{toml}: {e}");
+    }
+}

@@ -7,7 +7,7 @@ use std::path::{Path, PathBuf};
 use anyhow::Context as _;
 use clap::{Args, ValueEnum};
 
-use crate::physics::{ContactModel, Method, RoadClass, Scenario, SnCurve, Study, Threshold};
+use crate::physics::{ContactModel, Method, RoadClass, Scenario, SnCurve, Strap, Study, Threshold};
 
 /// Contact model on the command line.
 #[derive(Clone, Copy, Debug, ValueEnum)]
@@ -114,6 +114,11 @@ pub struct ScenarioArgs {
     /// the linear run's RMS beside. TOML: `[run] nonlinear = true`.
     #[arg(long)]
     nonlinear: bool,
+    /// A tie-down strap as X,STIFFNESS,PRETENSION: it holds the beam at X m from its left end
+    /// down to the truck bed, with STIFFNESS N/m, tightened to PRETENSION N; repeatable, added
+    /// after the scenario's `[[straps]]`. It pulls but never pushes in a `--nonlinear` run.
+    #[arg(long = "strap", value_name = "X,K,P", value_parser = parse_strap)]
+    straps: Vec<Strap>,
     /// Observation point, m from the beam's left end, added after the scenario's (the paper's
     /// #1, #2, #3 when it lists none); repeatable. TOML: `[[points]] x = …`.
     #[arg(long = "point", value_name = "X")]
@@ -265,6 +270,27 @@ pub fn parse_sn_curve(s: &str) -> Result<SnCurve, String> {
     })
 }
 
+/// Parses a strap `X,STIFFNESS,PRETENSION` (`1.5,5e5,10000`).
+pub fn parse_strap(s: &str) -> Result<Strap, String> {
+    let parts: Vec<&str> = s.split(',').map(str::trim).collect();
+    let [x, k, p] = parts.as_slice() else {
+        return Err(format!(
+            "{s:?}: expected X,STIFFNESS,PRETENSION, e.g. 1.5,5e5,10000 (m from the beam's left \
+             end, N/m, N)"
+        ));
+    };
+    let number = |name: &str, t: &str| -> Result<f64, String> {
+        t.parse()
+            .map_err(|_| format!("{s:?}: the {name} {t:?} is not a number"))
+    };
+    Ok(Strap {
+        beam_position: number("position", x)?,
+        stiffness: number("stiffness", k)?,
+        damping: 0.0,
+        pretension: number("pretension", p)?,
+    })
+}
+
 /// Parses a study name.
 pub fn parse_study(s: &str) -> Result<Study, String> {
     s.parse()
@@ -342,6 +368,7 @@ impl ScenarioArgs {
         if self.nonlinear {
             s.run.nonlinear = true;
         }
+        s.straps.extend(self.straps.iter().cloned());
         self.obstacle.apply(&mut s);
         self.tyre.apply(&mut s);
         s.validate()?;

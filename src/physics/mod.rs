@@ -59,9 +59,9 @@ pub use output::warnings::{
 pub use road_class::{REFERENCE_FREQUENCY, RoadClass};
 pub use scenario::{
     Axle, BRACE_STIFFNESS_RANGE, BeamParams, Brace, BraceParams, ContactModel, ContactParams,
-    DEFAULT_TRIP_DURATION, GRAVITY, MAX_AXLES, MAX_ELEMENTS, MAX_POINTS, MAX_THRESHOLDS,
-    MAX_TRIP_DURATION, Obstacle, PointParams, RoadParams, RunParams, Scenario, Threshold,
-    TripParams, TyreData, VehicleParams,
+    DEFAULT_TRIP_DURATION, GRAVITY, MAX_AXLES, MAX_ELEMENTS, MAX_POINTS, MAX_STRAPS,
+    MAX_THRESHOLDS, MAX_TRIP_DURATION, Obstacle, PointParams, RoadParams, RunParams, Scenario,
+    Strap, Threshold, TripParams, TyreData, VehicleParams,
 };
 pub use section::{
     CONCRETE_DENSITY, CONCRETE_YOUNGS_MODULUS, MASS_TOLERANCE, STIFFNESS_TOLERANCE, Section,

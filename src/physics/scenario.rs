@@ -92,6 +92,22 @@ impl Default for BraceParams {
     }
 }
 
+/// A tie-down strap: holds a point of the beam down to the truck bed under it; pulls, never
+/// pushes.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Strap {
+    /// Where it holds the beam, from the beam's left end, m.
+    pub beam_position: f64,
+    /// Its stiffness `k`, N/m (a webbing strap of a few metres: some 1e5–1e6 N/m).
+    pub stiffness: f64,
+    /// Its damping `c`, N·s/m.
+    #[serde(default)]
+    pub damping: f64,
+    /// The tension it is tightened to with the beam at rest, N (≥ 0).
+    pub pretension: f64,
+}
+
 /// One axle of the vehicle: unsprung mass, suspension and tyre.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
@@ -400,6 +416,9 @@ pub struct Scenario {
     /// The S–N curve fatigue damage is computed for; none: no damage.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub fatigue: Option<SnCurve>,
+    /// Tie-down straps (none by default: the paper's beam rests on its braces).
+    #[serde(skip_serializing_if = "Vec::is_empty")]
+    pub straps: Vec<Strap>,
 }
 
 /// The paper's time step, s.
@@ -415,6 +434,8 @@ pub const MAX_ELEMENTS: usize = 64;
 pub const MAX_AXLES: usize = 8;
 /// Most observation points accepted.
 pub const MAX_POINTS: usize = 32;
+/// Most tie-down straps accepted.
+pub const MAX_STRAPS: usize = 4;
 
 impl Scenario {
     /// Parses and validates a scenario from TOML text; missing fields take the paper's
@@ -499,6 +520,7 @@ impl Scenario {
         bare(&self.beam) == bare(&other.beam)
             && self.braces == other.braces
             && self.vehicle == other.vehicle
+            && self.straps == other.straps
     }
 
     /// The observation points in use, `(label, x)`: the scenario's, or the paper's #1 (`x = L`),
@@ -758,6 +780,32 @@ impl Scenario {
             finite("road.obstacle.position", o.position)?;
         }
 
+        if self.straps.len() > MAX_STRAPS {
+            return Err(range_error(
+                "straps",
+                self.straps.len() as f64,
+                &format!("at most {MAX_STRAPS} straps"),
+            ));
+        }
+        for (i, st) in self.straps.iter().enumerate() {
+            let field = |f: &str| format!("straps[{i}].{f}");
+            in_range(
+                field("beam_position"),
+                st.beam_position,
+                0.0,
+                b.length,
+                &format!("on the beam: 0 to beam.length = {} m", b.length),
+            )?;
+            in_range(field("stiffness"), st.stiffness, 1.0, 1e12, "1 to 1e12 N/m")?;
+            in_range(field("damping"), st.damping, 0.0, 1e10, "0 to 1e10 N·s/m")?;
+            in_range(
+                field("pretension"),
+                st.pretension,
+                0.0,
+                1e7,
+                "0 to 1e7 N (a strap pulls: its pretension cannot be negative)",
+            )?;
+        }
         if self.points.len() > MAX_POINTS {
             return Err(range_error(
                 "points",

@@ -99,11 +99,11 @@ fn channel_columns(c: &ChannelValue, timed: bool) -> Vec<Column> {
                 }
             }
         }
-        Location::Brace(_) | Location::Axle(_) => {
-            let probability = if c.quantity == Quantity::TyreForce {
-                "p_contact_loss"
-            } else {
-                "p_tension"
+        Location::Brace(_) | Location::Axle(_) | Location::Strap(_) => {
+            let probability = match c.quantity {
+                Quantity::TyreForce => "p_contact_loss",
+                Quantity::StrapForce => "p_slack",
+                _ => "p_tension",
             };
             out.push(Column {
                 header: format!("{loc}_static_{unit}"),

@@ -12,6 +12,7 @@ pub(crate) mod dofs;
 pub(crate) mod observables;
 pub(crate) mod rayleigh;
 pub(crate) mod statics;
+pub(crate) mod straps;
 pub(crate) mod vehicle;
 
 use nalgebra::{DMatrix, DVector};
@@ -23,6 +24,7 @@ use beam::Beam;
 use braces::PlacedBrace;
 use dofs::{Dofs, LinearForm};
 use rayleigh::Rayleigh;
+use straps::PlacedStrap;
 use vehicle::Vehicle;
 
 /// What a spring-damper of the system is.
@@ -34,6 +36,8 @@ pub enum ConnectionKind {
     Tyre(usize),
     /// Brace `i` (0 front, 1 rear).
     Brace(usize),
+    /// Tie-down strap `i`.
+    Strap(usize),
 }
 
 /// One spring-damper of the system.
@@ -58,9 +62,12 @@ pub struct Structure {
     pub vehicle: Vehicle,
     /// The braces, front first.
     pub braces: Vec<PlacedBrace>,
+    /// The tie-down straps, in the scenario's order.
+    pub straps: Vec<PlacedStrap>,
     /// DOF layout.
     pub dofs: Dofs,
-    /// Every spring-damper: the suspensions, then the tyres (axle order), then the braces.
+    /// Every spring-damper: the suspensions, then the tyres (axle order), then the braces,
+    /// then the straps.
     pub connections: Vec<Connection>,
     /// Mass matrix `M`.
     pub mass: DMatrix<f64>,
@@ -120,6 +127,16 @@ impl Structure {
             });
         }
 
+        let straps = straps::place(&scenario.straps, &beam, &dofs, &braces);
+        for (i, s) in straps.iter().enumerate() {
+            connections.push(Connection {
+                kind: ConnectionKind::Strap(i),
+                stiffness: s.strap.stiffness,
+                damping: s.strap.damping,
+                elongation: s.elongation.clone(),
+            });
+        }
+
         let n = dofs.total;
         let nb = dofs.beam;
         let mut mass = DMatrix::zeros(n, n);
@@ -142,6 +159,7 @@ impl Structure {
             beam,
             vehicle,
             braces,
+            straps,
             dofs,
             connections,
             mass,

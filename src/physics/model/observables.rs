@@ -34,7 +34,8 @@ impl Structure {
     /// Bending moment at `x` (sagging positive, as `EI·w''`), N·m, from the dynamic equilibrium
     /// of the part of the beam beyond `x` (towards `x = L`): the moment about the section of its
     /// inertia `−ρA·ẅ`, of the mass-proportional damping `−α·ρA·ẇ`, and of the brace forces
-    /// acting there, `M(x) = ∫ₓᴸ (ξ − x)·(−ρA)(ẅ + α·ẇ) dξ + Σ_{l_i > x} (l_i − x)·F_i`.
+    /// acting there, `M(x) = ∫ₓᴸ (ξ − x)·(−ρA)(ẅ + α·ẇ) dξ + Σ_{l_i > x} (l_i − x)·F_i`, less
+    /// `(s_j − x)·T_j` of each strap beyond, which pulls the beam down with its tension.
     ///
     /// Why not `EI·w''`: the curvature of cubic elements is only piecewise linear, so with the
     /// paper's four elements it misses the free ends' `M = 0` by some 4 % of the mid-span value,
@@ -81,6 +82,16 @@ impl Structure {
             .map(|(j, g)| (j, -rho_a * g))
             .collect();
         let mut contacts: LinearForm = Vec::new();
+        // A strap beyond the section pulls the beam down with its tension.
+        for (i, s) in self.straps.iter().enumerate() {
+            let arm = s.strap.beam_position - x;
+            if arm > 0.0 {
+                let f = self.strap_force(i);
+                displacement.extend(f.displacement.iter().map(|&(j, c)| (j, -arm * c)));
+                velocity.extend(f.velocity.iter().map(|&(j, c)| (j, -arm * c)));
+                contacts.extend(f.contacts.iter().map(|&(j, c)| (j, -arm * c)));
+            }
+        }
         for (i, b) in self.braces.iter().enumerate() {
             let arm = b.brace.beam_position - x;
             if arm > 0.0 {
@@ -112,6 +123,23 @@ impl Structure {
                 Vec::new()
             },
             contacts: vec![(self.dofs.axles + i, 1.0)],
+            ..Functional::default()
+        }
+    }
+
+    /// Dynamic tension of strap `i`, `k·e + c·ė`, N (positive: it pulls harder).
+    pub fn strap_force(&self, i: usize) -> Functional {
+        let s = &self.straps[i];
+        let scaled =
+            |k: f64| -> LinearForm { s.elongation.iter().map(|&(j, a)| (j, k * a)).collect() };
+        Functional {
+            displacement: scaled(s.strap.stiffness),
+            velocity: if s.strap.damping > 0.0 {
+                scaled(s.strap.damping)
+            } else {
+                Vec::new()
+            },
+            contacts: vec![(self.dofs.axles + self.braces.len() + i, 1.0)],
             ..Functional::default()
         }
     }

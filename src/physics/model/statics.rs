@@ -22,15 +22,27 @@ pub struct Statics {
     pub brace_loads: Vec<f64>,
     /// Compression of each axle's suspension, front first, N.
     pub suspension_loads: Vec<f64>,
+    /// Tension of each strap, N: its pretension (what it is tightened to at rest).
+    pub strap_loads: Vec<f64>,
 }
 
 impl Statics {
     /// Solves the static problem of `structure` under standard gravity.
     pub fn solve(structure: &Structure) -> Result<Self, ScenarioError> {
-        let load = structure.gravity_load(GRAVITY);
-        let displacement = structure
-            .stiffness
-            .clone()
+        let mut load = structure.gravity_load(GRAVITY);
+        // A strap's pretension is its tension at rest: it pulls the beam down and the bed up
+        // with `P`, and its stiffness does not share the static load (so that the tension at
+        // rest is exactly `P`).
+        let mut stiffness = structure.stiffness.clone();
+        for s in &structure.straps {
+            for &(i, a) in &s.elongation {
+                load[i] -= s.strap.pretension * a;
+                for &(j, b) in &s.elongation {
+                    stiffness[(i, j)] -= s.strap.stiffness * a * b;
+                }
+            }
+        }
+        let displacement = stiffness
             .cholesky()
             .ok_or_else(|| {
                 ScenarioError::Numerical("stiffness matrix is not positive definite".into())
@@ -41,6 +53,7 @@ impl Statics {
             tyre_loads: Vec::new(),
             brace_loads: Vec::new(),
             suspension_loads: Vec::new(),
+            strap_loads: Vec::new(),
         };
         for c in &structure.connections {
             let force = -c.stiffness
@@ -52,6 +65,9 @@ impl Statics {
                 ConnectionKind::Suspension(_) => statics.suspension_loads.push(force),
                 ConnectionKind::Tyre(_) => statics.tyre_loads.push(force),
                 ConnectionKind::Brace(_) => statics.brace_loads.push(force),
+                ConnectionKind::Strap(i) => statics
+                    .strap_loads
+                    .push(structure.straps[i].strap.pretension),
             }
         }
         Ok(statics)
@@ -78,6 +94,13 @@ impl Statics {
                 m += arm * r;
             }
         }
+        // A strap pulls the beam down with its tension.
+        for (s, t) in structure.straps.iter().zip(&self.strap_loads) {
+            let arm = s.strap.beam_position - x;
+            if arm > 0.0 {
+                m -= arm * t;
+            }
+        }
         m
     }
 
@@ -91,19 +114,28 @@ impl Statics {
             .braces
             .iter()
             .map(|b| b.brace.beam_position)
+            .chain(structure.straps.iter().map(|s| s.strap.beam_position))
             .collect();
         cuts.extend([0.0, beam.length]);
         cuts.sort_by(f64::total_cmp);
         let mut candidates = cuts.clone();
         for w in cuts.windows(2) {
             let mid = 0.5 * (w[0] + w[1]);
-            let beyond: f64 = structure
+            let braces: f64 = structure
                 .braces
                 .iter()
                 .zip(&self.brace_loads)
                 .filter(|(b, _)| b.brace.beam_position > mid)
                 .map(|(_, r)| r)
                 .sum();
+            let straps: f64 = structure
+                .straps
+                .iter()
+                .zip(&self.strap_loads)
+                .filter(|(s, _)| s.strap.beam_position > mid)
+                .map(|(_, t)| t)
+                .sum();
+            let beyond = braces - straps;
             let x = beam.length - beyond / q;
             if x > w[0] && x < w[1] {
                 candidates.push(x);

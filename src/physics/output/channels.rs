@@ -33,11 +33,13 @@ pub enum Quantity {
     /// Bending stress at the extreme fibre, `σ = M/W`, Pa (positive: tension at the bottom
     /// fibre, where a sagging moment pulls; the top fibre carries `−σ`).
     BendingStress,
+    /// Dynamic tension of a tie-down strap, N (positive: it pulls harder).
+    StrapForce,
 }
 
 impl Quantity {
     /// Every quantity, in report order.
-    pub const ALL: [Self; 8] = [
+    pub const ALL: [Self; 9] = [
         Self::Displacement,
         Self::Velocity,
         Self::Acceleration,
@@ -46,6 +48,7 @@ impl Quantity {
         Self::BraceForce,
         Self::TyreForce,
         Self::BendingStress,
+        Self::StrapForce,
     ];
 
     /// Short key, used in channel ids and CSV columns.
@@ -56,7 +59,7 @@ impl Quantity {
             Self::Acceleration => "acc",
             Self::BendingMoment => "moment",
             Self::RelativeDisplacement => "rel_disp",
-            Self::BraceForce | Self::TyreForce => "force",
+            Self::BraceForce | Self::TyreForce | Self::StrapForce => "force",
             Self::BendingStress => "stress",
         }
     }
@@ -72,6 +75,7 @@ impl Quantity {
             Self::BraceForce => "brace force",
             Self::TyreForce => "tyre force",
             Self::BendingStress => "bending stress",
+            Self::StrapForce => "strap force",
         }
     }
 
@@ -82,7 +86,7 @@ impl Quantity {
             Self::Velocity => "m/s",
             Self::Acceleration => "m/s²",
             Self::BendingMoment => "N·m",
-            Self::BraceForce | Self::TyreForce => "N",
+            Self::BraceForce | Self::TyreForce | Self::StrapForce => "N",
             Self::BendingStress => "Pa",
         }
     }
@@ -94,7 +98,7 @@ impl Quantity {
             Self::Velocity => "m_s",
             Self::Acceleration => "m_s2",
             Self::BendingMoment => "n_m",
-            Self::BraceForce | Self::TyreForce => "n",
+            Self::BraceForce | Self::TyreForce | Self::StrapForce => "n",
             Self::BendingStress => "pa",
         }
     }
@@ -115,7 +119,7 @@ impl Quantity {
             Self::Displacement | Self::RelativeDisplacement | Self::Acceleration => 4,
             Self::BendingStress => 3,
             Self::Velocity => 5,
-            Self::BendingMoment | Self::BraceForce | Self::TyreForce => 0,
+            Self::BendingMoment | Self::BraceForce | Self::TyreForce | Self::StrapForce => 0,
         }
     }
 
@@ -149,12 +153,16 @@ impl Quantity {
                 "The bending stress at the extreme fibre, M/W (positive: tension at the bottom \
                  fibre); its static value is that of the beam's weight on the braces"
             }
+            Self::StrapForce => {
+                "The dynamic tension of a tie-down strap (positive: pulls harder); its static \
+                 value is the pretension"
+            }
         }
     }
 
     /// Whether it is a quantity of a beam point (else of a brace or an axle).
     pub fn at_point(self) -> bool {
-        !matches!(self, Self::BraceForce | Self::TyreForce)
+        !matches!(self, Self::BraceForce | Self::TyreForce | Self::StrapForce)
     }
 }
 
@@ -171,6 +179,8 @@ pub enum Location {
     /// The beam's section of largest static bending moment (see
     /// [`Statics::largest_moment_section`]).
     CriticalSection,
+    /// Tie-down strap `i`.
+    Strap(usize),
 }
 
 impl Location {
@@ -181,6 +191,7 @@ impl Location {
             Self::Brace(i) => format!("brace{}", i + 1),
             Self::Axle(i) => format!("tyre{}", i + 1),
             Self::CriticalSection => "crit".to_owned(),
+            Self::Strap(i) => format!("strap{}", i + 1),
         }
     }
 }
@@ -332,6 +343,16 @@ pub fn standard_channels(basis: &ChannelBasis, points: &[ObservationPoint]) -> V
             structure.tyre_force(i),
             PAPER_STAGE,
             statics.tyre_loads.get(i).copied(),
+        ));
+    }
+    for i in 0..structure.straps.len() {
+        out.push(Channel::new(
+            Quantity::StrapForce,
+            Location::Strap(i),
+            &format!("strap {}", i + 1),
+            structure.strap_force(i),
+            PAPER_STAGE,
+            statics.strap_loads.get(i).copied(),
         ));
     }
     for (i, p) in points.iter().enumerate() {

@@ -207,7 +207,7 @@ impl TripReport {
 /// The event of a brace's or a tyre's total force changing sign.
 fn critical_event(quantity: Quantity, tensile_strength: Option<f64>) -> Option<&'static str> {
     match quantity {
-        Quantity::BraceForce => Some("slack"),
+        Quantity::BraceForce | Quantity::StrapForce => Some("slack"),
         Quantity::TyreForce => Some("lift-off"),
         Quantity::BendingStress if tensile_strength.is_some() => Some("over limit"),
         _ => None,

@@ -76,20 +76,25 @@ pub fn load_warnings(
 ) -> Vec<Warning> {
     let mut out = Vec::new();
     for ((c, &rms), &static_value) in channels.iter().zip(rms).zip(static_values) {
-        if !matches!(c.location, Location::Brace(_) | Location::Axle(_)) {
+        if !matches!(
+            c.location,
+            Location::Brace(_) | Location::Axle(_) | Location::Strap(_)
+        ) {
             continue;
         }
         let Some(static_load) = static_value else {
             continue;
         };
-        let is_brace = matches!(c.location, Location::Brace(_));
-        let (event, what) = if is_brace {
-            (
+        let (event, what) = match c.location {
+            Location::Brace(_) => (
                 "goes slack",
                 "the beam would lift off a brace that can only push",
-            )
-        } else {
-            ("leaves the road", "the tyre would have to pull the road")
+            ),
+            Location::Strap(_) => (
+                "goes slack",
+                "the strap would have to push the beam up, which a strap cannot",
+            ),
+            _ => ("leaves the road", "the tyre would have to pull the road"),
         };
         if let Some(t) = trip.and_then(|t| t.by_id(&c.id))
             && let Some(crossing) = &t.critical

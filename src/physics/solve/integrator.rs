@@ -236,6 +236,11 @@ pub struct Simulation {
     static_brace_loads: Vec<f64>,
     /// Each brace's force as coefficients on `Z` and on `Ż`.
     brace_forms: Vec<(LinearForm, LinearForm)>,
+    /// Each strap's dynamic tension as coefficients on `Z` and on `Ż`.
+    strap_forms: Vec<(LinearForm, LinearForm)>,
+    static_strap_loads: Vec<f64>,
+    /// Current dynamic strap tensions, N.
+    strap_forces: Vec<f64>,
     separation: Separation,
     /// Current dynamic tyre loads and brace compressions, N.
     tyre_forces: Vec<f64>,
@@ -244,8 +249,8 @@ pub struct Simulation {
     rear_position: f64,
     /// The tyres and braces as unilateral contacts, when they may open.
     unilateral: Option<Unilateral>,
-    /// Each contact's (tyres, then braces) actual dynamic force minus its linear one, N: 0 while
-    /// closed, `−static − linear` while open.
+    /// Each contact's (tyres, then braces, then straps) actual dynamic force minus its linear
+    /// one, N: 0 while closed, `−static − linear` while open.
     excess: Vec<f64>,
 }
 
@@ -271,6 +276,13 @@ impl Simulation {
             })
             .collect();
         let braces = structure.braces.len();
+        let strap_forms: Vec<(LinearForm, LinearForm)> = (0..structure.straps.len())
+            .map(|i| {
+                let o = structure.strap_force(i);
+                (o.displacement, o.velocity)
+            })
+            .collect();
+        let straps = strap_forms.len();
         let mut sim = Self {
             stepper,
             time: 0.0,
@@ -293,7 +305,10 @@ impl Simulation {
             brace_forces: vec![0.0; braces],
             rear_position,
             unilateral: None,
-            excess: vec![0.0; na + braces],
+            excess: vec![0.0; na + braces + straps],
+            strap_forms,
+            static_strap_loads: statics.strap_loads,
+            strap_forces: vec![0.0; straps],
         };
         sim.start(structure, road)?;
         Ok(sim)
@@ -410,10 +425,13 @@ impl Simulation {
         for (i, law) in uni.laws().iter().enumerate() {
             let rho = law.axle.map_or(0.0, |w| self.road_now[w].height);
             spring[i] = law.static_force - law.stiffness * (apply(&law.form, &self.u) - rho);
+            let nb = self.brace_forces.len();
             let dynamic = if i < na {
                 self.tyre_forces[i]
-            } else {
+            } else if i < na + nb {
                 self.brace_forces[i - na]
+            } else {
+                self.strap_forces[i - na - nb]
             };
             total[i] = law.static_force + dynamic;
         }
@@ -448,6 +466,19 @@ impl Simulation {
                     stiffness: c.stiffness,
                     damping: c.damping,
                     static_force: self.static_brace_loads[i],
+                    axle: None,
+                });
+            }
+        }
+        // A strap is a contact whose "compression" is its tension: its form is minus its
+        // elongation, its static force the pretension.
+        for c in &structure.connections {
+            if let ConnectionKind::Strap(i) = c.kind {
+                laws.push(ContactLaw {
+                    form: c.elongation.iter().map(|&(j, a)| (j, -a)).collect(),
+                    stiffness: c.stiffness,
+                    damping: c.damping,
+                    static_force: self.static_strap_loads[i],
                     axle: None,
                 });
             }
@@ -535,6 +566,18 @@ impl Simulation {
                 forces[b] = actual;
             }
         }
+        let ns = self.strap_forms.len();
+        for s in 0..ns {
+            let (du, dv) = &self.strap_forms[s];
+            let f = apply(du, u) + apply(dv, v);
+            let actual = match &self.unilateral {
+                // A slack strap carries nothing: its dynamic tension is minus its pretension.
+                Some(uni) if uni.is_open(na + nb + s) => -self.static_strap_loads[s],
+                _ => f,
+            };
+            self.excess[na + nb + s] = actual - f;
+            self.strap_forces[s] = actual;
+        }
     }
 
     /// Changes speed (m/s) and footprint length (m) on the fly; the structure is unchanged, only
@@ -594,6 +637,16 @@ impl Simulation {
     /// Dynamic compression of each brace now, N.
     pub fn brace_forces(&self) -> &[f64] {
         &self.brace_forces
+    }
+
+    /// Dynamic tension of each strap now, N.
+    pub fn strap_forces(&self) -> &[f64] {
+        &self.strap_forces
+    }
+
+    /// Strap pretensions, N.
+    pub fn static_strap_loads(&self) -> &[f64] {
+        &self.static_strap_loads
     }
 
     /// Static tyre loads, N.

@@ -21,8 +21,9 @@
 
 use crate::physics::model::dofs::{LinearForm, apply};
 
-/// Most contacts (tyres and braces) a structure has: `MAX_AXLES` tyres and two braces.
-pub const MAX_CONTACTS: usize = crate::physics::scenario::MAX_AXLES + 2;
+/// Most contacts a structure has: `MAX_AXLES` tyres, two braces, `MAX_STRAPS` straps.
+pub const MAX_CONTACTS: usize =
+    crate::physics::scenario::MAX_AXLES + 2 + crate::physics::scenario::MAX_STRAPS;
 /// Most passes of the active-set iteration within one step.
 const MAX_PASSES: usize = 2 * MAX_CONTACTS;
 

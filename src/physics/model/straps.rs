@@ -1,0 +1,51 @@
+//! Tie-down straps: each holds a point of the beam down to the truck bed under it, pulling but
+//! never pushing. Its elongation is the beam's deflection relative to the bed there,
+//! `w(x) − (yv + d(x)·θv)` with `d(x)` the line through the braces' body attachments (the same
+//! truck bed as [`super::Structure::bed_offset`]); its tension is `P + k·e + c·ė`, with `P` the
+//! pretension it is tightened to at rest.
+
+use super::beam::Beam;
+use super::braces::PlacedBrace;
+use super::dofs::{Dofs, LinearForm};
+use crate::physics::scenario::Strap;
+
+/// One strap placed in the coupled system.
+#[derive(Clone, Debug)]
+pub struct PlacedStrap {
+    /// The scenario's strap.
+    pub strap: Strap,
+    /// Distance ahead of the body's centre of mass of the bed point it is anchored to, m.
+    pub body_offset: f64,
+    /// The strap's elongation as a linear form of `Z` (positive: stretched).
+    pub elongation: LinearForm,
+}
+
+/// The straps, anchored to the bed under their beam points (the bed through the braces' body
+/// attachments).
+pub fn place(
+    straps: &[Strap],
+    beam: &Beam,
+    dofs: &Dofs,
+    braces: &[PlacedBrace],
+) -> Vec<PlacedStrap> {
+    let (front, rear) = (&braces[0], &braces[braces.len() - 1]);
+    let (l1, l2) = (front.brace.beam_position, rear.brace.beam_position);
+    straps
+        .iter()
+        .map(|strap| {
+            let x = strap.beam_position;
+            let body_offset =
+                rear.body_offset + (x - l2) * (front.body_offset - rear.body_offset) / (l1 - l2);
+            let s = beam.shape_functions(x);
+            let mut elongation: LinearForm =
+                (0..4).map(|i| (s.first_dof + i, s.value[i])).collect();
+            elongation.push((dofs.body_bounce, -1.0));
+            elongation.push((dofs.body_pitch, -body_offset));
+            PlacedStrap {
+                strap: strap.clone(),
+                body_offset,
+                elongation,
+            }
+        })
+        .collect()
+}
