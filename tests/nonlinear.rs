@@ -268,3 +268,33 @@ fn bad_straps_are_named() {
         assert!(e.contains(field), "{toml}: {e}");
     }
 }
+
+/// The strap-pretension study on grade D: it puts two straps on a beam that has none, runs
+/// nonlinear time runs, and tighter straps mean fewer lift-offs of the braces.
+#[test]
+fn the_strap_pretension_study_shows_tighter_straps_hold_better() {
+    use beamride::physics::Method;
+    use beamride::physics::studies::{Shared, Study, study_row};
+    let mut base = Scenario::default();
+    base.road.grade = RoadClass::D;
+    base.run.duration = 60.0;
+    let shared = Shared::new(&base, Method::Newmark).unwrap();
+    let lift_offs = |p: f64| -> Vec<f64> {
+        let row = study_row(Study::StrapPretension, &shared, p, Method::Newmark).unwrap();
+        let contacts = row.report.contacts.unwrap();
+        assert_eq!(contacts.len(), 6, "two tyres, two braces, two straps");
+        contacts.iter().map(|c| c.lift_offs_per_hour).collect()
+    };
+    let (slack, tight) = (lift_offs(0.0), lift_offs(25e3));
+    for b in [2, 3] {
+        assert!(
+            tight[b] < 0.2 * slack[b],
+            "brace {}: {} vs {}",
+            b - 1,
+            tight[b],
+            slack[b]
+        );
+    }
+    // Tight straps never go slack here.
+    assert_eq!((tight[4], tight[5]), (0.0, 0.0));
+}

@@ -80,7 +80,12 @@ pub fn run_rows(
 /// Runs `beamride study`.
 pub fn run(a: &StudyArgs) -> anyhow::Result<()> {
     let base = a.scenario.build()?;
-    let method = Method::from(a.method);
+    let mut method = Method::from(a.method);
+    if a.study == Study::StrapPretension && method == Method::Spectral {
+        // Straps that go slack are a nonlinear time run's question.
+        eprintln!("note: the strap-pretension study runs nonlinear Newmark time runs");
+        method = Method::Newmark;
+    }
     output::warn_if_obstacle_ignored(&base, method);
     let default = a.study.default_sweep();
     let value = |text: &Option<String>, fallback: f64| -> anyhow::Result<f64> {

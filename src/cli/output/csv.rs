@@ -189,6 +189,33 @@ pub fn write_study(path: &Path, study: Study, groups: &[RowGroup<'_>]) -> anyhow
             });
         }
     }
+    // Nonlinear time runs: what each tyre, brace and strap did.
+    if let Some(contacts) = all().find_map(|r| r.report.contacts.as_ref()) {
+        type Pick = fn(&crate::physics::ContactReport) -> f64;
+        let picks: [(&str, Pick); 6] = [
+            ("lift_offs_per_h", |c| c.lift_offs_per_hour),
+            ("open_fraction", |c| c.open_fraction),
+            ("longest_open_s", |c| c.events.longest_open),
+            ("largest_gap_m", |c| c.events.largest_gap),
+            ("peak_impact_n", |c| c.events.peak_impact),
+            ("peak_force_n", |c| c.events.peak_force),
+        ];
+        for (i, c) in contacts.iter().enumerate() {
+            let key = c.name.replace(' ', "");
+            for (what, pick) in picks {
+                columns.push(Column {
+                    header: format!("{key}_{what}"),
+                    cell: Box::new(move |r| {
+                        r.report
+                            .contacts
+                            .as_ref()
+                            .and_then(|cs| cs.get(i))
+                            .map(pick)
+                    }),
+                });
+            }
+        }
+    }
     columns.push(Column {
         header: "contact_length_m".into(),
         cell: Box::new(|r| Some(r.report.contact_length)),

@@ -163,6 +163,50 @@ pub fn grade_categories(study: Study) -> Option<Vec<String>> {
     (study == Study::Grade).then(|| RoadClass::ALL.iter().map(|c| c.to_string()).collect())
 }
 
+/// What the contacts of nonlinear rows did: lift-offs per hour and the peak landing impact
+/// (tyres and braces) or peak tension (straps), one series per contact.
+fn contact_panels(rows: &[StudyRow]) -> Vec<Panel> {
+    let Some(first) = rows.iter().find_map(|r| r.report.contacts.as_ref()) else {
+        return Vec::new();
+    };
+    let series = |pick: fn(&crate::physics::ContactReport) -> f64| -> Vec<Series> {
+        first
+            .iter()
+            .enumerate()
+            .map(|(i, c)| Series {
+                label: c.name.clone(),
+                color: super::svg::point_color(i),
+                dashed: c.name.starts_with("tyre"),
+                markers: false,
+                points: rows
+                    .iter()
+                    .filter_map(|r| Some((r.value, pick(r.report.contacts.as_ref()?.get(i)?))))
+                    .collect(),
+            })
+            .collect()
+    };
+    vec![
+        Panel {
+            title: "lift-offs per hour (slack, for a strap)".into(),
+            y_label: "events per hour".into(),
+            log_y: false,
+            series: series(|c| c.lift_offs_per_hour),
+        },
+        Panel {
+            title: "peak landing impact (straps: peak tension)".into(),
+            y_label: "force [N]".into(),
+            log_y: false,
+            series: series(|c| {
+                if c.name.starts_with("strap") {
+                    c.events.peak_force
+                } else {
+                    c.events.peak_impact
+                }
+            }),
+        },
+    ]
+}
+
 /// The figure of one `beamride study` run.
 pub fn study_figure(study: Study, base: &Scenario, method: Method, rows: &[StudyRow]) -> Figure {
     let markers = study == Study::Grade;
@@ -176,6 +220,7 @@ pub fn study_figure(study: Study, base: &Scenario, method: Method, rows: &[Study
     let mut panels: Vec<Panel> = Response::MOTION.into_iter().map(panel).collect();
     if method == Method::Newmark {
         panels.push(panel(Response::Peak(Quantity::Displacement)));
+        panels.extend(contact_panels(rows));
     } else {
         panels.push(margin_panel(rows));
     }

@@ -11,7 +11,7 @@ use super::model::Model;
 use super::report::{self, Method, Report};
 use crate::physics::error::ScenarioError;
 use crate::physics::road_class::RoadClass;
-use crate::physics::scenario::{ContactModel, Scenario};
+use crate::physics::scenario::{ContactModel, Scenario, Strap};
 use crate::physics::solve::spectral::SpectralSolver;
 
 /// One of the paper's studies: which scenario value is swept.
@@ -25,6 +25,9 @@ pub enum Study {
     Grade,
     /// Stiffness of both braces `k1 = k2`, N/m (Fig. 4).
     BraceStiffness,
+    /// Pretension of every tie-down strap, N, in nonlinear time runs (the question a
+    /// load-securing plan answers: how tight, for how few lift-offs and impacts).
+    StrapPretension,
 }
 
 /// How the swept values are spaced between `from` and `to`.
@@ -89,11 +92,12 @@ pub const MAX_STEPS: usize = 2000;
 
 impl Study {
     /// Every study, in the paper's order.
-    pub const ALL: [Self; 4] = [
+    pub const ALL: [Self; 5] = [
         Self::ContactLength,
         Self::Speed,
         Self::Grade,
         Self::BraceStiffness,
+        Self::StrapPretension,
     ];
 
     /// Name on the command line and of the output files.
@@ -103,6 +107,7 @@ impl Study {
             Self::Speed => "speed",
             Self::Grade => "grade",
             Self::BraceStiffness => "brace-stiffness",
+            Self::StrapPretension => "strap-pretension",
         }
     }
 
@@ -113,6 +118,7 @@ impl Study {
             Self::Speed => "speed_m_s",
             Self::Grade => "grade",
             Self::BraceStiffness => "brace_stiffness_n_m",
+            Self::StrapPretension => "strap_pretension_n",
         }
     }
 
@@ -123,6 +129,7 @@ impl Study {
             Self::Speed => "vehicle speed v [m/s]",
             Self::Grade => "ISO 8608 road grade",
             Self::BraceStiffness => "brace stiffness k1 = k2 [N/m]",
+            Self::StrapPretension => "strap pretension P [N]",
         }
     }
 
@@ -167,6 +174,12 @@ impl Study {
                 to: 1e10,
                 steps: 26,
                 spacing: Spacing::Geometric,
+            },
+            Self::StrapPretension => Sweep {
+                from: 0.0,
+                to: 20e3,
+                steps: 11,
+                spacing: Spacing::Linear,
             },
         }
     }
@@ -230,6 +243,15 @@ impl Study {
             Self::Speed => s.run.speed = value,
             Self::Grade => s.road.grade = road_class(value)?,
             Self::BraceStiffness => s.set_brace_stiffness(value),
+            Self::StrapPretension => {
+                if s.straps.is_empty() {
+                    s.straps = default_straps(&s);
+                }
+                for strap in &mut s.straps {
+                    strap.pretension = value;
+                }
+                s.run.nonlinear = true;
+            }
         }
         s.validate()?;
         Ok(s)
@@ -258,6 +280,21 @@ impl std::str::FromStr for Study {
                 )
             })
     }
+}
+
+/// The straps the strap-pretension study puts on a scenario that has none: one 1 m in from
+/// each end of the beam, 5e5 N/m each (webbing of a few metres), no damping.
+pub fn default_straps(s: &Scenario) -> Vec<Strap> {
+    let l = s.beam.length;
+    [1.0f64.min(0.1 * l), l - 1.0f64.min(0.1 * l)]
+        .into_iter()
+        .map(|x| Strap {
+            beam_position: x,
+            stiffness: 5e5,
+            damping: 0.0,
+            pretension: 0.0,
+        })
+        .collect()
 }
 
 /// The road class of index `value` (A = 0 … H = 7).
