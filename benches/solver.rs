@@ -62,6 +62,46 @@ fn newmark(c: &mut Criterion) {
             black_box(sim.displacement()[0])
         })
     });
+    // The same step with unilateral contacts: on the paper's road none opens (the linear step
+    // plus the contact checks); on grade D at 20 m/s, point contact, 3e7 N/m braces and two
+    // straps, contacts open and close all the time (the Woodbury correction and the active-set
+    // passes).
+    for (name, rough) in [
+        ("nonlinear steps, contacts closed, nel 4", false),
+        (
+            "nonlinear steps, grade D 20 m/s, 2 tyres + 2 braces + 2 straps opening, nel 4",
+            true,
+        ),
+    ] {
+        let mut s = Scenario::default();
+        if rough {
+            s.road.grade = beamride::physics::RoadClass::D;
+            s.run.speed = 20.0;
+            s.set_brace_stiffness(3e7);
+            s.contact.model = beamride::physics::ContactModel::Point;
+            for x in [1.0, 7.66] {
+                s.straps.push(beamride::physics::Strap {
+                    beam_position: x,
+                    stiffness: 5e5,
+                    damping: 0.0,
+                    pretension: 5e3,
+                });
+            }
+        }
+        let model = Model::new(&s).unwrap();
+        let road = RoadProfile::generate(&s.road, 4000.0);
+        let mut sim =
+            Simulation::new(&model.structure, &model.input, s.time_step(), &road, 0.0).unwrap();
+        sim.set_unilateral(&model.structure, true);
+        group.bench_function(name, |b| {
+            b.iter(|| {
+                for _ in 0..steps {
+                    sim.step(&road);
+                }
+                black_box(sim.displacement()[0])
+            })
+        });
+    }
     group.finish();
 }
 
