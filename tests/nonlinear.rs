@@ -179,6 +179,16 @@ fn the_scene_never_draws_a_wheel_in_the_road_or_a_brace_in_the_beam() {
         }
     }
     assert!(lifted > 0 && opened > 0, "lifted {lifted}, opened {opened}");
+    // The readouts list the separations with the simulation's counts.
+    use egui_kittest::kittest::Queryable;
+    // Paused, so the frame draws the counts the simulation holds.
+    h.state_mut().state.playback.playing = false;
+    h.run_steps(2);
+    assert!(h.query_by_label("Separations").is_some());
+    let events = h.state().live.sim().contact_events().unwrap().to_vec();
+    let brace1 = events[2].lift_offs;
+    assert!(brace1 > 0);
+    assert!(h.query_all_by_label(&format!("{brace1}")).next().is_some());
 }
 
 /// Two straps tightened to 10 kN each: at rest each pulls exactly its pretension, and the

@@ -149,6 +149,7 @@ impl Readouts {
             report.contact_length,
             1e3 * live.dt()
         ));
+        separations_ui(ui, live);
         ui.add_space(6.0);
 
         ui.heading("Natural frequencies");
@@ -162,6 +163,51 @@ impl Readouts {
         ui.label(text.join(",  "));
         super::trip_readout::TripReadout.ui(ui, live);
     }
+}
+
+/// With separating contacts: what each tyre, brace and strap did since the last change.
+fn separations_ui(ui: &mut Ui, live: &Live) {
+    let sim = live.sim();
+    let Some(events) = sim.contact_events() else {
+        return;
+    };
+    let (na, nb) = (sim.tyre_forces().len(), sim.brace_forces().len());
+    ui.add_space(6.0);
+    ui.heading("Separations");
+    ui.label(format!(
+        "since the last change ({:.1} s): contacts that push but never pull",
+        live.running_seconds()
+    ));
+    egui::Grid::new("separations")
+        .striped(true)
+        .num_columns(5)
+        .show(ui, |ui| {
+            for text in ["", "lift-offs", "longest [s]", "gap [mm]", "impact [kN]"] {
+                ui.label(RichText::new(text).strong());
+            }
+            ui.end_row();
+            for (i, e) in events.iter().enumerate() {
+                let name = if i < na {
+                    format!("tyre {}", i + 1)
+                } else if i < na + nb {
+                    format!("brace {}", i - na + 1)
+                } else {
+                    format!("strap {}", i - na - nb + 1)
+                };
+                let open = sim.contact_open(i);
+                let text = RichText::new(name);
+                ui.label(if open {
+                    text.color(Color32::from_rgb(200, 30, 30)).strong()
+                } else {
+                    text
+                });
+                ui.label(format!("{}", e.lift_offs));
+                ui.label(format!("{:.3}", e.longest_open));
+                ui.label(format!("{:.1}", 1e3 * e.largest_gap));
+                ui.label(format!("{:.1}", 1e-3 * e.peak_impact));
+                ui.end_row();
+            }
+        });
 }
 
 #[cfg(test)]
