@@ -80,6 +80,34 @@ pub fn point_series(
         .collect()
 }
 
+/// The linear twin's values of a response at every point of nonlinear rows, dashed, unlabelled.
+fn linear_series(rows: &[StudyRow], response: Response) -> Vec<Series> {
+    let Some(first) = rows.first() else {
+        return Vec::new();
+    };
+    let of = |row: &StudyRow, i: usize| -> Option<f64> {
+        let (q, peak) = match response {
+            Response::Rms(q) => (q, false),
+            Response::Peak(q) => (q, true),
+        };
+        let c = row.report.channel(q, Location::Point(i))?;
+        let v = if peak { c.linear_peak? } else { c.linear_rms? };
+        Some(q.display().0 * v)
+    };
+    (0..first.report.points.len())
+        .map(|i| Series {
+            label: String::new(),
+            color: point_color(i),
+            dashed: true,
+            markers: false,
+            points: rows
+                .iter()
+                .filter_map(|r| Some((r.value, of(r, i)?)))
+                .collect(),
+        })
+        .collect()
+}
+
 /// A legend entry for a line style or marker, in black, with no data.
 pub fn style_key(label: &str, dashed: bool, markers: bool) -> Series {
     Series {
@@ -211,11 +239,22 @@ fn contact_panels(rows: &[StudyRow]) -> Vec<Panel> {
 pub fn study_figure(study: Study, base: &Scenario, method: Method, rows: &[StudyRow]) -> Figure {
     let markers = study == Study::Grade;
     let log_y = false;
-    let panel = |r: Response| Panel {
-        title: r.title(),
-        y_label: r.unit(),
-        log_y,
-        series: point_series(rows, r, Some(""), false, markers),
+    // Nonlinear time runs carry their linear twin's values: drawn dashed beside, so the study
+    // shows where the two part.
+    let nonlinear = rows.iter().any(|r| r.report.contacts.is_some());
+    let panel = |r: Response| {
+        let mut series = point_series(rows, r, Some(""), false, markers);
+        if nonlinear {
+            series.extend(linear_series(rows, r));
+            series.push(style_key("nonlinear", false, markers));
+            series.push(style_key("linear twin", true, false));
+        }
+        Panel {
+            title: r.title(),
+            y_label: r.unit(),
+            log_y,
+            series,
+        }
     };
     let mut panels: Vec<Panel> = Response::MOTION.into_iter().map(panel).collect();
     if method == Method::Newmark {
