@@ -35,7 +35,7 @@ fn choose(h: &mut Harness<'static, BeamrideApp>, menu: &str, entry: &str) {
 
 #[test]
 fn every_lesson_link_reads_and_opens_without_a_message() {
-    assert_eq!(LESSONS.len(), 7);
+    assert_eq!(LESSONS.len(), 8);
     for (i, lesson) in LESSONS.iter().enumerate() {
         let state = from_fragment(lesson.link).unwrap_or_else(|e| panic!("{}: {e}", lesson.title));
         assert_ne!(state, State::default(), "{} changes nothing", lesson.title);
@@ -56,6 +56,12 @@ fn every_lesson_link_reads_and_opens_without_a_message() {
     // The ones the brief names, with the settings it gives.
     let slack = LESSONS.iter().find(|l| l.title.contains("slack")).unwrap();
     assert_eq!(slack.link, "speed=20&grade=D&k=3e7&contact=point");
+    // The same road with separating contacts: the beam really lifts off.
+    let lift = LESSONS
+        .iter()
+        .find(|l| l.title.contains("lifts off"))
+        .unwrap();
+    assert!(from_fragment(lift.link).unwrap().scenario.run.nonlinear);
     let braces = LESSONS
         .iter()
         .find(|l| l.link.contains("beam_position"))

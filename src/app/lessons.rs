@@ -13,7 +13,7 @@ pub struct Lesson {
 }
 
 /// Every lesson, in the order of the menu.
-pub const LESSONS: [Lesson; 7] = [
+pub const LESSONS: [Lesson; 8] = [
     Lesson {
         title: "Pitch and bounce against the road's wavelength",
         text: "The speed chart sweeps the truck's speed and plots the beam's RMS motion. The \
@@ -60,10 +60,18 @@ pub const LESSONS: [Lesson; 7] = [
     Lesson {
         title: "Brace slack on a rough road",
         text: "Grade D at 20 m/s on softer braces with point contact. Watch for a brace drawn in \
-               red: the model says it pulls on the beam, but a real brace can only push, so the \
-               beam lifts off it. The trip readout counts these slack events per hour; a count \
-               above zero means the load needs a tie-down, not only braces.",
+               red: the linear model says it pulls on the beam, but a real brace can only push, \
+               so the beam lifts off it. The trip readout counts these slack events per hour; a \
+               count above zero means the load needs a tie-down, not only braces.",
         link: "speed=20&grade=D&k=3e7&contact=point",
+    },
+    Lesson {
+        title: "The beam lifts off and lands",
+        text: "The same rough road, with tyres and braces that push but never pull. Now the beam \
+               really leaves its braces and the wheels leave the road: watch the gaps open, and \
+               the Separations readout count each lift-off and the impact of each landing. The \
+               landings shake the beam far harder than the linear model's smooth motion.",
+        link: "speed=20&grade=D&k=3e7&contact=point&run.nonlinear=true",
     },
     Lesson {
         title: "Braces where the beam bends least",
