@@ -415,6 +415,50 @@ mod tests {
         assert!((events.longest_open - 2.0 * 2.0 / g).abs() < 0.05 * 2.0 * 2.0 / g);
     }
 
+    /// Undamped: the energy `½mv² + mgu + ½k·c²` (`c = max(0, δ − u)` the spring's compression,
+    /// `δ = mg/k`) after bounce upon bounce is the energy it started with, within the error of
+    /// switching at step ends (of order the energy a step's overshoot into an open or closed
+    /// spring stores: measured 1.1e-6 of the total at 4000 steps a contact period).
+    #[test]
+    fn undamped_bounces_keep_their_energy() {
+        let (m, g, k): (f64, f64, f64) = (100.0, 9.81, 1e6);
+        let w = (k / m).sqrt();
+        let dt = 2.0 * std::f64::consts::PI / w / 4000.0;
+        let delta = m * g / k;
+        let energy = |u: f64, v: f64| {
+            let c = (delta - u).max(0.0);
+            0.5 * m * v * v + m * g * u + 0.5 * k * c * c
+        };
+        // The same stepping as `bounce`, keeping the state.
+        let (a0, a1, a2) = (4.0 / (dt * dt), 2.0 / dt, 4.0 / dt);
+        let k_hat = k + a0 * m;
+        let law = ContactLaw {
+            form: vec![(0, 1.0)],
+            stiffness: k,
+            damping: 0.0,
+            static_force: m * g,
+            axle: None,
+        };
+        let mut uni = Unilateral::new(vec![law], 1, a1, |a| vec![a[0] / k_hat]);
+        let (mut u, mut v, mut a) = (0.0, 2.0, 0.0);
+        let e0 = energy(u, v);
+        let mut worst: f64 = 0.0;
+        for step in 1..=400_000 {
+            let c_hist = [a1 * u + v];
+            let mut next = [m * (a0 * u + a2 * v + a) / k_hat];
+            uni.correct(&mut next, &c_hist, &[]);
+            let a_new = a0 * (next[0] - u) - a2 * v - a;
+            v += dt / 2.0 * (a + a_new);
+            a = a_new;
+            u = next[0];
+            let spring = m * g - k * u;
+            uni.record(step as f64 * dt, dt, &[spring], &[spring.max(0.0)]);
+            worst = worst.max((energy(u, v) - e0).abs() / e0);
+        }
+        assert!(uni.events()[0].lift_offs >= 3);
+        assert!(worst < 1e-5, "largest energy error {worst:e} of the total");
+    }
+
     /// Damped, fast against gravity (`v ≫ δ·ω`): contact for `π/ω_d` and a rebound velocity
     /// ratio `exp(−ζπ/√(1 − ζ²))`, the Kelvin–Voigt restitution.
     #[test]
