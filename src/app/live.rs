@@ -603,7 +603,7 @@ impl Live {
 
     /// Whether each axle's tyre (front first) is off the road right now.
     pub fn tyre_off_road(&self) -> Vec<bool> {
-        if self.sim.contact_events().is_some() {
+        if self.sim.is_unilateral() {
             return (0..self.sim.tyre_forces().len())
                 .map(|w| self.sim.contact_open(w))
                 .collect();
@@ -615,7 +615,7 @@ impl Live {
     /// In a run whose contacts may open, each contact's gap now (tyres front first, then
     /// braces), m; empty for the linear model.
     pub fn contact_gaps(&self) -> Vec<f64> {
-        if self.sim.contact_events().is_none() {
+        if !self.sim.is_unilateral() {
             return Vec::new();
         }
         let n = self.sim.tyre_forces().len() + self.sim.brace_forces().len();
@@ -625,7 +625,7 @@ impl Live {
     /// Whether each brace (front first) is in tension (slack, for a brace that can only push)
     /// right now.
     pub fn brace_slack(&self) -> Vec<bool> {
-        if self.sim.contact_events().is_some() {
+        if self.sim.is_unilateral() {
             let na = self.sim.tyre_forces().len();
             return (0..self.sim.brace_forces().len())
                 .map(|b| self.sim.contact_open(na + b))

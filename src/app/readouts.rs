@@ -171,7 +171,6 @@ fn separations_ui(ui: &mut Ui, live: &Live) {
     let Some(events) = sim.contact_events() else {
         return;
     };
-    let (na, nb) = (sim.tyre_forces().len(), sim.brace_forces().len());
     ui.add_space(6.0);
     ui.heading("Separations");
     ui.label(format!(
@@ -187,13 +186,7 @@ fn separations_ui(ui: &mut Ui, live: &Live) {
             }
             ui.end_row();
             for (i, e) in events.iter().enumerate() {
-                let name = if i < na {
-                    format!("tyre {}", i + 1)
-                } else if i < na + nb {
-                    format!("brace {}", i - na + 1)
-                } else {
-                    format!("strap {}", i - na - nb + 1)
-                };
+                let name = sim.contact_name(i);
                 let open = sim.contact_open(i);
                 let text = RichText::new(name);
                 ui.label(if open {

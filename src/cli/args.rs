@@ -250,44 +250,47 @@ pub fn parse_threshold(s: &str) -> Result<Threshold, String> {
     })
 }
 
+/// Three comma-separated numbers named `names`, or an error naming the form `expected`.
+fn three_numbers(s: &str, names: [&str; 3], expected: &str) -> Result<[f64; 3], String> {
+    let parts: Vec<&str> = s.split(',').map(str::trim).collect();
+    if parts.len() != 3 {
+        return Err(format!("{s:?}: expected {expected}"));
+    }
+    let mut out = [0.0; 3];
+    for ((x, t), name) in out.iter_mut().zip(&parts).zip(names) {
+        *x = t
+            .parse()
+            .map_err(|_| format!("{s:?}: the {name} {t:?} is not a number"))?;
+    }
+    Ok(out)
+}
+
 /// Parses an S–N curve `SLOPE,RANGE,CYCLES` (`3,71e6,2e6`).
 pub fn parse_sn_curve(s: &str) -> Result<SnCurve, String> {
-    let parts: Vec<&str> = s.split(',').map(str::trim).collect();
-    let [slope, range, cycles] = parts.as_slice() else {
-        return Err(format!(
-            "{s:?}: expected SLOPE,RANGE,CYCLES, e.g. 3,71e6,2e6 (m, the stress range in Pa at \
-             the cycle count)"
-        ));
-    };
-    let number = |name: &str, t: &str| -> Result<f64, String> {
-        t.parse()
-            .map_err(|_| format!("{s:?}: the {name} {t:?} is not a number"))
-    };
+    let [slope, reference_range, reference_cycles] = three_numbers(
+        s,
+        ["slope", "range", "cycle count"],
+        "SLOPE,RANGE,CYCLES, e.g. 3,71e6,2e6 (m, the stress range in Pa at the cycle count)",
+    )?;
     Ok(SnCurve {
-        slope: number("slope", slope)?,
-        reference_range: number("range", range)?,
-        reference_cycles: number("cycle count", cycles)?,
+        slope,
+        reference_range,
+        reference_cycles,
     })
 }
 
 /// Parses a strap `X,STIFFNESS,PRETENSION` (`1.5,5e5,10000`).
 pub fn parse_strap(s: &str) -> Result<Strap, String> {
-    let parts: Vec<&str> = s.split(',').map(str::trim).collect();
-    let [x, k, p] = parts.as_slice() else {
-        return Err(format!(
-            "{s:?}: expected X,STIFFNESS,PRETENSION, e.g. 1.5,5e5,10000 (m from the beam's left \
-             end, N/m, N)"
-        ));
-    };
-    let number = |name: &str, t: &str| -> Result<f64, String> {
-        t.parse()
-            .map_err(|_| format!("{s:?}: the {name} {t:?} is not a number"))
-    };
+    let [beam_position, stiffness, pretension] = three_numbers(
+        s,
+        ["position", "stiffness", "pretension"],
+        "X,STIFFNESS,PRETENSION, e.g. 1.5,5e5,10000 (m from the beam's left end, N/m, N)",
+    )?;
     Ok(Strap {
-        beam_position: number("position", x)?,
-        stiffness: number("stiffness", k)?,
+        beam_position,
+        stiffness,
         damping: 0.0,
-        pretension: number("pretension", p)?,
+        pretension,
     })
 }
 

@@ -20,6 +20,15 @@ pub struct PlacedBrace {
     pub elongation: LinearForm,
 }
 
+/// Distance ahead of the body's centre of mass of the truck-bed point under the beam's `x`,
+/// m: the straight line through the braces' body attachments, mapped onto the beam through the
+/// braces' beam positions (so the bed under a brace is its attachment).
+pub fn bed_offset(braces: &[PlacedBrace], x: f64) -> f64 {
+    let (front, rear) = (&braces[0], &braces[braces.len() - 1]);
+    let (l1, l2) = (front.brace.beam_position, rear.brace.beam_position);
+    rear.body_offset + (x - l2) * (front.body_offset - rear.body_offset) / (l1 - l2)
+}
+
 /// Both braces, front first.
 pub fn place(params: &BraceParams, beam: &Beam, dofs: &Dofs) -> Vec<PlacedBrace> {
     let one = |brace: &Brace, body_offset: f64| {

@@ -16,9 +16,7 @@ impl Structure {
     /// m: the straight line through the braces' body attachments, mapped onto the beam through
     /// the braces' beam positions (so the relative deflection at a brace is its elongation).
     pub fn bed_offset(&self, x: f64) -> f64 {
-        let (front, rear) = (&self.braces[0], &self.braces[self.braces.len() - 1]);
-        let (l1, l2) = (front.brace.beam_position, rear.brace.beam_position);
-        rear.body_offset + (x - l2) * (front.body_offset - rear.body_offset) / (l1 - l2)
+        super::braces::bed_offset(&self.braces, x)
     }
 
     /// Beam deflection relative to the truck bed, `w(x) − (yv + d(x)·θv)` with `d(x)` the

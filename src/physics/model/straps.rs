@@ -5,7 +5,7 @@
 //! pretension it is tightened to at rest.
 
 use super::beam::Beam;
-use super::braces::PlacedBrace;
+use super::braces::{PlacedBrace, bed_offset};
 use super::dofs::{Dofs, LinearForm};
 use crate::physics::scenario::Strap;
 
@@ -28,14 +28,11 @@ pub fn place(
     dofs: &Dofs,
     braces: &[PlacedBrace],
 ) -> Vec<PlacedStrap> {
-    let (front, rear) = (&braces[0], &braces[braces.len() - 1]);
-    let (l1, l2) = (front.brace.beam_position, rear.brace.beam_position);
     straps
         .iter()
         .map(|strap| {
             let x = strap.beam_position;
-            let body_offset =
-                rear.body_offset + (x - l2) * (front.body_offset - rear.body_offset) / (l1 - l2);
+            let body_offset = bed_offset(braces, x);
             let s = beam.shape_functions(x);
             let mut elongation: LinearForm =
                 (0..4).map(|i| (s.first_dof + i, s.value[i])).collect();

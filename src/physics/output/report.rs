@@ -457,20 +457,12 @@ pub fn newmark_report_on(model: &Model, road: &RoadProfile) -> Result<Report, Sc
     }
     if let Some(events) = sim.contact_events() {
         let hours = grid.steps as f64 * grid.dt / super::trip::HOUR;
-        let na = model.structure.axle_count();
-        let nb = model.structure.braces.len();
         report.contacts = Some(
             events
                 .iter()
                 .enumerate()
                 .map(|(i, e)| ContactReport {
-                    name: if i < na {
-                        format!("tyre {}", i + 1)
-                    } else if i < na + nb {
-                        format!("brace {}", i - na + 1)
-                    } else {
-                        format!("strap {}", i - na - nb + 1)
-                    },
+                    name: sim.contact_name(i),
                     events: *e,
                     lift_offs_per_hour: e.lift_offs as f64 / hours,
                     open_fraction: e.open_steps as f64 / grid.steps.max(1) as f64,

@@ -501,7 +501,25 @@ impl Simulation {
         self.unilateral.as_ref().map(Unilateral::events)
     }
 
-    /// Whether contact `i` (tyres, then braces) is open now.
+    /// Whether the contacts may open (see [`Simulation::set_unilateral`]).
+    pub fn is_unilateral(&self) -> bool {
+        self.unilateral.is_some()
+    }
+
+    /// The name of contact `i` for people: `tyre 1`, `brace 2`, `strap 1` (tyres in axle order,
+    /// then braces, then straps).
+    pub fn contact_name(&self, i: usize) -> String {
+        let (na, nb) = (self.tyre_forces.len(), self.brace_forces.len());
+        if i < na {
+            format!("tyre {}", i + 1)
+        } else if i < na + nb {
+            format!("brace {}", i - na + 1)
+        } else {
+            format!("strap {}", i - na - nb + 1)
+        }
+    }
+
+    /// Whether contact `i` (tyres, then braces, then straps) is open now.
     pub fn contact_open(&self, i: usize) -> bool {
         self.unilateral.as_ref().is_some_and(|u| u.is_open(i))
     }
