@@ -308,3 +308,208 @@ fn the_strap_pretension_study_shows_tighter_straps_hold_better() {
     // Tight straps never go slack here.
     assert_eq!((tight[4], tight[5]), (0.0, 0.0));
 }
+
+/// The whole truck, undamped (no Rayleigh damping on the beam, no dampers), on grade D at 20 m/s
+/// with two straps: tyres leave the road, the beam lifts off its braces and the straps slacken,
+/// hundreds of times each. About static equilibrium its energy is
+/// `E = ½vᵀMv + ½uᵀK₀u + Σ F_s,i·a_iᵀu + Σ ½k_i·max(0, δ_i)² − Σ ½F_s,i²/k_i`, with `K₀` the
+/// springs that never open (beam, suspensions), and for each contact `i` (tyre, brace, strap)
+/// its form `a_i`, stiffness `k_i`, static force `F_s,i` and compression (tension for a strap)
+/// `δ_i = F_s,i/k_i − (a_iᵀu − ρ_i)` over the road `ρ_i` under a tyre; `dE/dt` is the road's
+/// work rate on the tyres. Average acceleration keeps this balance exactly while no contact
+/// switches; a switch costs of order the energy a step's overshoot stores, which the refined
+/// switching steps shrink by `REFINED_STEPS²` per level. Over a minute of switching the energy
+/// stays within 1e-6 of the largest the motion reaches of its start plus the road's work.
+#[test]
+fn undamped_the_truck_keeps_the_energy_the_road_gives_it() {
+    use beamride::physics::{ConnectionKind, Strap};
+    let mut s = rough();
+    s.run.duration = 60.0;
+    s.run.warm_up = 0.0;
+    s.run.time_step = Some(1e-3);
+    for axle in &mut s.vehicle.axles {
+        axle.suspension_damping = 0.0;
+        axle.tyre_damping = 0.0;
+    }
+    let strap = |x| Strap {
+        beam_position: x,
+        stiffness: 5e5,
+        damping: 0.0,
+        pretension: 2e3,
+    };
+    s.straps = vec![strap(1.0), strap(7.66)];
+    let mut model = Model::new(&s).unwrap();
+    // The beam's Rayleigh damping off: the scenario insists on a positive ratio, so zero the
+    // assembled matrix (every other damper is zero already).
+    model.structure.damping.fill(0.0);
+    let st = &model.structure;
+    let road = RoadProfile::for_run(&s);
+    let grid = TimeGrid::of(&s);
+    let mut sim = Simulation::new(st, &model.input, grid.dt, &road, 0.0).unwrap();
+    sim.set_unilateral(st, true);
+    // The contacts as the simulation sees them: (form, k, static force, axle).
+    let statics = &model.statics;
+    let mut contacts: Vec<(beamride::physics::LinearForm, f64, f64, Option<usize>)> = Vec::new();
+    let mut k0 = st.stiffness.clone();
+    for c in &st.connections {
+        let (form, f_s, axle) = match c.kind {
+            ConnectionKind::Suspension(_) => continue,
+            ConnectionKind::Tyre(w) => (c.elongation.clone(), statics.tyre_loads[w], Some(w)),
+            ConnectionKind::Brace(b) => (c.elongation.clone(), statics.brace_loads[b], None),
+            ConnectionKind::Strap(j) => (
+                c.elongation.iter().map(|&(d, a)| (d, -a)).collect(),
+                statics.strap_loads[j],
+                None,
+            ),
+        };
+        for &(i, ai) in &form {
+            for &(j, aj) in &form {
+                k0[(i, j)] -= c.stiffness * ai * aj;
+            }
+        }
+        contacts.push((form, c.stiffness, f_s, axle));
+    }
+    assert_eq!(contacts.len(), 6);
+    let dot = |form: &[(usize, f64)], x: &[f64]| form.iter().map(|&(i, a)| a * x[i]).sum::<f64>();
+    let quad = |m: &nalgebra::DMatrix<f64>, x: &[f64]| {
+        let x = nalgebra::DVector::from_column_slice(x);
+        (x.transpose() * m * &x)[(0, 0)]
+    };
+    let energy = |sim: &Simulation| {
+        let (u, v) = (sim.displacement(), sim.velocity());
+        let mut e = 0.5 * quad(&st.mass, v) + 0.5 * quad(&k0, u);
+        for (form, k, f_s, axle) in &contacts {
+            let rho = axle.map_or(0.0, |w| sim.road_under_tyres()[w].height);
+            let delta = (f_s / k - (dot(form, u) - rho)).max(0.0);
+            e += f_s * dot(form, u) + 0.5 * k * delta * delta - 0.5 * f_s * f_s / k;
+        }
+        e
+    };
+    let (e0, w0) = (energy(&sim), sim.road_work());
+    let (mut largest, mut drift) = (0.0f64, 0.0f64);
+    for _ in 0..grid.steps {
+        sim.step(&road);
+        let e = energy(&sim);
+        largest = largest.max(e);
+        drift = drift.max((e - e0 - (sim.road_work() - w0)).abs());
+    }
+    let opened: Vec<u64> = sim
+        .contact_events()
+        .unwrap()
+        .iter()
+        .map(|e| e.lift_offs)
+        .collect();
+    assert!(opened.iter().all(|&k| k > 50), "contacts open: {opened:?}");
+    assert!(
+        drift < 1e-6 * largest,
+        "energy drift {drift:e} J against {largest:e} J"
+    );
+}
+
+/// Where separations are rare the nonlinear run keeps them rare. On the paper's scenario (grade
+/// B, 10 m/s, 1 ms steps, half an hour) the linear model has brace 1 go slack at Rice's rate
+/// (about 590 an hour) and brace 2 a few times an hour. In the nonlinear run each slack event
+/// becomes a short rattle, the beam landing on the stiff brace and bouncing off it again within
+/// some 50 ms, so single lift-offs outnumber Rice's crossings threefold; counted as *episodes*
+/// (a lift-off more than `EPISODE` after the last landing starts a new one; the linear run's
+/// slack intervals grouped the same way), the nonlinear run has as many as the linear one on
+/// the same road, within sampling error. (Measured: 285 crossings against Rice's 297; 222 slack
+/// episodes, 235 lift-off episodes from 1011 lift-offs.)
+#[test]
+fn rare_lift_offs_come_as_often_as_the_linear_model_predicts() {
+    /// Longer than a rattle, shorter than the body modes' periods (0.46 and 0.65 s), so that
+    /// two excursions of the body's motion stay two.
+    const EPISODE: f64 = 0.25;
+    /// About a period of the body's pitch mode.
+    const AFTERSHOCK: f64 = 0.5;
+    let mut s = Scenario::default();
+    s.run.duration = 1800.0;
+    s.run.time_step = Some(1e-3);
+    let model = Model::new(&s).unwrap();
+    let trip = beamride::physics::spectral_report(&model)
+        .unwrap()
+        .trip
+        .unwrap();
+    let rice = trip
+        .by_id("brace1.force")
+        .unwrap()
+        .critical
+        .as_ref()
+        .unwrap()
+        .per_hour()
+        * s.run.duration
+        / 3600.0;
+    let channels = model.channels();
+    let forms: Vec<_> = ["brace1.force", "brace2.force"]
+        .iter()
+        .map(|id| &channels.iter().find(|c| c.id == *id).unwrap().functional)
+        .collect();
+    let road = RoadProfile::for_run(&s);
+    let grid = TimeGrid::of(&s);
+    // (crossings or lift-offs, episodes) of each brace, and brace 2's episodes that start within
+    // `AFTERSHOCK` of brace 1 landing (or, linear, coming back from slack).
+    let count = |nonlinear: bool| {
+        let start = grid.start_position(s.run.speed);
+        let mut sim =
+            Simulation::new(&model.structure, &model.input, grid.dt, &road, start).unwrap();
+        sim.set_unilateral(&model.structure, nonlinear);
+        for _ in 0..grid.warm_steps {
+            sim.step(&road);
+        }
+        let mut was = [false; 2];
+        let mut landed = [f64::NEG_INFINITY; 2];
+        let mut counts = [(0u64, 0u64); 2];
+        let mut after = 0u64;
+        for _ in 0..grid.steps {
+            sim.step(&road);
+            for b in 0..2 {
+                let open = if nonlinear {
+                    sim.contact_open(2 + b)
+                } else {
+                    model.statics.brace_loads[b] + sim.observe(forms[b]) < 0.0
+                };
+                if open && !was[b] {
+                    counts[b].0 += 1;
+                    if sim.time() - landed[b] > EPISODE {
+                        counts[b].1 += 1;
+                        if b == 1 && sim.time() - landed[0] < AFTERSHOCK {
+                            after += 1;
+                        }
+                    }
+                }
+                if was[b] && !open {
+                    landed[b] = sim.time();
+                }
+                was[b] = open;
+            }
+        }
+        (counts, after)
+    };
+    let ((linear, _), (nonlinear, aftershocks)) = (count(false), count(true));
+    let (crossings, n_lin, n_nl) = (
+        linear[0].0 as f64,
+        linear[0].1 as f64,
+        nonlinear[0].1 as f64,
+    );
+    // The linear run crosses at Rice's rate; its episodes are fewer (high-level crossings come in
+    // clumps), and the nonlinear run's lift-offs many more.
+    assert!(
+        (crossings - rice).abs() <= 4.0 * rice.sqrt(),
+        "{crossings} crossings against Rice's {rice:.0}"
+    );
+    assert!(nonlinear[0].0 as f64 > 2.0 * crossings, "{nonlinear:?}");
+    // Episodes on the same road: the same slack excursions of the body's motion, so their counts
+    // differ by much less than two independent Poisson counts would (4√N).
+    assert!(n_lin > 100.0, "{linear:?}");
+    assert!(
+        (n_nl - n_lin).abs() <= 4.0 * n_lin.sqrt(),
+        "brace 1: {n_nl} lift-off episodes against {n_lin} slack episodes of the linear run"
+    );
+    // Brace 2 goes slack a few times an hour in the linear run; in the nonlinear run it lifts off
+    // more often, but only in the wake of brace 1: every one of its episodes starts within half a
+    // second of the beam landing on brace 1, whose impact throws the beam's far end up.
+    assert!(
+        nonlinear[1].1 > 0 && aftershocks == nonlinear[1].1,
+        "{nonlinear:?}: {aftershocks}"
+    );
+}

@@ -83,6 +83,63 @@ impl Newmark {
     }
 }
 
+impl Newmark {
+    /// The step's history terms `a0·u + a2·v + a3·a` and `a1·u + a4·v + a5·a` into the gain's
+    /// first `2n` inputs.
+    #[inline]
+    fn history(&self, u: &[f64], v: &[f64], a: &[f64], input: &mut [f64]) {
+        let (inertia, rest) = input.split_at_mut(self.n);
+        let viscous = &mut rest[..self.n];
+        // Zipped slices rather than indices, so that these loops vectorise without bounds checks.
+        let state = u.iter().zip(v).zip(a);
+        for ((m, c), ((&u, &v), &a)) in inertia.iter_mut().zip(viscous.iter_mut()).zip(state) {
+            *m = self.a0 * u + self.a2 * v + self.a3 * a;
+            *c = self.a1 * u + self.a4 * v + self.a5 * a;
+        }
+    }
+
+    /// The state at the step's end from the new displacement `u_next`.
+    #[inline]
+    fn update(&self, u: &mut [f64], v: &mut [f64], a: &mut [f64], u_next: &[f64]) {
+        let state = u.iter_mut().zip(v.iter_mut()).zip(a.iter_mut());
+        for (((u, v), a), &u_next) in state.zip(u_next) {
+            let a_new = self.a0 * (u_next - *u) - self.a2 * *v - self.a3 * *a;
+            *v += self.a6 * *a + self.a7 * a_new;
+            *a = a_new;
+            *u = u_next;
+        }
+    }
+}
+
+/// Sub-steps of a step in which a unilateral contact opens or closes.
+///
+/// Average-acceleration Newmark keeps a linear system's energy exactly (with trapezoidal work);
+/// a contact that switches at a step's end instead of its instant gains or loses about the
+/// energy its spring stores over the overshoot, an error of order `dt²` per switch. Redoing
+/// only the switching steps in eight sub-steps cuts it about as much as an eight-times-finer
+/// step everywhere would (measured in `docs/model.md` §15), at the cost of those few steps.
+pub const REFINED_STEPS: usize = 8;
+/// Levels of refinement: a sub-step in which a contact switches is refined again, down to
+/// `dt / REFINED_STEPS^REFINED_LEVELS`.
+pub const REFINED_LEVELS: usize = 3;
+
+/// The stepping operator and contacts for the sub-steps of a switching step.
+#[derive(Clone, Debug)]
+struct Refined {
+    stepper: Newmark,
+    unilateral: Unilateral,
+}
+
+/// Each axle's road input `(r̄, dr̄/dt)` for the unilateral contacts, on the stack.
+#[inline]
+fn road_terms(road_now: &[RoadSample], speed: f64) -> [(f64, f64); MAX_AXLES] {
+    let mut road = [(0.0, 0.0); MAX_AXLES];
+    for (term, r) in road.iter_mut().zip(road_now) {
+        *term = (r.height, speed * r.slope);
+    }
+    road
+}
+
 /// Rows of a gain block: its outputs stay in registers while the columns stream past.
 const BLOCK: usize = 8;
 
@@ -249,6 +306,14 @@ pub struct Simulation {
     rear_position: f64,
     /// The tyres and braces as unilateral contacts, when they may open.
     unilateral: Option<Unilateral>,
+    /// The same contacts at a sub-step of `dt / REFINED_STEPS`, for the steps where one
+    /// switches.
+    refined: Vec<Refined>,
+    /// Work the road has done on the tyres since the start, J.
+    road_work: f64,
+    /// Each tyre's total force (N) and the road height under it (m) at the last (sub-)step's
+    /// end, for the work of the next.
+    tyre_contact: Vec<(f64, f64)>,
     /// Each contact's (tyres, then braces, then straps) actual dynamic force minus its linear
     /// one, N: 0 while closed, `−static − linear` while open.
     excess: Vec<f64>,
@@ -305,6 +370,9 @@ impl Simulation {
             brace_forces: vec![0.0; braces],
             rear_position,
             unilateral: None,
+            refined: Vec::new(),
+            road_work: 0.0,
+            tyre_contact: vec![(0.0, 0.0); na],
             excess: vec![0.0; na + braces + straps],
             strap_forms,
             static_strap_loads: statics.strap_loads,
@@ -342,6 +410,7 @@ impl Simulation {
         self.v.copy_from_slice(v.as_slice());
         self.a.copy_from_slice(a.as_slice());
         self.update_forces();
+        self.tally_road_work(0, false);
         Ok(())
     }
 
@@ -369,49 +438,130 @@ impl Simulation {
         }
     }
 
-    /// Advances one time step.
+    /// Advances one time step. With unilateral contacts, a step in which a contact opens or
+    /// closes is done again in [`REFINED_STEPS`] sub-steps, so that the contact switches within
+    /// a sub-step of its instant rather than a whole step (see `Refined`).
     pub fn step(&mut self, road: &RoadProfile) {
         let n = self.stepper.n;
         let t_next = self.time + self.stepper.dt;
         let rear_next = self.rear_position + self.speed * self.stepper.dt;
         self.road_loads(road, rear_next);
-        let st = &self.stepper;
-        let (inertia, rest) = self.input.split_at_mut(n);
-        let (viscous, _loads) = rest.split_at_mut(n);
-        // Zipped slices rather than indices, so that these loops vectorise without bounds checks.
-        let state = self.u.iter().zip(&self.v).zip(&self.a);
-        for ((m, c), ((&u, &v), &a)) in inertia.iter_mut().zip(viscous.iter_mut()).zip(state) {
-            *m = st.a0 * u + st.a2 * v + st.a3 * a;
-            *c = st.a1 * u + st.a4 * v + st.a5 * a;
-        }
-        st.gain.apply(&self.input, &mut self.u_next);
+        self.stepper
+            .history(&self.u, &self.v, &self.a, &mut self.input);
+        self.stepper.gain.apply(&self.input, &mut self.u_next);
+        let mut switched = None;
         if let Some(uni) = &mut self.unilateral {
-            let mut road = [(0.0, 0.0); MAX_AXLES];
-            for (term, r) in road.iter_mut().zip(&self.road_now) {
-                *term = (r.height, self.speed * r.slope);
-            }
+            let before = uni.open_set();
+            let road_terms = road_terms(&self.road_now, self.speed);
             uni.correct(
                 &mut self.u_next,
                 &self.input[n..2 * n],
-                &road[..self.road_now.len()],
+                &road_terms[..self.road_now.len()],
             );
+            if uni.open_set() != before {
+                switched = Some(before);
+            }
         }
-        let st = &self.stepper;
-        let state = self
-            .u
-            .iter_mut()
-            .zip(self.v.iter_mut())
-            .zip(self.a.iter_mut());
-        for (((u, v), a), &u_next) in state.zip(&self.u_next) {
-            let a_new = st.a0 * (u_next - *u) - st.a2 * *v - st.a3 * *a;
-            *v += st.a6 * *a + st.a7 * a_new;
-            *a = a_new;
-            *u = u_next;
+        match switched {
+            Some(before) if !self.refined.is_empty() => {
+                let mut levels = std::mem::take(&mut self.refined);
+                self.refine(road, &mut levels, before, self.rear_position, rear_next);
+                self.refined = levels;
+            }
+            _ => {
+                self.stepper
+                    .update(&mut self.u, &mut self.v, &mut self.a, &self.u_next);
+                let open = self.unilateral.as_ref().map_or(0, Unilateral::open_set);
+                self.tally_road_work(open, true);
+            }
         }
         self.time = t_next;
         self.rear_position = rear_next;
         self.update_forces();
         self.record_contacts();
+    }
+
+    /// The (sub-)step from road coordinate `from` to `to` again in `REFINED_STEPS` sub-steps of
+    /// `levels[0]`, from the open set `before` it started with; a sub-step in which a contact
+    /// switches is refined again by the next level. Leaves the state at the step's end and the
+    /// contacts' open set the one the last sub-step found.
+    fn refine(
+        &mut self,
+        road: &RoadProfile,
+        levels: &mut [Refined],
+        before: u32,
+        from: f64,
+        to: f64,
+    ) {
+        let n = self.stepper.n;
+        let Some((fine, finer)) = levels.split_first_mut() else {
+            return;
+        };
+        fine.unilateral.set_open_set(before);
+        let mut start = from;
+        for k in 1..=REFINED_STEPS {
+            let end = if k == REFINED_STEPS {
+                to
+            } else {
+                from + (to - from) * k as f64 / REFINED_STEPS as f64
+            };
+            self.road_loads(road, end);
+            fine.stepper
+                .history(&self.u, &self.v, &self.a, &mut self.input);
+            fine.stepper.gain.apply(&self.input, &mut self.u_next);
+            let road_terms = road_terms(&self.road_now, self.speed);
+            let open = fine.unilateral.open_set();
+            fine.unilateral.correct(
+                &mut self.u_next,
+                &self.input[n..2 * n],
+                &road_terms[..self.road_now.len()],
+            );
+            if fine.unilateral.open_set() != open && !finer.is_empty() {
+                self.refine(road, finer, open, start, end);
+                fine.unilateral.set_open_set(finer[0].unilateral.open_set());
+            } else {
+                fine.stepper
+                    .update(&mut self.u, &mut self.v, &mut self.a, &self.u_next);
+                self.tally_road_work(fine.unilateral.open_set(), true);
+            }
+            start = end;
+        }
+        if let Some(uni) = &mut self.unilateral {
+            uni.set_open_set(fine.unilateral.open_set());
+        }
+    }
+
+    /// Adds the work the road did on the tyres over the last (sub-)step, by the trapezoidal rule
+    /// `½(F + F')·(r̄' − r̄)` on each tyre's total force `F` (the measure by which average
+    /// acceleration keeps an undamped linear system's energy balance exactly), with the tyres in
+    /// `open` carrying nothing; or, with `add` false, only notes the forces and road now.
+    #[inline]
+    fn tally_road_work(&mut self, open: u32, add: bool) {
+        let n = self.axles.len();
+        let (u, v) = (&self.u, &self.v);
+        for w in 0..n {
+            let (kt, ct) = self.tyres[w];
+            let (dof, r) = (self.axles[w], self.road_now[w]);
+            let force = if open & (1 << w) != 0 {
+                0.0
+            } else {
+                self.static_tyre_loads[w]
+                    + kt * (r.height - u[dof])
+                    + ct * (self.speed * r.slope - v[dof])
+            };
+            let (before, height) = self.tyre_contact[w];
+            if add {
+                self.road_work += 0.5 * (before + force) * (r.height - height);
+            }
+            self.tyre_contact[w] = (force, r.height);
+        }
+    }
+
+    /// Work the road has done on the tyres since the simulation started, J: the energy it put
+    /// into the truck and its load (less what it took back). With every damper off, the
+    /// motion's energy about static equilibrium changes by exactly this much.
+    pub fn road_work(&self) -> f64 {
+        self.road_work
     }
 
     /// Hands the step's contact forces to the unilateral contacts' event log.
@@ -444,6 +594,7 @@ impl Simulation {
     pub fn set_unilateral(&mut self, structure: &Structure, on: bool) {
         if !on {
             self.unilateral = None;
+            self.refined.clear();
             self.excess.fill(0.0);
             self.update_forces();
             return;
@@ -483,15 +634,32 @@ impl Simulation {
                 });
             }
         }
-        let k_hat = &self.stepper.k_hat;
         let n = self.stepper.n;
-        let solve = |a: &[f64]| -> Vec<f64> {
-            k_hat
-                .solve(&DVector::from_column_slice(a))
-                .as_slice()
-                .to_vec()
+        let contacts = |stepper: &Newmark, laws| {
+            let solve = |a: &[f64]| -> Vec<f64> {
+                stepper
+                    .k_hat
+                    .solve(&DVector::from_column_slice(a))
+                    .as_slice()
+                    .to_vec()
+            };
+            Unilateral::new(laws, n, stepper.a1, solve)
         };
-        self.unilateral = Some(Unilateral::new(laws, n, self.stepper.a1, solve));
+        // A finer step's effective stiffness is the coarser one's with more mass, so it factors
+        // whenever that did; if it somehow did not, the steps are refined no further.
+        self.refined.clear();
+        let mut dt = self.stepper.dt;
+        for _ in 0..REFINED_LEVELS {
+            dt /= REFINED_STEPS as f64;
+            let Ok(stepper) = Newmark::new(structure, dt) else {
+                break;
+            };
+            self.refined.push(Refined {
+                unilateral: contacts(&stepper, laws.clone()),
+                stepper,
+            });
+        }
+        self.unilateral = Some(contacts(&self.stepper, laws));
         self.update_forces();
     }
 
@@ -619,6 +787,8 @@ impl Simulation {
         self.rear_position = other.rear_position;
         self.road_now.copy_from_slice(&other.road_now);
         self.update_forces();
+        let open = self.unilateral.as_ref().map_or(0, Unilateral::open_set);
+        self.tally_road_work(open, false);
         true
     }
 

@@ -132,6 +132,17 @@ impl Unilateral {
         &self.laws
     }
 
+    /// The open contacts, bit `i` for contact `i`.
+    pub fn open_set(&self) -> u32 {
+        self.open
+    }
+
+    /// Opens exactly the contacts of `open` (bit `i` for contact `i`): the starting guess of
+    /// the next step's active set.
+    pub fn set_open_set(&mut self, open: u32) {
+        self.open = open;
+    }
+
     /// Whether contact `i` is open now.
     pub fn is_open(&self, i: usize) -> bool {
         self.open & (1 << i) != 0
