@@ -317,9 +317,10 @@ fn the_strap_pretension_study_shows_tighter_straps_hold_better() {
 /// its form `a_i`, stiffness `k_i`, static force `F_s,i` and compression (tension for a strap)
 /// `δ_i = F_s,i/k_i − (a_iᵀu − ρ_i)` over the road `ρ_i` under a tyre; `dE/dt` is the road's
 /// work rate on the tyres. Average acceleration keeps this balance exactly while no contact
-/// switches; a switch costs of order the energy a step's overshoot stores, which the refined
-/// switching steps shrink by `REFINED_STEPS²` per level. Over a minute of switching the energy
-/// stays within 1e-6 of the largest the motion reaches of its start plus the road's work.
+/// switches, and a contact that switches within a step applies the discrete gradient of its
+/// spring energy, so the balance holds then too: over a minute of switching (measured 1.5e-11)
+/// the energy stays within 1e-9 of the largest the motion reaches of its start plus the road's
+/// work. (Switching at step ends as the linear force would, the drift was 3 % at 1 ms.)
 #[test]
 fn undamped_the_truck_keeps_the_energy_the_road_gives_it() {
     use beamride::physics::{ConnectionKind, Strap};
@@ -401,7 +402,7 @@ fn undamped_the_truck_keeps_the_energy_the_road_gives_it() {
         .collect();
     assert!(opened.iter().all(|&k| k > 50), "contacts open: {opened:?}");
     assert!(
-        drift < 1e-6 * largest,
+        drift < 1e-9 * largest,
         "energy drift {drift:e} J against {largest:e} J"
     );
 }

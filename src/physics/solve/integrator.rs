@@ -111,23 +111,15 @@ impl Newmark {
     }
 }
 
-/// Sub-steps of a step in which a unilateral contact opens or closes.
-///
-/// Average-acceleration Newmark keeps a linear system's energy exactly (with trapezoidal work);
-/// a contact that switches at a step's end instead of its instant gains or loses about the
-/// energy its spring stores over the overshoot, an error of order `dt²` per switch. Redoing
-/// only the switching steps in eight sub-steps cuts it about as much as an eight-times-finer
-/// step everywhere would (measured in `docs/model.md` §15), at the cost of those few steps.
-pub const REFINED_STEPS: usize = 8;
-/// Levels of refinement: a sub-step in which a contact switches is refined again, down to
-/// `dt / REFINED_STEPS^REFINED_LEVELS`.
-pub const REFINED_LEVELS: usize = 3;
-
-/// The stepping operator and contacts for the sub-steps of a switching step.
-#[derive(Clone, Debug)]
-struct Refined {
-    stepper: Newmark,
-    unilateral: Unilateral,
+/// Each contact's spring force (N, negative when it would pull) in state `u` over the road
+/// `road_now`.
+fn contact_springs(uni: &Unilateral, u: &[f64], road_now: &[RoadSample]) -> [f64; MAX_CONTACTS] {
+    let mut spring = [0.0; MAX_CONTACTS];
+    for (f, law) in spring.iter_mut().zip(uni.laws()) {
+        let rho = law.axle.map_or(0.0, |w| road_now[w].height);
+        *f = law.static_force - law.stiffness * (apply(&law.form, u) - rho);
+    }
+    spring
 }
 
 /// Each axle's road input `(r̄, dr̄/dt)` for the unilateral contacts, on the stack.
@@ -306,9 +298,6 @@ pub struct Simulation {
     rear_position: f64,
     /// The tyres and braces as unilateral contacts, when they may open.
     unilateral: Option<Unilateral>,
-    /// The same contacts at a sub-step of `dt / REFINED_STEPS`, for the steps where one
-    /// switches.
-    refined: Vec<Refined>,
     /// Work the road has done on the tyres since the start, J.
     road_work: f64,
     /// Each tyre's total force (N) and the road height under it (m) at the last (sub-)step's
@@ -370,7 +359,6 @@ impl Simulation {
             brace_forces: vec![0.0; braces],
             rear_position,
             unilateral: None,
-            refined: Vec::new(),
             road_work: 0.0,
             tyre_contact: vec![(0.0, 0.0); na],
             excess: vec![0.0; na + braces + straps],
@@ -410,7 +398,7 @@ impl Simulation {
         self.v.copy_from_slice(v.as_slice());
         self.a.copy_from_slice(a.as_slice());
         self.update_forces();
-        self.tally_road_work(0, false);
+        self.tally_road_work(false);
         Ok(())
     }
 
@@ -438,9 +426,7 @@ impl Simulation {
         }
     }
 
-    /// Advances one time step. With unilateral contacts, a step in which a contact opens or
-    /// closes is done again in [`REFINED_STEPS`] sub-steps, so that the contact switches within
-    /// a sub-step of its instant rather than a whole step (see `Refined`).
+    /// Advances one time step.
     pub fn step(&mut self, road: &RoadProfile) {
         let n = self.stepper.n;
         let t_next = self.time + self.stepper.dt;
@@ -449,111 +435,42 @@ impl Simulation {
         self.stepper
             .history(&self.u, &self.v, &self.a, &mut self.input);
         self.stepper.gain.apply(&self.input, &mut self.u_next);
-        let mut switched = None;
         if let Some(uni) = &mut self.unilateral {
-            let before = uni.open_set();
             let road_terms = road_terms(&self.road_now, self.speed);
             uni.correct(
                 &mut self.u_next,
                 &self.input[n..2 * n],
                 &road_terms[..self.road_now.len()],
             );
-            if uni.open_set() != before {
-                switched = Some(before);
-            }
         }
-        match switched {
-            Some(before) if !self.refined.is_empty() => {
-                let mut levels = std::mem::take(&mut self.refined);
-                self.refine(road, &mut levels, before, self.rear_position, rear_next);
-                self.refined = levels;
-            }
-            _ => {
-                self.stepper
-                    .update(&mut self.u, &mut self.v, &mut self.a, &self.u_next);
-                let open = self.unilateral.as_ref().map_or(0, Unilateral::open_set);
-                self.tally_road_work(open, true);
-            }
+        self.stepper
+            .update(&mut self.u, &mut self.v, &mut self.a, &self.u_next);
+        if let Some(uni) = &self.unilateral {
+            uni.fix_acceleration(&mut self.a);
         }
         self.time = t_next;
         self.rear_position = rear_next;
         self.update_forces();
+        self.tally_road_work(true);
         self.record_contacts();
     }
 
-    /// The (sub-)step from road coordinate `from` to `to` again in `REFINED_STEPS` sub-steps of
-    /// `levels[0]`, from the open set `before` it started with; a sub-step in which a contact
-    /// switches is refined again by the next level. Leaves the state at the step's end and the
-    /// contacts' open set the one the last sub-step found.
-    fn refine(
-        &mut self,
-        road: &RoadProfile,
-        levels: &mut [Refined],
-        before: u32,
-        from: f64,
-        to: f64,
-    ) {
-        let n = self.stepper.n;
-        let Some((fine, finer)) = levels.split_first_mut() else {
-            return;
-        };
-        fine.unilateral.set_open_set(before);
-        let mut start = from;
-        for k in 1..=REFINED_STEPS {
-            let end = if k == REFINED_STEPS {
-                to
-            } else {
-                from + (to - from) * k as f64 / REFINED_STEPS as f64
-            };
-            self.road_loads(road, end);
-            fine.stepper
-                .history(&self.u, &self.v, &self.a, &mut self.input);
-            fine.stepper.gain.apply(&self.input, &mut self.u_next);
-            let road_terms = road_terms(&self.road_now, self.speed);
-            let open = fine.unilateral.open_set();
-            fine.unilateral.correct(
-                &mut self.u_next,
-                &self.input[n..2 * n],
-                &road_terms[..self.road_now.len()],
-            );
-            if fine.unilateral.open_set() != open && !finer.is_empty() {
-                self.refine(road, finer, open, start, end);
-                fine.unilateral.set_open_set(finer[0].unilateral.open_set());
-            } else {
-                fine.stepper
-                    .update(&mut self.u, &mut self.v, &mut self.a, &self.u_next);
-                self.tally_road_work(fine.unilateral.open_set(), true);
-            }
-            start = end;
-        }
-        if let Some(uni) = &mut self.unilateral {
-            uni.set_open_set(fine.unilateral.open_set());
-        }
-    }
-
-    /// Adds the work the road did on the tyres over the last (sub-)step, by the trapezoidal rule
+    /// Adds the work the road did on the tyres over the last step, by the trapezoidal rule
     /// `½(F + F')·(r̄' − r̄)` on each tyre's total force `F` (the measure by which average
-    /// acceleration keeps an undamped linear system's energy balance exactly), with the tyres in
-    /// `open` carrying nothing; or, with `add` false, only notes the forces and road now.
+    /// acceleration keeps an undamped linear system's energy balance exactly; for a tyre that
+    /// left or met the road within the step, `F'` is the virtual end force the step applied);
+    /// or, with `add` false, only notes the forces and road now.
     #[inline]
-    fn tally_road_work(&mut self, open: u32, add: bool) {
-        let n = self.axles.len();
-        let (u, v) = (&self.u, &self.v);
-        for w in 0..n {
-            let (kt, ct) = self.tyres[w];
-            let (dof, r) = (self.axles[w], self.road_now[w]);
-            let force = if open & (1 << w) != 0 {
-                0.0
-            } else {
-                self.static_tyre_loads[w]
-                    + kt * (r.height - u[dof])
-                    + ct * (self.speed * r.slope - v[dof])
-            };
-            let (before, height) = self.tyre_contact[w];
+    fn tally_road_work(&mut self, add: bool) {
+        for w in 0..self.axles.len() {
+            let force = self.static_tyre_loads[w] + self.tyre_forces[w];
+            let height = self.road_now[w].height;
+            let (before, was) = self.tyre_contact[w];
             if add {
-                self.road_work += 0.5 * (before + force) * (r.height - height);
+                let applied = force - self.unilateral.as_ref().map_or(0.0, |u| u.jump(w));
+                self.road_work += 0.5 * (before + applied) * (height - was);
             }
-            self.tyre_contact[w] = (force, r.height);
+            self.tyre_contact[w] = (force, height);
         }
     }
 
@@ -569,24 +486,27 @@ impl Simulation {
         let Some(uni) = &mut self.unilateral else {
             return;
         };
-        let na = self.axles.len();
-        let mut spring = [0.0; MAX_CONTACTS];
-        let mut total = [0.0; MAX_CONTACTS];
-        for (i, law) in uni.laws().iter().enumerate() {
-            let rho = law.axle.map_or(0.0, |w| self.road_now[w].height);
-            spring[i] = law.static_force - law.stiffness * (apply(&law.form, &self.u) - rho);
-            let nb = self.brace_forces.len();
-            let dynamic = if i < na {
-                self.tyre_forces[i]
-            } else if i < na + nb {
-                self.brace_forces[i - na]
-            } else {
-                self.strap_forces[i - na - nb]
-            };
-            total[i] = law.static_force + dynamic;
-        }
         let nc = uni.laws().len();
-        uni.record(self.time, self.stepper.dt, &spring[..nc], &total[..nc]);
+        let forces = self
+            .tyre_forces
+            .iter()
+            .chain(&self.brace_forces)
+            .chain(&self.strap_forces);
+        let mut total = [0.0; MAX_CONTACTS];
+        for ((t, law), dynamic) in total.iter_mut().zip(uni.laws()).zip(forces) {
+            *t = law.static_force + dynamic;
+        }
+        uni.record(self.time, self.stepper.dt, &total[..nc]);
+    }
+
+    /// Tells the unilateral contacts the state they start the next step from (after it was
+    /// set from outside the step).
+    fn sync_contacts(&mut self) {
+        if let Some(uni) = &mut self.unilateral {
+            let spring = contact_springs(uni, &self.u, &self.road_now);
+            let nc = uni.laws().len();
+            uni.set_spring_forces(&spring[..nc]);
+        }
     }
 
     /// Lets the tyres leave the road and the beam lift off its braces (`on`), or holds them
@@ -594,7 +514,6 @@ impl Simulation {
     pub fn set_unilateral(&mut self, structure: &Structure, on: bool) {
         if !on {
             self.unilateral = None;
-            self.refined.clear();
             self.excess.fill(0.0);
             self.update_forces();
             return;
@@ -635,31 +554,24 @@ impl Simulation {
             }
         }
         let n = self.stepper.n;
-        let contacts = |stepper: &Newmark, laws| {
-            let solve = |a: &[f64]| -> Vec<f64> {
-                stepper
-                    .k_hat
-                    .solve(&DVector::from_column_slice(a))
-                    .as_slice()
-                    .to_vec()
-            };
-            Unilateral::new(laws, n, stepper.a1, solve)
+        let k_hat = &self.stepper.k_hat;
+        let solve = |a: &[f64]| -> Vec<f64> {
+            k_hat
+                .solve(&DVector::from_column_slice(a))
+                .as_slice()
+                .to_vec()
         };
-        // A finer step's effective stiffness is the coarser one's with more mass, so it factors
-        // whenever that did; if it somehow did not, the steps are refined no further.
-        self.refined.clear();
-        let mut dt = self.stepper.dt;
-        for _ in 0..REFINED_LEVELS {
-            dt /= REFINED_STEPS as f64;
-            let Ok(stepper) = Newmark::new(structure, dt) else {
-                break;
-            };
-            self.refined.push(Refined {
-                unilateral: contacts(&stepper, laws.clone()),
-                stepper,
-            });
-        }
-        self.unilateral = Some(contacts(&self.stepper, laws));
+        // `M` is positive definite whenever `K̂ = K + a0·M + a1·C` factored; if it somehow did
+        // not factor, a switched contact's acceleration is left as the step left it.
+        let mass = structure.mass.clone().cholesky();
+        let solve_mass = |a: &[f64]| -> Vec<f64> {
+            mass.as_ref().map_or_else(
+                || vec![0.0; a.len()],
+                |m| m.solve(&DVector::from_column_slice(a)).as_slice().to_vec(),
+            )
+        };
+        self.unilateral = Some(Unilateral::new(laws, n, self.stepper.a1, solve, solve_mass));
+        self.sync_contacts();
         self.update_forces();
     }
 
@@ -786,9 +698,9 @@ impl Simulation {
         self.time = other.time;
         self.rear_position = other.rear_position;
         self.road_now.copy_from_slice(&other.road_now);
+        self.sync_contacts();
         self.update_forces();
-        let open = self.unilateral.as_ref().map_or(0, Unilateral::open_set);
-        self.tally_road_work(open, false);
+        self.tally_road_work(false);
         true
     }
 

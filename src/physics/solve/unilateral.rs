@@ -80,8 +80,16 @@ pub struct Unilateral {
     d: Vec<f64>,
     /// Open contacts, bit `i`.
     open: u32,
-    /// Spring force of each contact at the last step's end, N.
+    /// Spring force of each contact at the last recorded step's end, N (for the event log).
     spring: Vec<f64>,
+    /// Spring force of each contact at the last corrected step's end, N: the next step's start.
+    spring_end: Vec<f64>,
+    /// `M⁻¹·a_i`, contact by contact (`n` each), for the acceleration after a switch.
+    m_inv_a: Vec<f64>,
+    /// The last step's true end force less the applied one, per contact, N.
+    jump: Vec<f64>,
+    /// Whether any `jump` is non-zero.
+    jumped: bool,
     events: Vec<ContactEvents>,
     /// Scratch: the linear step `y`.
     base: Vec<f64>,
@@ -89,22 +97,25 @@ pub struct Unilateral {
 
 impl Unilateral {
     /// The contacts `laws` of a structure whose effective stiffness solves with `solve`
-    /// (`K̂⁻¹·x`), for Newmark's `a1`.
+    /// (`K̂⁻¹·x`) and mass matrix with `solve_mass` (`M⁻¹·x`), for Newmark's `a1`; at rest.
     pub fn new(
         laws: Vec<ContactLaw>,
         n: usize,
         a1: f64,
         solve: impl Fn(&[f64]) -> Vec<f64>,
+        solve_mass: impl Fn(&[f64]) -> Vec<f64>,
     ) -> Self {
         let nc = laws.len();
         assert!(nc <= MAX_CONTACTS, "at most {MAX_CONTACTS} contacts");
         let mut w = Vec::with_capacity(nc * n);
+        let mut m_inv_a = Vec::with_capacity(nc * n);
         for law in &laws {
             let mut a = vec![0.0; n];
             for &(j, c) in &law.form {
                 a[j] += c;
             }
             w.extend(solve(&a));
+            m_inv_a.extend(solve_mass(&a));
         }
         let mut s = vec![0.0; nc * nc];
         for i in 0..nc {
@@ -113,9 +124,13 @@ impl Unilateral {
             }
         }
         let d = laws.iter().map(|l| l.stiffness + a1 * l.damping).collect();
-        let spring = laws.iter().map(|l| l.static_force).collect();
+        let spring: Vec<f64> = laws.iter().map(|l| l.static_force).collect();
         Self {
             events: vec![ContactEvents::default(); nc],
+            spring_end: spring.clone(),
+            m_inv_a,
+            jump: vec![0.0; nc],
+            jumped: false,
             laws,
             n,
             w,
@@ -130,17 +145,6 @@ impl Unilateral {
     /// The contacts, tyres (axle order) then braces.
     pub fn laws(&self) -> &[ContactLaw] {
         &self.laws
-    }
-
-    /// The open contacts, bit `i` for contact `i`.
-    pub fn open_set(&self) -> u32 {
-        self.open
-    }
-
-    /// Opens exactly the contacts of `open` (bit `i` for contact `i`): the starting guess of
-    /// the next step's active set.
-    pub fn set_open_set(&mut self, open: u32) {
-        self.open = open;
     }
 
     /// Whether contact `i` is open now.
@@ -178,118 +182,195 @@ impl Unilateral {
     }
 
     /// Turns the linear step `u_next` (`K̂⁻¹·r` with every contact closed) into the step with
-    /// the contacts that are open at its end; `c_hist = a1·u + a4·v + a5·a` is the damper
-    /// history of the step, `road` the road `(r̄, dr̄/dt)` under each axle at its end.
+    /// unilateral contacts; `c_hist = a1·u + a4·v + a5·a` is the damper history of the step,
+    /// `road` the road `(r̄, dr̄/dt)` under each axle at its end.
+    ///
+    /// With `z_i = a_iᵀ·u'` and `e_i` the force contact `i` applies at the step's end less its
+    /// linear (closed, bilateral) force, `u' = y + Σ w_i·e_i` and `z = a_Oᵀ·y + S·e(z)`, solved
+    /// by Newton's method (exact in one pass where no contact switches; none at all where every
+    /// contact stays closed, so that step is the linear one bit for bit). A contact closed at
+    /// both ends has `e = 0`, one open at both `e = −F_lin`; one that opens or closes within the
+    /// step applies the discrete gradient of its spring energy `V = ½k·max(0, δ)²` (see the
+    /// module's documentation), with its damper on when it is closed at the end.
     pub fn correct(&mut self, u_next: &mut [f64], c_hist: &[f64], road: &[(f64, f64)]) {
         let n = self.n;
+        let nc = self.laws.len();
         self.base.copy_from_slice(&u_next[..n]);
-        // β_i and a_iᵀ·y, on the stack.
+        // Per contact, on the stack: β_i, a_iᵀ·y, the road height ρ'_i.
         let mut beta = [0.0; MAX_CONTACTS];
-        let mut ay = [0.0; MAX_CONTACTS];
+        let mut zy = [0.0; MAX_CONTACTS];
+        let mut rho = [0.0; MAX_CONTACTS];
         for (i, law) in self.laws.iter().enumerate() {
-            let (rho, rate) = Self::road_of(law, road);
-            beta[i] = law.stiffness * rho
+            let (height, rate) = Self::road_of(law, road);
+            rho[i] = height;
+            beta[i] = law.stiffness * height
                 + law.damping * rate
                 + law.static_force
                 + law.damping * apply(&law.form, c_hist);
-            ay[i] = apply(&law.form, &self.base);
+            zy[i] = apply(&law.form, &self.base);
         }
-        let mut open = self.open;
-        let mut solved = open;
-        for _ in 0..MAX_PASSES {
-            self.solve_open(open, &beta, &ay, u_next);
-            solved = open;
-            let mut next = 0u32;
-            for (i, law) in self.laws.iter().enumerate() {
-                let (rho, _) = Self::road_of(law, road);
-                let f = law.static_force - law.stiffness * (apply(&law.form, u_next) - rho);
-                if f < 0.0 {
-                    next |= 1 << i;
-                }
+        let mut z = zy;
+        let mut e = [0.0; MAX_CONTACTS];
+        let mut de = [0.0; MAX_CONTACTS];
+        let mut law_of = [Law::Closed; MAX_CONTACTS];
+        let mut jac = [[0.0; MAX_CONTACTS]; MAX_CONTACTS];
+        for pass in 0..MAX_PASSES {
+            // The first pass assumes that no contact switches (a linear solve from `y`, exact
+            // when that holds, as it does in most steps); the next follow the laws at the iterate.
+            let mut any = false;
+            let mut settled = true;
+            for i in 0..nc {
+                let law = &self.laws[i];
+                let spring = law.static_force - law.stiffness * (z[i] - rho[i]);
+                let (start, lin) = (self.spring_end[i], beta[i] - self.d[i] * z[i]);
+                let actual = Law::of(start, spring);
+                law_of[i] = if pass == 0 {
+                    Law::of(start, start)
+                } else {
+                    actual
+                };
+                settled &= law_of[i] == actual;
+                (e[i], de[i]) = law_of[i].excess(start, spring, lin, law.stiffness, self.d[i]);
+                any |= law_of[i] != Law::Closed;
             }
-            if next == open {
+            if !any && settled {
                 break;
             }
-            open = next;
+            // R = z − z_y − S·e and J = I − S·diag(de): Newton's step J·Δ = −R. A closed
+            // contact has de = 0, so only the others, A, are coupled: J_AA·Δ_A = −R_A, and a
+            // closed one follows, Δ_i = −R_i + Σ_{j∈A} S_ij·de_j·Δ_j.
+            let mut active = [0usize; MAX_CONTACTS];
+            let mut m = 0;
+            for i in (0..nc).filter(|&i| law_of[i] != Law::Closed) {
+                active[m] = i;
+                m += 1;
+            }
+            let mut residual = [0.0; MAX_CONTACTS];
+            let mut converged = true;
+            for i in 0..nc {
+                let row = &self.s[i * nc..(i + 1) * nc];
+                let r = z[i] - zy[i] - active[..m].iter().map(|&j| row[j] * e[j]).sum::<f64>();
+                residual[i] = r;
+                let scale = z[i].abs() + self.laws[i].static_force / self.laws[i].stiffness;
+                converged &= r.abs() <= 1e-13 * scale;
+            }
+            if converged && settled {
+                break;
+            }
+            let mut rhs = [0.0; MAX_CONTACTS];
+            for (r, &i) in active[..m].iter().enumerate() {
+                let row = &self.s[i * nc..(i + 1) * nc];
+                for (c, &j) in active[..m].iter().enumerate() {
+                    jac[r][c] = -row[j] * de[j];
+                }
+                jac[r][r] += 1.0;
+                rhs[r] = -residual[i];
+            }
+            solve_dense(&mut jac, &mut rhs, m);
+            let mut step = [0.0; MAX_CONTACTS];
+            for (r, &i) in active[..m].iter().enumerate() {
+                step[i] = rhs[r];
+            }
+            for i in 0..nc {
+                if law_of[i] == Law::Closed {
+                    let row = &self.s[i * nc..(i + 1) * nc];
+                    step[i] = -residual[i]
+                        + active[..m]
+                            .iter()
+                            .map(|&j| row[j] * de[j] * step[j])
+                            .sum::<f64>();
+                }
+                z[i] += step[i];
+            }
+            // A pass whose laws are all linear solved its system exactly: if the laws at the new
+            // iterate are the same, it is the answer (the usual step ends here, after one solve).
+            let linear = law_of[..nc]
+                .iter()
+                .all(|l| matches!(l, Law::Closed | Law::Open));
+            if linear
+                && (0..nc).all(|i| {
+                    let law = &self.laws[i];
+                    let spring = law.static_force - law.stiffness * (z[i] - rho[i]);
+                    Law::of(self.spring_end[i], spring) == law_of[i]
+                })
+            {
+                break;
+            }
         }
-        // `u_next` is the step of the last set solved for (the settled one, unless the passes ran
-        // out).
-        self.open = solved;
+        // Each contact's excess at the solution (the last pass may have moved `z` since it was
+        // evaluated).
+        for i in 0..nc {
+            let law = &self.laws[i];
+            let spring = law.static_force - law.stiffness * (z[i] - rho[i]);
+            let lin = beta[i] - self.d[i] * z[i];
+            e[i] = law_of[i]
+                .excess(self.spring_end[i], spring, lin, law.stiffness, self.d[i])
+                .0;
+        }
+        // u' = y + Σ w_i·e_i, the open set, the start of the next step, and the jumps.
+        let mut open = 0u32;
+        self.jumped = false;
+        for i in 0..nc {
+            let law = &self.laws[i];
+            if e[i] != 0.0 {
+                for (ui, wi) in u_next[..n].iter_mut().zip(&self.w[i * n..(i + 1) * n]) {
+                    *ui += e[i] * wi;
+                }
+            }
+            let spring = law.static_force - law.stiffness * (z[i] - rho[i]);
+            if spring < 0.0 {
+                open |= 1 << i;
+            }
+            self.jump[i] = law_of[i].jump(self.spring_end[i], spring);
+            self.jumped |= self.jump[i] != 0.0;
+            self.spring_end[i] = spring;
+        }
+        self.open = open;
     }
 
-    /// `u = y + Σ_{j∈O} w_j·(x_j − β_j)` for open set `open`.
-    fn solve_open(
-        &self,
-        open: u32,
-        beta: &[f64; MAX_CONTACTS],
-        ay: &[f64; MAX_CONTACTS],
-        u: &mut [f64],
-    ) {
-        let n = self.n;
-        u[..n].copy_from_slice(&self.base);
-        if open == 0 {
+    /// The true force of each contact at the step's end less the one the step applied, N: the
+    /// discrete gradient's virtual end force of a contact that switched, 0 for the others.
+    pub fn jump(&self, i: usize) -> f64 {
+        self.jump[i]
+    }
+
+    /// Makes the acceleration at the step's end the true one, `M·a = f` with each switched
+    /// contact's true force instead of the virtual one its step applied (`a += Σ M⁻¹a_i·Δ_i`),
+    /// so that the next step starts from the equation of motion and keeps its energy balance.
+    pub fn fix_acceleration(&self, a: &mut [f64]) {
+        if !self.jumped {
             return;
         }
-        let nc = self.laws.len();
-        let mut list = [0usize; MAX_CONTACTS];
-        let mut m = 0;
-        for (i, slot) in (0..nc).filter(|i| open & (1 << i) != 0).zip(0..) {
-            list[slot] = i;
-            m += 1;
-        }
-        // Q·x = b with Q = D⁻¹ − S_OO, b = a_Oᵀ·y − S_OO·β_O; Gaussian elimination with partial
-        // pivoting on the stack (Q is symmetric positive definite, at most MAX_CONTACTS²).
-        let mut q = [[0.0; MAX_CONTACTS]; MAX_CONTACTS];
-        let mut b = [0.0; MAX_CONTACTS];
-        for r in 0..m {
-            let i = list[r];
-            b[r] = ay[i];
-            for c in 0..m {
-                let j = list[c];
-                let sij = self.s[i * nc + j];
-                q[r][c] = -sij;
-                b[r] -= sij * beta[j];
-            }
-            q[r][r] += 1.0 / self.d[i];
-        }
-        for col in 0..m {
-            let pivot = (col..m)
-                .max_by(|&x, &y| q[x][col].abs().total_cmp(&q[y][col].abs()))
-                .unwrap_or(col);
-            q.swap(col, pivot);
-            b.swap(col, pivot);
-            let p = q[col][col];
-            let pivot_row = q[col];
-            for r in col + 1..m {
-                let f = q[r][col] / p;
-                for (qc, pc) in q[r][col..m].iter_mut().zip(&pivot_row[col..m]) {
-                    *qc -= f * pc;
+        let n = self.n;
+        for (i, &jump) in self.jump.iter().enumerate() {
+            if jump != 0.0 {
+                for (ai, mi) in a[..n].iter_mut().zip(&self.m_inv_a[i * n..(i + 1) * n]) {
+                    *ai += jump * mi;
                 }
-                b[r] -= f * b[col];
-            }
-        }
-        let mut x = [0.0; MAX_CONTACTS];
-        for r in (0..m).rev() {
-            let mut acc = b[r];
-            for c in r + 1..m {
-                acc -= q[r][c] * x[c];
-            }
-            x[r] = acc / q[r][r];
-        }
-        for r in 0..m {
-            let j = list[r];
-            let coef = x[r] - beta[j];
-            for (ui, wj) in u[..n].iter_mut().zip(&self.w[j * n..(j + 1) * n]) {
-                *ui += coef * wj;
             }
         }
     }
 
-    /// Records the step that ended at `time` (of length `dt`): each contact's spring force
-    /// `spring` and total compression `total` (static + dynamic) there.
-    pub fn record(&mut self, time: f64, dt: f64, spring: &[f64], total: &[f64]) {
+    /// Takes each contact's spring force now (N, negative when open) as the state the next step
+    /// starts from, e.g. after the motion was replaced; opens the contacts whose spring pulls.
+    pub fn set_spring_forces(&mut self, spring: &[f64]) {
+        self.open = 0;
+        for (i, &f) in spring.iter().enumerate() {
+            self.spring_end[i] = f;
+            if f < 0.0 {
+                self.open |= 1 << i;
+            }
+        }
+        self.spring.copy_from_slice(&self.spring_end);
+        self.jump.fill(0.0);
+        self.jumped = false;
+    }
+
+    /// Records the step that ended at `time` (of length `dt`), with each contact's total
+    /// compression `total` (static + dynamic) there.
+    pub fn record(&mut self, time: f64, dt: f64, total: &[f64]) {
         for (i, e) in self.events.iter_mut().enumerate() {
-            let (before, now) = (self.spring[i], spring[i]);
+            let (before, now) = (self.spring[i], self.spring_end[i]);
             // When the spring force passed zero within the step, by linear interpolation.
             let crossing = || {
                 let s = before / (before - now);
@@ -333,6 +414,108 @@ impl Unilateral {
     }
 }
 
+/// How a contact's force over a step follows from its spring force at the step's start and end.
+#[derive(Clone, Copy, Debug, PartialEq)]
+enum Law {
+    /// Closed at both ends: the linear force.
+    Closed,
+    /// Open at both ends: no force.
+    Open,
+    /// Closed at the start, open at the end.
+    Opening,
+    /// Open at the start, closed at the end.
+    Closing,
+}
+
+impl Law {
+    /// Which, for spring force `start` at the step's start and `end` at its end (negative:
+    /// open).
+    fn of(start: f64, end: f64) -> Self {
+        match (start < 0.0, end < 0.0) {
+            (false, false) => Self::Closed,
+            (true, true) => Self::Open,
+            (false, true) => Self::Opening,
+            (true, false) => Self::Closing,
+        }
+    }
+
+    /// The discrete gradient's virtual spring force at the step's end, `2·F̄ − F_start` with
+    /// `F̄ = (V(δ') − V(δ))/(δ' − δ)` written in spring forces `f = k·δ`, for a switching
+    /// contact; and its derivative with respect to the end spring force.
+    fn virtual_spring(self, start: f64, end: f64) -> (f64, f64) {
+        match self {
+            // F̄ = ½f²/(f − f'), F* = f·f'/(f − f').
+            Self::Opening => {
+                let gap = start - end;
+                (start * end / gap, start * start / (gap * gap))
+            }
+            // F̄ = ½f'²/(f' − f), F* = f'²/(f' − f) (nothing pushed at the start).
+            Self::Closing => {
+                let gap = end - start;
+                (end * end / gap, end * (end - 2.0 * start) / (gap * gap))
+            }
+            Self::Closed => (end, 1.0),
+            Self::Open => (0.0, 0.0),
+        }
+    }
+
+    /// `e`, the force applied at the step's end less the linear force `lin = β − d·z`, and its
+    /// derivative with respect to `z = aᵀ·u'` (`∂f'/∂z = −k`, `∂lin/∂z = −d`), for spring
+    /// forces `start` and `end`.
+    fn excess(self, start: f64, end: f64, lin: f64, k: f64, d: f64) -> (f64, f64) {
+        match self {
+            Self::Closed => (0.0, 0.0),
+            Self::Open => (-lin, d),
+            // Open at the end: the virtual spring force alone, no damper.
+            Self::Opening => {
+                let (f, df) = self.virtual_spring(start, end);
+                (f - lin, d - k * df)
+            }
+            // Closed at the end: the virtual spring force and the damper's linear force.
+            Self::Closing => {
+                let (f, df) = self.virtual_spring(start, end);
+                (f - end, k * (1.0 - df))
+            }
+        }
+    }
+
+    /// The true spring force at the step's end less the virtual one applied.
+    fn jump(self, start: f64, end: f64) -> f64 {
+        match self {
+            Self::Closed | Self::Open => 0.0,
+            Self::Opening | Self::Closing => end.max(0.0) - self.virtual_spring(start, end).0,
+        }
+    }
+}
+
+/// Solves `a·x = b` in place (`b` becomes `x`) for the leading `m × m` block, by Gaussian
+/// elimination with partial pivoting.
+fn solve_dense(a: &mut [[f64; MAX_CONTACTS]; MAX_CONTACTS], b: &mut [f64; MAX_CONTACTS], m: usize) {
+    for col in 0..m {
+        let pivot = (col..m)
+            .max_by(|&x, &y| a[x][col].abs().total_cmp(&a[y][col].abs()))
+            .unwrap_or(col);
+        a.swap(col, pivot);
+        b.swap(col, pivot);
+        let p = a[col][col];
+        let pivot_row = a[col];
+        for r in col + 1..m {
+            let f = a[r][col] / p;
+            for (qc, pc) in a[r][col..m].iter_mut().zip(&pivot_row[col..m]) {
+                *qc -= f * pc;
+            }
+            b[r] -= f * b[col];
+        }
+    }
+    for r in (0..m).rev() {
+        let mut acc = b[r];
+        for c in r + 1..m {
+            acc -= a[r][c] * b[c];
+        }
+        b[r] = acc / a[r][r];
+    }
+}
+
 #[cfg(test)]
 mod tests {
     #![allow(clippy::unwrap_used, clippy::expect_used)]
@@ -360,7 +543,7 @@ mod tests {
             static_force: m * g,
             axle: None,
         };
-        let mut uni = Unilateral::new(vec![law], 1, a1, |a| vec![a[0] / k_hat]);
+        let mut uni = Unilateral::new(vec![law], 1, a1, |a| vec![a[0] / k_hat], |a| vec![a[0] / m]);
         let (mut u, mut v, mut a) = (0.0, v0, 0.0);
         // Start at equilibrium moving up: the contact balances at rest, so the start's
         // acceleration is that of the spring and damper.
@@ -375,11 +558,14 @@ mod tests {
             v += dt / 2.0 * (a + a_new);
             a = a_new;
             u = next[0];
+            let mut fixed = [a];
+            uni.fix_acceleration(&mut fixed);
+            a = fixed[0];
             let t = step as f64 * dt;
             let open = uni.is_open(0);
             let spring = m * g - k * u;
             let total = if open { 0.0 } else { spring - c * v };
-            uni.record(t, dt, &[spring], &[total]);
+            uni.record(t, dt, &[total]);
             if open != was_open {
                 changes.push((t, v, open));
                 was_open = open;
@@ -450,7 +636,7 @@ mod tests {
             static_force: m * g,
             axle: None,
         };
-        let mut uni = Unilateral::new(vec![law], 1, a1, |a| vec![a[0] / k_hat]);
+        let mut uni = Unilateral::new(vec![law], 1, a1, |a| vec![a[0] / k_hat], |a| vec![a[0] / m]);
         let (mut u, mut v, mut a) = (0.0, 2.0, 0.0);
         let e0 = energy(u, v);
         let mut worst: f64 = 0.0;
@@ -462,12 +648,15 @@ mod tests {
             v += dt / 2.0 * (a + a_new);
             a = a_new;
             u = next[0];
+            let mut fixed = [a];
+            uni.fix_acceleration(&mut fixed);
+            a = fixed[0];
             let spring = m * g - k * u;
-            uni.record(step as f64 * dt, dt, &[spring], &[spring.max(0.0)]);
+            uni.record(step as f64 * dt, dt, &[spring.max(0.0)]);
             worst = worst.max((energy(u, v) - e0).abs() / e0);
         }
         assert!(uni.events()[0].lift_offs >= 3);
-        assert!(worst < 1e-5, "largest energy error {worst:e} of the total");
+        assert!(worst < 1e-7, "largest energy error {worst:e} of the total");
     }
 
     /// Damped, fast against gravity (`v ≫ δ·ω`): contact for `π/ω_d` and a rebound velocity
