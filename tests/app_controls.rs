@@ -53,6 +53,39 @@ fn brace_slider_sets_both_braces_and_can_set_them_apart() {
     );
 }
 
+/// The straps switch puts two straps on, at the default pretension; the slider sets every
+/// strap's pretension; the braces then carry the pull, and the link holds the straps.
+#[test]
+fn straps_switch_and_pretension() {
+    let mut h = harness(BeamrideApp::new(State::default()));
+    h.get_by_label("tie-down straps").click();
+    h.run_steps(2);
+    let straps = h.state().live.scenario().straps.clone();
+    assert_eq!(straps.len(), 2);
+    assert!(straps.iter().all(|s| s.pretension == 5e3));
+    h.get_by_role_and_label(Role::Slider, "strap pretension [kN]")
+        .set_value_accesskit(12.0);
+    h.run_steps(2);
+    let app = h.state();
+    assert!(
+        app.live
+            .scenario()
+            .straps
+            .iter()
+            .all(|s| (s.pretension - 12e3).abs() < 1e-6)
+    );
+    // The braces carry the beam's weight and both pulls.
+    let s = app.live.scenario();
+    let weight = s.beam.mass_per_length * beamride::physics::GRAVITY * s.beam.length;
+    let braces: f64 = app.live.model().statics.brace_loads.iter().sum();
+    assert!((braces - weight - 24e3).abs() < 1e-6 * weight, "{braces}");
+    let link = beamride::app::fragment::to_fragment(&app.state);
+    assert!(link.contains("straps.1.pretension=12000"), "{link}");
+    h.get_by_label("tie-down straps").click();
+    h.run_steps(2);
+    assert!(h.state().live.scenario().straps.is_empty());
+}
+
 #[test]
 fn contact_elements_and_reset_to_paper() {
     let mut h = harness(BeamrideApp::new(State::default()));

@@ -514,3 +514,64 @@ fn rare_lift_offs_come_as_often_as_the_linear_model_predicts() {
         "{nonlinear:?}: {aftershocks}"
     );
 }
+
+/// Two straps on grade D with separating contacts, in the app: each strap is drawn from the bed
+/// over the beam's top at its point, and landings flash exactly where a
+/// wheel meets the road, a brace the beam or a strap the beam's top, and fade.
+#[test]
+fn the_scene_draws_the_straps_and_flashes_the_landings() {
+    use beamride::app::{BeamrideApp, state::State};
+    let mut scenario = rough();
+    scenario.run.nonlinear = true;
+    scenario.straps = vec![strap(1.0, 2e3), strap(7.66, 2e3)];
+    let state = State {
+        scenario,
+        ..State::default()
+    };
+    let mut h = common::harness_of_size(BeamrideApp::new(state), 1600.0, 1000.0);
+    let (mut flashes, mut bright) = (0usize, 0.0f32);
+    for _ in 0..400 {
+        h.run_steps(1);
+        let drawn = h.state().scene().drawn().clone();
+        assert_eq!(drawn.straps.len(), 2);
+        // The beam's underside at screen x, by linear interpolation of the drawn polyline.
+        let underside = |x: f32| {
+            let b = &drawn.beam;
+            let k = b
+                .windows(2)
+                .position(|p| p[0].x <= x && x <= p[1].x)
+                .unwrap();
+            let (p, q) = (b[k], b[k + 1]);
+            p.y + (q.y - p.y) * (x - p.x) / (q.x - p.x)
+        };
+        // (Its foot on the bed is not tested against the beam: with the rigid motion
+        // exaggerated, a beam pitching on its rear brace swings its overhang through the drawn
+        // bed.)
+        for &(_, over) in &drawn.straps {
+            assert!(
+                over.y < underside(over.x) - 1.0,
+                "a strap crosses the beam's top: {over:?}"
+            );
+        }
+        let anchors: Vec<egui::Pos2> = drawn
+            .wheels
+            .iter()
+            .map(|w| w.2)
+            .chain(drawn.brace_tops.iter().copied())
+            .chain(drawn.straps.iter().map(|s| s.1))
+            .collect();
+        for &(at, strength) in &drawn.flashes {
+            assert!(strength > 0.0 && strength <= 1.0);
+            assert!(
+                anchors.iter().any(|a| a.distance(at) < 1e-3),
+                "a flash at {at:?} is at no contact"
+            );
+            bright = bright.max(strength);
+        }
+        flashes += drawn.flashes.len();
+    }
+    assert!(
+        flashes > 0 && bright > 0.5,
+        "landings flash: {flashes}, {bright}"
+    );
+}

@@ -3,7 +3,7 @@
 
 use egui::{Slider, Ui};
 
-use crate::physics::{ContactModel, MAX_ELEMENTS, Obstacle, RoadClass, Scenario};
+use crate::physics::{ContactModel, MAX_ELEMENTS, Obstacle, RoadClass, Scenario, studies};
 
 use super::bending::{BENDING_RANGE, BENDING_TARGET};
 use super::live::Live;
@@ -14,6 +14,11 @@ use super::sweep::{SPEED_RANGE, STIFFNESS_RANGE};
 pub const MAX_CONTACT_LENGTH: f64 = 0.5;
 /// Most elements the slider offers (the scenario allows up to [`MAX_ELEMENTS`]).
 pub const SLIDER_ELEMENTS: usize = 32;
+
+/// Pretension of the straps the "tie-down straps" switch puts on, N.
+pub const STRAP_PRETENSION: f64 = 5e3;
+/// Largest strap pretension the slider offers, N.
+pub const MAX_STRAP_PRETENSION: f64 = 20e3;
 
 /// What the controls ask of the app besides scenario edits.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
@@ -66,7 +71,10 @@ impl Controls {
             .show(ui, |ui| drive_ui(ui, &mut state.scenario));
         egui::CollapsingHeader::new("Braces")
             .default_open(true)
-            .show(ui, |ui| braces_ui(ui, state));
+            .show(ui, |ui| {
+                braces_ui(ui, state);
+                straps_ui(ui, &mut state.scenario);
+            });
         egui::CollapsingHeader::new("Beam")
             .default_open(true)
             .show(ui, |ui| beam_ui(ui, &mut state.scenario));
@@ -249,6 +257,50 @@ fn braces_ui(ui: &mut Ui, state: &mut State) {
             .changed()
         {
             s.set_brace_stiffness(k);
+        }
+    }
+}
+
+/// Tie-down straps: two over the beam (the strap-pretension study's), and one pretension for
+/// every strap the scenario has.
+fn straps_ui(ui: &mut Ui, s: &mut Scenario) {
+    let mut strapped = !s.straps.is_empty();
+    if ui
+        .checkbox(&mut strapped, "tie-down straps")
+        .on_hover_text(
+            "Two straps over the beam, one 1 m in from each end, tying it down to the bed \
+             (5e5 N/m webbing). A strap pulls but never pushes: with separating contacts it \
+             goes slack when the beam presses down, and holds the beam on its braces when it \
+             would lift off",
+        )
+        .changed()
+    {
+        s.straps = if strapped {
+            let mut straps = studies::default_straps(s);
+            for strap in &mut straps {
+                strap.pretension = STRAP_PRETENSION;
+            }
+            straps
+        } else {
+            Vec::new()
+        };
+    }
+    if let Some(first) = s.straps.first() {
+        let mut kn = 1e-3 * first.pretension;
+        if ui
+            .add(
+                Slider::new(&mut kn, 0.0..=1e-3 * MAX_STRAP_PRETENSION)
+                    .text("strap pretension [kN]")
+                    .fixed_decimals(1),
+            )
+            .on_hover_text(
+                "Each strap's tension at rest; the braces carry it on top of the beam's weight",
+            )
+            .changed()
+        {
+            for strap in &mut s.straps {
+                strap.pretension = 1e3 * kn;
+            }
         }
     }
 }

@@ -262,6 +262,29 @@ pub fn brace_colour(load: f64, statics: f64) -> Color32 {
     Color32::from_rgb(c(0), c(1), c(2))
 }
 
+/// The colour of a taut tie-down strap (the orange of cargo webbing).
+pub const STRAP: Color32 = Color32::from_rgb(225, 120, 20);
+
+/// A landing's flash at `at`: a yellow ring that widens and fades as `strength` falls from 1.
+fn impact_flash(painter: &Painter, at: Pos2, strength: f32, px_per_m: f32) {
+    if strength <= 0.0 {
+        return;
+    }
+    let s = strength.clamp(0.0, 1.0);
+    let radius = (0.12 + 0.25 * (1.0 - s)) * px_per_m;
+    let alpha = (255.0 * s).round() as u8;
+    painter.circle_filled(
+        at,
+        radius,
+        Color32::from_rgba_unmultiplied(255, 220, 60, alpha / 3),
+    );
+    painter.circle_stroke(
+        at,
+        radius,
+        Stroke::new(3.0, Color32::from_rgba_unmultiplied(255, 190, 0, alpha)),
+    );
+}
+
 /// The colour of a tyre off the road or a brace in tension.
 pub const TENSION: Color32 = Color32::from_rgb(230, 40, 40);
 
@@ -286,6 +309,12 @@ pub struct Pose<'a> {
     /// empty for the linear model. A wheel then sits on the road and lifts off by its gap, and
     /// an open brace stands short of the beam by it.
     pub gaps: Vec<f64>,
+    /// Each strap's tension (static + dynamic, N) and whether it is slack, in the scenario's
+    /// order (missing: at its pretension, taut).
+    pub straps: Vec<(f64, bool)>,
+    /// How brightly each contact (tyres front first, then braces, then straps) flashes for a
+    /// landing just now, 0 to 1.
+    pub flash: Vec<f32>,
 }
 
 impl Pose<'_> {
@@ -299,6 +328,8 @@ impl Pose<'_> {
             brace_load: Vec::new(),
             moment: None,
             gaps: Vec::new(),
+            straps: Vec::new(),
+            flash: Vec::new(),
         }
     }
 }
@@ -315,6 +346,10 @@ pub struct Drawn {
     pub brace_tops: Vec<Pos2>,
     /// Each wheel, front first: its centre, its radius and the road point under it.
     pub wheels: Vec<(Pos2, f32, Pos2)>,
+    /// Each strap: where it is anchored to the bed and where it crosses the beam's top.
+    pub straps: Vec<(Pos2, Pos2)>,
+    /// Each landing's flash: where, and how bright (0 to 1).
+    pub flashes: Vec<(Pos2, f32)>,
 }
 
 /// A text to place in a drawing: where it may go, in order of preference (a point and the
@@ -571,6 +606,8 @@ pub fn vehicle(
         braces: Vec::with_capacity(structure.braces.len()),
         brace_tops: Vec::with_capacity(structure.braces.len()),
         wheels,
+        straps: Vec::with_capacity(structure.straps.len()),
+        flashes: Vec::new(),
     };
     painter.add(Shape::line(top, edge));
     painter.add(Shape::line(bottom, edge));
@@ -636,6 +673,53 @@ pub fn vehicle(
                 ),
             ],
         });
+    }
+
+    // Straps: webbing from the bed up and over the beam's top, drawn over the beam; a slack
+    // strap dashed and grey.
+    for (j, s) in structure.straps.iter().enumerate() {
+        let xs = s.strap.beam_position;
+        let foot = to(s.body_offset, BODY_TOP + body_at(s.body_offset));
+        let over = to(xs + offset, beam_y(xs) + BEAM_DEPTH);
+        let slack = pose.straps.get(j).is_some_and(|&(_, slack)| slack);
+        let colour = if slack {
+            Color32::from_gray(150)
+        } else {
+            STRAP
+        };
+        if slack {
+            painter.extend(Shape::dashed_line(
+                &[foot, over],
+                Stroke::new(2.0, colour),
+                5.0,
+                4.0,
+            ));
+        } else {
+            painter.line_segment([foot, over], Stroke::new(3.0, colour));
+        }
+        let cap = vec2(0.07 * px_per_m, 0.0);
+        painter.line_segment([over - cap, over + cap], Stroke::new(3.0, colour));
+        painter.circle_filled(foot, 3.0, colour);
+        drawn.straps.push((foot, over));
+    }
+
+    // Landings flash where the contact met: under the wheel, at the brace's top, over a strap.
+    let na = structure.axle_count();
+    let nb = structure.braces.len();
+    for (i, &strength) in pose.flash.iter().enumerate() {
+        let at = if i < na {
+            drawn.wheels.get(i).map(|w| w.2)
+        } else if i < na + nb {
+            drawn.brace_tops.get(i - na).copied()
+        } else {
+            drawn.straps.get(i - na - nb).map(|s| s.1)
+        };
+        if let Some(at) = at
+            && strength > 0.0
+        {
+            impact_flash(painter, at, strength, px_per_m);
+            drawn.flashes.push((at, strength));
+        }
     }
 
     // Observation points.

@@ -230,7 +230,14 @@ pub struct Live {
     accumulator: f64,
     history_every: u64,
     steps_since_sample: u64,
+    /// With separating contacts: each contact open after the last step, and when it last
+    /// landed (simulated time, s).
+    was_open: Vec<bool>,
+    landed_at: Vec<f64>,
 }
+
+/// How long a landing flashes in the scene, simulated s (slowed with the playback).
+const FLASH: f64 = 0.3;
 
 fn psd_curves(model: &Model, solver: &SpectralSolver) -> PsdCurves {
     let input = &model.input;
@@ -306,6 +313,8 @@ impl Live {
             restart: None,
             accumulator: 0.0,
             history_every: history_every(dt),
+            was_open: Vec::new(),
+            landed_at: Vec::new(),
             steps_since_sample: 0,
         })
     }
@@ -461,6 +470,18 @@ impl Live {
 
     fn step(&mut self) {
         self.sim.step(&self.road);
+        if let Some(events) = self.sim.contact_events() {
+            let n = events.len();
+            self.was_open.resize(n, false);
+            self.landed_at.resize(n, f64::NEG_INFINITY);
+            for i in 0..n {
+                let open = self.sim.contact_open(i);
+                if self.was_open[i] && !open {
+                    self.landed_at[i] = self.sim.time();
+                }
+                self.was_open[i] = open;
+            }
+        }
         for ((value, stats), channel) in self
             .values
             .iter_mut()
@@ -620,6 +641,47 @@ impl Live {
         }
         let n = self.sim.tyre_forces().len() + self.sim.brace_forces().len();
         (0..n).map(|i| self.sim.contact_gap(i)).collect()
+    }
+
+    /// With separating contacts, how brightly each contact (tyres, braces, straps) flashes for
+    /// a landing in the last [`FLASH`] s of simulated time, 0 to 1; empty otherwise.
+    pub fn landing_flash(&self) -> Vec<f32> {
+        if !self.sim.is_unilateral() {
+            return Vec::new();
+        }
+        let now = self.sim.time();
+        self.landed_at
+            .iter()
+            .map(|&t| {
+                let age = now - t;
+                if (0.0..FLASH).contains(&age) {
+                    (1.0 - age / FLASH) as f32
+                } else {
+                    0.0
+                }
+            })
+            .collect()
+    }
+
+    /// Each strap's tension (static + dynamic, N) and whether it is slack (open in a run with
+    /// separating contacts; pushing, in the linear model).
+    pub fn strap_states(&self) -> Vec<(f64, bool)> {
+        let first = self.sim.tyre_forces().len() + self.sim.brace_forces().len();
+        let unilateral = self.sim.is_unilateral();
+        self.sim
+            .static_strap_loads()
+            .iter()
+            .zip(self.sim.strap_forces())
+            .enumerate()
+            .map(|(j, (s, d))| {
+                let slack = if unilateral {
+                    self.sim.contact_open(first + j)
+                } else {
+                    s + d < 0.0
+                };
+                (s + d, slack)
+            })
+            .collect()
     }
 
     /// Whether each brace (front first) is in tension (slack, for a brace that can only push)

@@ -542,6 +542,8 @@ impl Scene {
                 scale: samples.moment_scale(),
             }),
             gaps: live.contact_gaps(),
+            straps: live.strap_states(),
+            flash: live.landing_flash(),
         };
         let look = Look {
             rigid: ex,
