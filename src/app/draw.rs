@@ -679,7 +679,10 @@ pub fn vehicle(
     // strap dashed and grey.
     for (j, s) in structure.straps.iter().enumerate() {
         let xs = s.strap.beam_position;
-        let foot = to(s.body_offset, BODY_TOP + body_at(s.body_offset));
+        // Down to the deck under its point (the drawn deck, not the model's bed line, which
+        // need not lie under the beam), or to the deck's end if the point overhangs it.
+        let d = (xs + offset).clamp(rear_end, deck_front);
+        let foot = to(d, BODY_TOP + body_at(d));
         let over = to(xs + offset, beam_y(xs) + BEAM_DEPTH);
         let slack = pose.straps.get(j).is_some_and(|&(_, slack)| slack);
         let colour = if slack {
