@@ -16,6 +16,15 @@ fn close(a: f64, b: f64, tol: f64) -> bool {
     (a - b).abs() <= tol * a.abs().max(b.abs()).max(f64::MIN_POSITIVE)
 }
 
+/// Fixes the time step at the one a nonlinear run of `s` picks (finer than a linear run's), so
+/// that the linear and nonlinear runs compared step on the same grid.
+fn same_step_either_way(s: &mut Scenario) {
+    let nonlinear = s.run.nonlinear;
+    s.run.nonlinear = true;
+    s.run.time_step = Some(s.time_step());
+    s.run.nonlinear = nonlinear;
+}
+
 /// On a smooth road at walking pace nothing opens: the nonlinear run equals the linear one to
 /// 1e-12 (bit for bit, in fact: with no contact open the step is the linear step).
 #[test]
@@ -24,6 +33,7 @@ fn with_nothing_separating_the_run_is_the_linear_one() {
     s.road.grade = RoadClass::A;
     s.run.speed = 3.0;
     s.run.duration = 60.0;
+    same_step_either_way(&mut s);
     let linear = newmark_report(&Model::new(&s).unwrap()).unwrap();
     s.run.nonlinear = true;
     let nonlinear = newmark_report(&Model::new(&s).unwrap()).unwrap();
@@ -53,6 +63,7 @@ fn the_linear_twin_is_the_linear_run() {
     let mut s = rough();
     s.run.duration = 30.0;
     s.run.warm_up = 5.0;
+    same_step_either_way(&mut s);
     let linear = newmark_report(&Model::new(&s).unwrap()).unwrap();
     s.run.nonlinear = true;
     let nonlinear = newmark_report(&Model::new(&s).unwrap()).unwrap();

@@ -423,6 +423,12 @@ pub struct Scenario {
 
 /// The paper's time step, s.
 pub const PAPER_TIME_STEP: f64 = 1.0 / 200.0;
+/// Largest automatic time step of a run whose contacts may separate, s. A landing on a stiff
+/// brace lasts a few ms; at the road's 1/200 s its impacts are not resolved and the beam's
+/// acceleration RMS comes out twice the converged value (paper's truck, grade C: 58 m/s² at
+/// 5 ms, 32.5 at 2.5 ms, 29.1–29.6 from 1 ms to 0.25 ms; `docs/model.md` section 15).
+pub const NONLINEAR_TIME_STEP: f64 = 1e-3;
+
 /// Fewest steps per period of the highest road frequency that [`Scenario::time_step`] picks.
 pub const AUTO_STEPS_PER_PERIOD: f64 = 7.0;
 /// Fewest steps per period of the highest road frequency that a user's time step may give:
@@ -478,10 +484,16 @@ impl Scenario {
         self.run.speed * self.road.band_max
     }
 
-    /// The Newmark time step in use, s: the user's, or the automatic choice.
+    /// The Newmark time step in use, s: the user's, or the automatic choice (at most
+    /// [`NONLINEAR_TIME_STEP`] when contacts may separate).
     pub fn time_step(&self) -> f64 {
         self.run.time_step.unwrap_or_else(|| {
-            PAPER_TIME_STEP.min(1.0 / (AUTO_STEPS_PER_PERIOD * self.top_frequency()))
+            let road = PAPER_TIME_STEP.min(1.0 / (AUTO_STEPS_PER_PERIOD * self.top_frequency()));
+            if self.run.nonlinear {
+                road.min(NONLINEAR_TIME_STEP)
+            } else {
+                road
+            }
         })
     }
 
