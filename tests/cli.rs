@@ -10,7 +10,14 @@ use common::{beamride, json};
 /// Runs the binary with `args` plus `--out FILE.csv` and returns the header and the numeric rows
 /// of the CSV it wrote.
 fn csv_output(args: &[&str]) -> (Vec<String>, Vec<Vec<f64>>) {
-    let dir = std::env::temp_dir().join(format!("beamride-cli-{}-{}", args[0], std::process::id()));
+    // One directory per call: tests of the same command run in parallel.
+    static CALLS: std::sync::atomic::AtomicUsize = std::sync::atomic::AtomicUsize::new(0);
+    let call = CALLS.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
+    let dir = std::env::temp_dir().join(format!(
+        "beamride-cli-{}-{}-{call}",
+        args[0],
+        std::process::id()
+    ));
     std::fs::create_dir_all(&dir).unwrap();
     let path = dir.join("out.csv");
     let mut all = args.to_vec();
@@ -146,6 +153,76 @@ fn simulate_writes_one_row_per_step() {
         worst < 0.2 * scale,
         "rear road lag mismatch {worst} vs {scale}"
     );
+}
+
+/// `simulate --nonlinear` runs the contacts that push but never pull: its columns give each
+/// contact's total force and gap, a brace or tyre never pulls, a strap never pushes, an open
+/// contact carries nothing and a closed one has no gap.
+#[test]
+fn simulate_nonlinear_writes_contact_forces_and_gaps() {
+    let (header, rows) = csv_output(&[
+        "simulate",
+        "--nonlinear",
+        "--grade",
+        "D",
+        "--speed",
+        "20",
+        "--brace-stiffness",
+        "3e7",
+        "--strap",
+        "1,5e5,2000",
+        "--duration",
+        "5",
+    ]);
+    let col = |name: &str| header.iter().position(|h| h == name).unwrap();
+    let mut opened = 0;
+    for name in ["tyre1", "tyre2", "brace1", "brace2", "strap1"] {
+        let (force, gap) = (
+            col(&format!("{name}_force_n")),
+            col(&format!("{name}_gap_m")),
+        );
+        for r in &rows {
+            // A tyre's damper may pull a little as it leaves the road (Kelvin–Voigt).
+            assert!(
+                r[force] >= -5e4 * f64::from(name.starts_with("tyre")),
+                "{name}: {r:?}"
+            );
+            assert!(r[gap] >= 0.0);
+            if r[gap] > 0.0 {
+                opened += 1;
+                assert_eq!(r[force], 0.0, "{name} open yet carrying force");
+            }
+        }
+    }
+    assert!(opened > 100, "the rough road opens contacts: {opened}");
+}
+
+/// `trip --nonlinear` adds a time run's contacts, whose trip counts are their hourly rates
+/// times the trip's hours; without it there are none.
+#[test]
+fn trip_nonlinear_reports_the_contacts() {
+    let b = json(&[
+        "trip",
+        "--json",
+        "--nonlinear",
+        "--grade",
+        "D",
+        "--duration",
+        "20",
+    ]);
+    let contacts = b["contacts"].as_array().unwrap();
+    assert_eq!(contacts.len(), 4);
+    assert!(
+        contacts
+            .iter()
+            .any(|c| c["lift_offs"].as_u64().unwrap() > 0)
+    );
+    for c in contacts {
+        let per_hour = c["lift_offs_per_hour"].as_f64().unwrap();
+        let counted = c["lift_offs"].as_f64().unwrap();
+        assert!((per_hour - counted * 3600.0 / 20.0).abs() < 1e-6 * per_hour.max(1.0));
+    }
+    assert!(json(&["trip", "--json"])["contacts"].is_null());
 }
 
 #[test]

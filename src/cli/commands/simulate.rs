@@ -37,6 +37,7 @@ pub fn run(a: &SimulateArgs) -> anyhow::Result<()> {
         &road,
         grid.start_position(s.run.speed),
     )?;
+    sim.set_unilateral(&model.structure, s.run.nonlinear);
     for _ in 0..grid.warm_steps {
         sim.step(&road);
     }
@@ -77,6 +78,14 @@ pub fn run(a: &SimulateArgs) -> anyhow::Result<()> {
             c.quantity.unit_key()
         ));
     }
+    // Each contact's total force (static + dynamic: a tyre's load, a brace's compression, a
+    // strap's tension), and with separating contacts its gap.
+    let contacts = sim.tyre_forces().len() + sim.brace_forces().len() + sim.strap_forces().len();
+    let key = |i: usize| sim.contact_name(i).replace(' ', "");
+    header.extend((0..contacts).map(|i| format!("{}_force_n", key(i))));
+    if s.run.nonlinear {
+        header.extend((0..contacts).map(|i| format!("{}_gap_m", key(i))));
+    }
     w.write_record(&header)?;
     let mut row: Vec<String> = Vec::with_capacity(header.len());
     let mut peaks = Peaks::new(&model);
@@ -96,6 +105,18 @@ pub fn run(a: &SimulateArgs) -> anyhow::Result<()> {
                 .iter()
                 .map(|c| format!("{:e}", sim.observe(&c.functional))),
         );
+        let totals = |statics: &[f64], dynamic: &[f64]| -> Vec<f64> {
+            statics.iter().zip(dynamic).map(|(s, d)| s + d).collect()
+        };
+        let forces = [
+            totals(sim.static_tyre_loads(), sim.tyre_forces()),
+            totals(sim.static_brace_loads(), sim.brace_forces()),
+            totals(sim.static_strap_loads(), sim.strap_forces()),
+        ];
+        row.extend(forces.iter().flatten().map(|f| format!("{f:e}")));
+        if s.run.nonlinear {
+            row.extend((0..contacts).map(|i| format!("{:e}", sim.contact_gap(i))));
+        }
         w.write_record(&row)?;
     }
     w.flush()?;

@@ -10,7 +10,7 @@ use clap::Args;
 
 use crate::cli::args::ScenarioArgs;
 use crate::cli::output;
-use crate::physics::{Model, spectral_report};
+use crate::physics::{ContactReport, Model, newmark_report, spectral_report};
 
 /// `beamride trip`.
 #[derive(Debug, Args)]
@@ -35,7 +35,21 @@ pub fn run(a: &TripArgs) -> anyhow::Result<()> {
     output::warn_if_obstacle_ignored(&scenario, crate::physics::Method::Spectral);
     let report = spectral_report(&model)?;
     output::print_warnings(&report);
-    let page = output::trip::trip_page(&scenario, &report);
+    let mut page = output::trip::trip_page(&scenario, &report);
+    // With separating contacts, a time run says how often each contact opens and how hard it
+    // lands; the trip's counts follow from its rates.
+    let contacts = if scenario.run.nonlinear {
+        let run = newmark_report(&model)?;
+        let contacts = run.contacts.unwrap_or_default();
+        page.push_str(&contacts_section(
+            &contacts,
+            scenario.run.duration,
+            scenario.trip_duration(),
+        ));
+        Some(contacts)
+    } else {
+        None
+    };
     if let Some(dir) = &a.out {
         std::fs::create_dir_all(dir).with_context(|| format!("cannot create {}", dir.display()))?;
         let figures = output::trip_figures::write_trip_figures(&model, &report, dir)?;
@@ -60,9 +74,38 @@ pub fn run(a: &TripArgs) -> anyhow::Result<()> {
         return output::print_json(&serde_json::json!({
             "scenario": scenario,
             "trip": report.trip,
+            "contacts": contacts,
             "warnings": report.warnings,
         }));
     }
     output::emit(&page);
     Ok(())
+}
+
+/// The Markdown section of a nonlinear time run's contacts (`record` s of it) over a trip of
+/// `trip` s.
+fn contacts_section(contacts: &[ContactReport], record: f64, trip: f64) -> String {
+    let mut out = format!(
+        "\n## Separating contacts\n\nA Newmark run of {record:.0} s in which the tyres and \
+         braces push but never pull and the straps pull but never push. The trip's lift-offs \
+         are its rate times the trip's {:.2} h; a rattle of bounces counts each bounce.\n\n\
+         | contact | lift-offs per hour | in the trip | open | longest open | largest gap | \
+         peak landing impact | peak force |\n|---|---|---|---|---|---|---|---|\n",
+        trip / 3600.0
+    );
+    for c in contacts {
+        let e = &c.events;
+        out.push_str(&format!(
+            "| {} | {} | {} | {:.2} % | {:.3} s | {:.2} mm | {:.1} kN | {:.1} kN |\n",
+            c.name,
+            crate::physics::three_digits(c.lift_offs_per_hour),
+            crate::physics::three_digits(c.lift_offs_per_hour * trip / 3600.0),
+            100.0 * c.open_fraction,
+            e.longest_open,
+            1e3 * e.largest_gap,
+            1e-3 * e.peak_impact,
+            1e-3 * e.peak_force,
+        ));
+    }
+    out
 }
