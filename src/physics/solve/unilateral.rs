@@ -298,30 +298,29 @@ impl Unilateral {
             }
         }
         // Each contact's excess at the solution (the last pass may have moved `z` since it was
-        // evaluated).
-        for i in 0..nc {
-            let law = &self.laws[i];
-            let spring = law.static_force - law.stiffness * (z[i] - rho[i]);
-            let lin = beta[i] - self.d[i] * z[i];
-            e[i] = law_of[i]
-                .excess(self.spring_end[i], spring, lin, law.stiffness, self.d[i])
-                .0;
-        }
-        // u' = y + Σ w_i·e_i, the open set, the start of the next step, and the jumps.
+        // evaluated), u' = y + Σ w_i·e_i, the open set, the start of the next step, the jumps.
         let mut open = 0u32;
         self.jumped = false;
         for i in 0..nc {
             let law = &self.laws[i];
-            if e[i] != 0.0 {
+            let spring = law.static_force - law.stiffness * (z[i] - rho[i]);
+            let start = self.spring_end[i];
+            let excess = match law_of[i] {
+                Law::Closed => 0.0,
+                l => {
+                    let lin = beta[i] - self.d[i] * z[i];
+                    l.excess(start, spring, lin, law.stiffness, self.d[i]).0
+                }
+            };
+            if excess != 0.0 {
                 for (ui, wi) in u_next[..n].iter_mut().zip(&self.w[i * n..(i + 1) * n]) {
-                    *ui += e[i] * wi;
+                    *ui += excess * wi;
                 }
             }
-            let spring = law.static_force - law.stiffness * (z[i] - rho[i]);
             if spring < 0.0 {
                 open |= 1 << i;
             }
-            self.jump[i] = law_of[i].jump(self.spring_end[i], spring);
+            self.jump[i] = law_of[i].jump(start, spring);
             self.jumped |= self.jump[i] != 0.0;
             self.spring_end[i] = spring;
         }
