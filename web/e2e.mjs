@@ -9,7 +9,7 @@
 // BEAMRIDE_BIN (the native binary, default $CARGO_TARGET_DIR/debug/beamride), CHROMIUM
 // (default /usr/bin/chromium), SCREENSHOT (a PNG path to save the first case's page to).
 import { execFileSync } from "node:child_process";
-import { mkdtempSync, writeFileSync } from "node:fs";
+import { mkdirSync, mkdtempSync, symlinkSync, writeFileSync } from "node:fs";
 import { tmpdir } from "node:os";
 import { join, resolve, dirname } from "node:path";
 import { fileURLToPath } from "node:url";
@@ -172,6 +172,24 @@ try {
     name: "fragment changed in the open page", fragment: "", then: "#speed=30&grade=E&k=5e6",
     expect: (s) => s.run.speed === 30 && s.road.grade === "E" && s.braces.rear.stiffness === 5e6,
   });
+  // A static host serving the built folder under a sub-path (GitHub Pages' /repo/, a
+  // department's /~teacher/beamride/): every URL the page loads is relative.
+  const host = mkdtempSync(join(tmpdir(), "beamride-host-"));
+  mkdirSync(join(host, "courses", "transport"), { recursive: true });
+  symlinkSync(dist, join(host, "courses", "transport", "beamride"), "dir");
+  const subServer = await serve(host, 0);
+  try {
+    await runCase(browser, `http://127.0.0.1:${subServer.address().port}/courses/transport/beamride/`, {
+      name: "served under a sub-path, straps and separating contacts from the link",
+      fragment: "#grade=D&speed=20&run.nonlinear=true&straps.0.beam_position=1&straps.0.stiffness=5e5" +
+        "&straps.0.damping=0&straps.0.pretension=5000&straps.1.beam_position=7.66" +
+        "&straps.1.stiffness=5e5&straps.1.damping=0&straps.1.pretension=5000",
+      expect: (s) => s.run.nonlinear === true && s.straps.length === 2 &&
+        s.straps[1].pretension === 5000,
+    });
+  } finally {
+    subServer.close();
+  }
   const bad = await runCase(browser, base, {
     name: "malformed fragment falls back to the defaults",
     fragment: "#speed=fast&grade=Z",

@@ -78,6 +78,8 @@ pub struct Unilateral {
     s: Vec<f64>,
     /// `k_i + a1·c_i`.
     d: Vec<f64>,
+    /// `F_s,i / k_i`, m: the scale of a contact's elongation for the solve's tolerance.
+    static_gap: Vec<f64>,
     /// Open contacts, bit `i`.
     open: u32,
     /// Spring force of each contact at the last recorded step's end, N (for the event log).
@@ -124,6 +126,7 @@ impl Unilateral {
             }
         }
         let d = laws.iter().map(|l| l.stiffness + a1 * l.damping).collect();
+        let static_gap = laws.iter().map(|l| l.static_force / l.stiffness).collect();
         let spring: Vec<f64> = laws.iter().map(|l| l.static_force).collect();
         Self {
             events: vec![ContactEvents::default(); nc],
@@ -136,6 +139,7 @@ impl Unilateral {
             w,
             s,
             d,
+            static_gap,
             open: 0,
             spring,
             base: vec![0.0; n],
@@ -213,46 +217,57 @@ impl Unilateral {
         let mut e = [0.0; MAX_CONTACTS];
         let mut de = [0.0; MAX_CONTACTS];
         let mut law_of = [Law::Closed; MAX_CONTACTS];
+        // Each contact's spring force at `z` (kept up to date with it, so no loop recomputes it).
+        let mut spring = [0.0; MAX_CONTACTS];
+        for i in 0..nc {
+            let law = &self.laws[i];
+            spring[i] = law.static_force - law.stiffness * (z[i] - rho[i]);
+        }
         let mut jac = [[0.0; MAX_CONTACTS]; MAX_CONTACTS];
+        let mut active = [0usize; MAX_CONTACTS];
         for pass in 0..MAX_PASSES {
             // The first pass assumes that no contact switches (a linear solve from `y`, exact
             // when that holds, as it does in most steps); the next follow the laws at the iterate.
-            let mut any = false;
+            // Only the contacts that are not closed, A, are coupled (a closed one has de = 0).
+            let mut m = 0;
             let mut settled = true;
+            let mut linear = true;
             for i in 0..nc {
-                let law = &self.laws[i];
-                let spring = law.static_force - law.stiffness * (z[i] - rho[i]);
-                let (start, lin) = (self.spring_end[i], beta[i] - self.d[i] * z[i]);
-                let actual = Law::of(start, spring);
-                law_of[i] = if pass == 0 {
+                let start = self.spring_end[i];
+                let actual = Law::of(start, spring[i]);
+                let used = if pass == 0 {
                     Law::of(start, start)
                 } else {
                     actual
                 };
-                settled &= law_of[i] == actual;
-                (e[i], de[i]) = law_of[i].excess(start, spring, lin, law.stiffness, self.d[i]);
-                any |= law_of[i] != Law::Closed;
+                law_of[i] = used;
+                settled &= used == actual;
+                if used == Law::Closed {
+                    (e[i], de[i]) = (0.0, 0.0);
+                } else {
+                    let lin = beta[i] - self.d[i] * z[i];
+                    (e[i], de[i]) =
+                        used.excess(start, spring[i], lin, self.laws[i].stiffness, self.d[i]);
+                    linear &= used == Law::Open;
+                    active[m] = i;
+                    m += 1;
+                }
             }
-            if !any && settled {
+            if m == 0 && settled {
                 break;
             }
-            // R = z − z_y − S·e and J = I − S·diag(de): Newton's step J·Δ = −R. A closed
-            // contact has de = 0, so only the others, A, are coupled: J_AA·Δ_A = −R_A, and a
-            // closed one follows, Δ_i = −R_i + Σ_{j∈A} S_ij·de_j·Δ_j.
-            let mut active = [0usize; MAX_CONTACTS];
-            let mut m = 0;
-            for i in (0..nc).filter(|&i| law_of[i] != Law::Closed) {
-                active[m] = i;
-                m += 1;
-            }
+            // R = z − z_y − S·e and J = I − S·diag(de): Newton's step J_AA·Δ_A = −R_A, and a
+            // closed contact follows, Δ_i = −R_i + Σ_{j∈A} S_ij·de_j·Δ_j.
             let mut residual = [0.0; MAX_CONTACTS];
             let mut converged = true;
             for i in 0..nc {
                 let row = &self.s[i * nc..(i + 1) * nc];
-                let r = z[i] - zy[i] - active[..m].iter().map(|&j| row[j] * e[j]).sum::<f64>();
+                let mut r = z[i] - zy[i];
+                for &j in &active[..m] {
+                    r -= row[j] * e[j];
+                }
                 residual[i] = r;
-                let scale = z[i].abs() + self.laws[i].static_force / self.laws[i].stiffness;
-                converged &= r.abs() <= 1e-13 * scale;
+                converged &= r.abs() <= 1e-13 * (z[i].abs() + self.static_gap[i]);
             }
             if converged && settled {
                 break;
@@ -271,45 +286,40 @@ impl Unilateral {
             for (r, &i) in active[..m].iter().enumerate() {
                 step[i] = rhs[r];
             }
+            // The new iterate; a pass whose laws are all linear solved its system exactly, so if
+            // the laws at the new iterate are the ones it used, that is the answer (the usual
+            // step ends here, after one solve).
+            let mut same = true;
             for i in 0..nc {
                 if law_of[i] == Law::Closed {
                     let row = &self.s[i * nc..(i + 1) * nc];
-                    step[i] = -residual[i]
-                        + active[..m]
-                            .iter()
-                            .map(|&j| row[j] * de[j] * step[j])
-                            .sum::<f64>();
+                    let mut d = -residual[i];
+                    for &j in &active[..m] {
+                        d += row[j] * de[j] * step[j];
+                    }
+                    step[i] = d;
                 }
                 z[i] += step[i];
+                let law = &self.laws[i];
+                spring[i] = law.static_force - law.stiffness * (z[i] - rho[i]);
+                same &= Law::of(self.spring_end[i], spring[i]) == law_of[i];
             }
-            // A pass whose laws are all linear solved its system exactly: if the laws at the new
-            // iterate are the same, it is the answer (the usual step ends here, after one solve).
-            let linear = law_of[..nc]
-                .iter()
-                .all(|l| matches!(l, Law::Closed | Law::Open));
-            if linear
-                && (0..nc).all(|i| {
-                    let law = &self.laws[i];
-                    let spring = law.static_force - law.stiffness * (z[i] - rho[i]);
-                    Law::of(self.spring_end[i], spring) == law_of[i]
-                })
-            {
+            if linear && same {
                 break;
             }
         }
-        // Each contact's excess at the solution (the last pass may have moved `z` since it was
-        // evaluated), u' = y + Σ w_i·e_i, the open set, the start of the next step, the jumps.
+        // Each contact's excess at the solution, u' = y + Σ w_i·e_i, the open set, the start of
+        // the next step, the jumps.
         let mut open = 0u32;
         self.jumped = false;
         for i in 0..nc {
-            let law = &self.laws[i];
-            let spring = law.static_force - law.stiffness * (z[i] - rho[i]);
             let start = self.spring_end[i];
             let excess = match law_of[i] {
                 Law::Closed => 0.0,
                 l => {
                     let lin = beta[i] - self.d[i] * z[i];
-                    l.excess(start, spring, lin, law.stiffness, self.d[i]).0
+                    l.excess(start, spring[i], lin, self.laws[i].stiffness, self.d[i])
+                        .0
                 }
             };
             if excess != 0.0 {
@@ -317,12 +327,12 @@ impl Unilateral {
                     *ui += excess * wi;
                 }
             }
-            if spring < 0.0 {
+            if spring[i] < 0.0 {
                 open |= 1 << i;
             }
-            self.jump[i] = law_of[i].jump(start, spring);
+            self.jump[i] = law_of[i].jump(start, spring[i]);
             self.jumped |= self.jump[i] != 0.0;
-            self.spring_end[i] = spring;
+            self.spring_end[i] = spring[i];
         }
         self.open = open;
     }
