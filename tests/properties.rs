@@ -196,3 +196,88 @@ fn the_readmes_scenario_examples_are_valid() {
         Model::new(&s).unwrap_or_else(|e| panic!("{e}\n{b}"));
     }
 }
+
+/// Keys a link may hold (short ones, dotted fields, list entries, playback and presentation),
+/// some misspelt, for the fragment parser's property test.
+const LINK_KEYS: [&str; 22] = [
+    "speed",
+    "grade",
+    "contact",
+    "lc",
+    "k",
+    "k1",
+    "k2",
+    "nel",
+    "seed",
+    "rate",
+    "ex",
+    "bend",
+    "view",
+    "tab",
+    "theme",
+    "scale",
+    "full",
+    "run.nonlinear",
+    "straps.0.pretension",
+    "vehicle.axles.2.mass",
+    "points.1.x",
+    "beam.sectionx",
+];
+
+fn link_value() -> impl Strategy<Value = String> {
+    prop_oneof![
+        any::<f64>().prop_map(|x| format!("{x}")),
+        (-1e3f64..1e12).prop_map(|x| format!("{x:e}")),
+        "[A-Za-z]{1,6}",
+        "[%&=#.0-9a-z]{0,8}",
+        "\\PC{0,12}",
+    ]
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig { cases: 512, ..ProptestConfig::default() })]
+
+    /// Any link, well formed or not: a valid scenario or an error, never a panic; a link that
+    /// reads gives a scenario that validates and writes back to a link that reads the same.
+    #[test]
+    fn any_link_is_a_scenario_or_an_error(
+        pairs in prop::collection::vec((prop::sample::select(LINK_KEYS.to_vec()), link_value()), 0..6),
+        noise in "\\PC{0,16}",
+        with_noise in any::<bool>(),
+    ) {
+        let mut link: String = pairs
+            .iter()
+            .map(|(k, v)| format!("{k}={v}"))
+            .collect::<Vec<_>>()
+            .join("&");
+        if with_noise {
+            link.push_str(&noise);
+        }
+        if let Ok(state) = beamride::app::fragment::from_fragment(&format!("#{link}")) {
+            prop_assert!(state.scenario.validate().is_ok());
+            let again = beamride::app::fragment::to_fragment(&state);
+            let back = beamride::app::fragment::from_fragment(&again).unwrap();
+            prop_assert_eq!(back.scenario, state.scenario);
+        }
+    }
+
+    /// Any TOML text, arbitrary or a valid scenario with one line replaced by arbitrary text: a
+    /// scenario that validates, or an error; never a panic.
+    #[test]
+    fn any_toml_is_a_scenario_or_an_error(
+        text in "\\PC{0,200}",
+        line in 0usize..80,
+        replacement in "\\PC{0,40}",
+    ) {
+        if let Ok(s) = Scenario::from_toml(&text) {
+            prop_assert!(s.validate().is_ok());
+        }
+        let valid = Scenario::default().to_toml();
+        let mut lines: Vec<&str> = valid.lines().collect();
+        let at = line % lines.len().max(1);
+        lines[at] = &replacement;
+        if let Ok(s) = Scenario::from_toml(&lines.join("\n")) {
+            prop_assert!(s.validate().is_ok());
+        }
+    }
+}
