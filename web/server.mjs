@@ -21,11 +21,22 @@ export function serve(root, port = 0) {
       const path = decodeURIComponent(new URL(req.url, "http://x").pathname);
       const file = normalize(join(root, path.endsWith("/") ? path + "index.html" : path));
       if (!file.startsWith(normalize(root))) throw new Error("outside the root");
-      const body = await readFile(file);
-      res.writeHead(200, {
+      const headers = {
         "Content-Type": TYPES[extname(file)] ?? "application/octet-stream",
         "Cache-Control": "no-cache",
-      });
+        "Vary": "Accept-Encoding",
+      };
+      // A precompressed copy beside the file (web/precompress.mjs), if the browser takes it.
+      const accepts = String(req.headers["accept-encoding"] ?? "");
+      let body = null;
+      for (const [encoding, suffix] of [["br", ".br"], ["gzip", ".gz"]]) {
+        if (body === null && accepts.includes(encoding)) {
+          body = await readFile(file + suffix).catch(() => null);
+          if (body !== null) headers["Content-Encoding"] = encoding;
+        }
+      }
+      body ??= await readFile(file);
+      res.writeHead(200, headers);
       res.end(body);
     } catch {
       res.writeHead(404, { "Content-Type": "text/plain" });

@@ -19,3 +19,12 @@ if [ "$(wasm-bindgen --version 2>/dev/null | awk '{print $2}')" != "$WBG_VERSION
   cargo install wasm-bindgen-cli --version "=$WBG_VERSION"
 fi
 
+
+# 3. wasm-opt from Debian's binaryen (the page is shipped optimised; WASM_OPT=0 skips it).
+if [ "${WASM_OPT:-1}" = 1 ] && ! command -v wasm-opt >/dev/null; then
+  echo "== web/tools.sh: installing binaryen (wasm-opt) from apt"
+  SUDO=""; [ "$(id -u)" = 0 ] || SUDO="sudo"
+  if ! { $SUDO apt-get update && $SUDO env DEBIAN_FRONTEND=noninteractive apt-get install -y binaryen; }; then
+    echo "== web/tools.sh: binaryen could not be installed; the page is built unoptimised" >&2
+  fi
+fi
