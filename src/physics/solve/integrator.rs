@@ -117,7 +117,7 @@ fn contact_springs(uni: &Unilateral, u: &[f64], road_now: &[RoadSample]) -> [f64
     let mut spring = [0.0; MAX_CONTACTS];
     for (f, law) in spring.iter_mut().zip(uni.laws()) {
         let rho = law.axle.map_or(0.0, |w| road_now[w].height);
-        *f = law.static_force - law.stiffness * (apply(&law.form, u) - rho);
+        *f = law.spring(apply(&law.form, u), rho);
     }
     spring
 }

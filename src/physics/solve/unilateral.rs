@@ -10,21 +10,24 @@
 //! `K̂_O = K̂ − Σ_{i∈O} (k_i + a1·c_i)·a_i·a_iᵀ`, so the step of an open set `O` follows from the
 //! linear step `y = K̂⁻¹·r` by the Woodbury identity with the precomputed `w_i = K̂⁻¹·a_i` and
 //! `S_ij = a_iᵀ·w_j`:
-//! `u' = y + Σ_{j∈O} w_j·(x_j − β_j)`, `(D⁻¹ − S_OO)·x = a_Oᵀ·y − S_OO·β`, with
-//! `D = diag(k_i + a1·c_i)` and `β_i = k_i·ρ'_i + c_i·ρ̇'_i + F_s,i + c_i·a_iᵀ·c_hist` (the
-//! removed road load, preload and damper history). With no contact open the step is the linear
-//! one, bit for bit. Which contacts are open is found by an active-set iteration within the
-//! step: a contact is open when its spring force `F_s,i − k_i·(a_iᵀ·u' − ρ'_i)` at the end of
-//! the step is negative (the spring alone decides, so a damped contact separates when it comes
-//! back to its undeformed length: the Kelvin–Voigt contact of the restitution formula). Small
-//! dense solves on the stack; the step allocates nothing.
+//! `u' = y + Σ_i w_i·e_i`, with `e_i` the force contact `i` applies at the step's end less its
+//! linear one (0 closed, `−F_lin,i = d_i·z_i − β_i` open, `D = diag(d_i)`, `d_i = k_i + a1·c_i`,
+//! `β_i = k_i·ρ'_i + c_i·ρ̇'_i + F_s,i + c_i·a_iᵀ·c_hist`: the removed road load, preload and
+//! damper history) and `z = a_Oᵀ·y + S·e(z)` solved for the elongations `z_i = a_iᵀ·u'`. A contact
+//! is open when its spring force `F_s,i − k_i·(z_i − ρ'_i)` is negative (the spring alone
+//! decides, so a damped contact separates when it comes back to its undeformed length: the
+//! Kelvin–Voigt contact of the restitution formula). One that opens or closes within the step
+//! applies the discrete gradient of its spring energy instead (see [`Law`]), which keeps the
+//! step's energy balance exact, so `e(z)` is piecewise smooth and the system is solved by
+//! Newton's method, its first pass assuming that nothing switches. With no contact open the step
+//! is the linear one, bit for bit. Small dense solves on the stack; the step allocates nothing.
 
 use crate::physics::model::dofs::{LinearForm, apply};
 
 /// Most contacts a structure has: `MAX_AXLES` tyres, two braces, `MAX_STRAPS` straps.
 pub const MAX_CONTACTS: usize =
     crate::physics::scenario::MAX_AXLES + 2 + crate::physics::scenario::MAX_STRAPS;
-/// Most passes of the active-set iteration within one step.
+/// Most passes of the Newton solve within one step.
 const MAX_PASSES: usize = 2 * MAX_CONTACTS;
 
 /// One contact as the time run sees it.
@@ -40,6 +43,14 @@ pub struct ContactLaw {
     pub static_force: f64,
     /// The axle whose road the contact rides on (tyres), or none (braces).
     pub axle: Option<usize>,
+}
+
+impl ContactLaw {
+    /// Its spring force (N, negative when it would pull) at elongation `z = aᵀ·u` (m) over the
+    /// road height `road` (m; 0 for a brace or strap).
+    pub fn spring(&self, z: f64, road: f64) -> f64 {
+        self.static_force - self.stiffness * (z - road)
+    }
 }
 
 /// What one contact did during a run.
@@ -220,8 +231,7 @@ impl Unilateral {
         // Each contact's spring force at `z` (kept up to date with it, so no loop recomputes it).
         let mut spring = [0.0; MAX_CONTACTS];
         for i in 0..nc {
-            let law = &self.laws[i];
-            spring[i] = law.static_force - law.stiffness * (z[i] - rho[i]);
+            spring[i] = self.laws[i].spring(z[i], rho[i]);
         }
         let mut jac = [[0.0; MAX_CONTACTS]; MAX_CONTACTS];
         let mut active = [0usize; MAX_CONTACTS];
@@ -300,8 +310,7 @@ impl Unilateral {
                     step[i] = d;
                 }
                 z[i] += step[i];
-                let law = &self.laws[i];
-                spring[i] = law.static_force - law.stiffness * (z[i] - rho[i]);
+                spring[i] = self.laws[i].spring(z[i], rho[i]);
                 same &= Law::of(self.spring_end[i], spring[i]) == law_of[i];
             }
             if linear && same {
@@ -531,10 +540,69 @@ mod tests {
 
     use super::*;
 
-    /// A rigid mass `m` resting on a unilateral spring-damper under gravity, stepped by
-    /// average-acceleration Newmark about its static equilibrium (as the simulation does), from
-    /// the upward velocity `v0`. Returns the contact's record and the velocities at each
-    /// lift-off and landing (`(time, velocity, opening)`).
+    /// A rigid mass `m` (kg) on one unilateral spring-damper (`k` N/m, `c` N·s/m) under gravity
+    /// `g`, stepped by average-acceleration Newmark about its static equilibrium as the
+    /// simulation steps (`a3 = a4 = 1`, `a5 = 0`).
+    struct OneMass {
+        m: f64,
+        c: f64,
+        dt: f64,
+        k_hat: f64,
+        a0: f64,
+        a1: f64,
+        a2: f64,
+        uni: Unilateral,
+        u: f64,
+        v: f64,
+        a: f64,
+    }
+
+    impl OneMass {
+        /// At equilibrium moving up at `v0`: the contact balances at rest, so the start's
+        /// acceleration is that of the spring and damper.
+        fn new(m: f64, g: f64, k: f64, c: f64, dt: f64, v0: f64) -> Self {
+            let (a0, a1, a2) = (4.0 / (dt * dt), 2.0 / dt, 4.0 / dt);
+            let k_hat = k + a0 * m + a1 * c;
+            let law = ContactLaw {
+                form: vec![(0, 1.0)],
+                stiffness: k,
+                damping: c,
+                static_force: m * g,
+                axle: None,
+            };
+            let uni = Unilateral::new(vec![law], 1, a1, |a| vec![a[0] / k_hat], |a| vec![a[0] / m]);
+            Self {
+                m,
+                c,
+                dt,
+                k_hat,
+                a0,
+                a1,
+                a2,
+                uni,
+                u: 0.0,
+                v: v0,
+                a: -c * v0 / m,
+            }
+        }
+
+        fn step(&mut self) {
+            let c_hist = [self.a1 * self.u + self.v];
+            let inertia = self.a0 * self.u + self.a2 * self.v + self.a;
+            let mut next = [(self.m * inertia + self.c * c_hist[0]) / self.k_hat];
+            self.uni.correct(&mut next, &c_hist, &[]);
+            let a_new = self.a0 * (next[0] - self.u) - self.a2 * self.v - self.a;
+            self.v += self.dt / 2.0 * (self.a + a_new);
+            self.u = next[0];
+            let mut fixed = [a_new];
+            self.uni.fix_acceleration(&mut fixed);
+            self.a = fixed[0];
+        }
+    }
+
+    /// A rigid mass resting on a unilateral spring-damper under gravity, from the upward
+    /// velocity `v0`. Returns the contact's record and the velocities at each lift-off and
+    /// landing (`(time, velocity, opening)`).
     fn bounce(
         k: f64,
         c: f64,
@@ -543,33 +611,12 @@ mod tests {
         steps: usize,
     ) -> (ContactEvents, Vec<(f64, f64, bool)>) {
         let (m, g) = (100.0, 9.81);
-        let (a0, a1, a2, a3, a4, a5) = (4.0 / (dt * dt), 2.0 / dt, 4.0 / dt, 1.0, 1.0, 0.0);
-        let k_hat = k + a0 * m + a1 * c;
-        let law = ContactLaw {
-            form: vec![(0, 1.0)],
-            stiffness: k,
-            damping: c,
-            static_force: m * g,
-            axle: None,
-        };
-        let mut uni = Unilateral::new(vec![law], 1, a1, |a| vec![a[0] / k_hat], |a| vec![a[0] / m]);
-        let (mut u, mut v, mut a) = (0.0, v0, 0.0);
-        // Start at equilibrium moving up: the contact balances at rest, so the start's
-        // acceleration is that of the spring and damper.
-        a = (-k * u - c * v) / m + 0.0 * a;
+        let mut mass = OneMass::new(m, g, k, c, dt, v0);
         let mut changes = Vec::new();
         let mut was_open = false;
         for step in 1..=steps {
-            let c_hist = [a1 * u + a4 * v + a5 * a];
-            let mut next = [(m * (a0 * u + a2 * v + a3 * a) + c * c_hist[0]) / k_hat];
-            uni.correct(&mut next, &c_hist, &[]);
-            let a_new = a0 * (next[0] - u) - a2 * v - a3 * a;
-            v += dt / 2.0 * (a + a_new);
-            a = a_new;
-            u = next[0];
-            let mut fixed = [a];
-            uni.fix_acceleration(&mut fixed);
-            a = fixed[0];
+            mass.step();
+            let (u, v, uni) = (mass.u, mass.v, &mut mass.uni);
             let t = step as f64 * dt;
             let open = uni.is_open(0);
             let spring = m * g - k * u;
@@ -580,7 +627,7 @@ mod tests {
                 was_open = open;
             }
         }
-        (uni.events()[0], changes)
+        (mass.uni.events()[0], changes)
     }
 
     /// Undamped: the mass leaves with the speed it landed with, and the contact lasts the
@@ -622,9 +669,10 @@ mod tests {
     }
 
     /// Undamped: the energy `½mv² + mgu + ½k·c²` (`c = max(0, δ − u)` the spring's compression,
-    /// `δ = mg/k`) after bounce upon bounce is the energy it started with, within the error of
-    /// switching at step ends (of order the energy a step's overshoot into an open or closed
-    /// spring stores: measured 1.1e-6 of the total at 4000 steps a contact period).
+    /// `δ = mg/k`) after bounce upon bounce is the energy it started with: a switching step
+    /// applies the discrete gradient of the spring's energy, so only the Newton solve's tolerance
+    /// and round-off remain (measured 8.8e-9 of the total at 4000 steps a contact period;
+    /// switching at step ends instead, 1.1e-6).
     #[test]
     fn undamped_bounces_keep_their_energy() {
         let (m, g, k): (f64, f64, f64) = (100.0, 9.81, 1e6);
@@ -635,35 +683,16 @@ mod tests {
             let c = (delta - u).max(0.0);
             0.5 * m * v * v + m * g * u + 0.5 * k * c * c
         };
-        // The same stepping as `bounce`, keeping the state.
-        let (a0, a1, a2) = (4.0 / (dt * dt), 2.0 / dt, 4.0 / dt);
-        let k_hat = k + a0 * m;
-        let law = ContactLaw {
-            form: vec![(0, 1.0)],
-            stiffness: k,
-            damping: 0.0,
-            static_force: m * g,
-            axle: None,
-        };
-        let mut uni = Unilateral::new(vec![law], 1, a1, |a| vec![a[0] / k_hat], |a| vec![a[0] / m]);
-        let (mut u, mut v, mut a) = (0.0, 2.0, 0.0);
-        let e0 = energy(u, v);
+        let mut mass = OneMass::new(m, g, k, 0.0, dt, 2.0);
+        let e0 = energy(mass.u, mass.v);
         let mut worst: f64 = 0.0;
         for step in 1..=400_000 {
-            let c_hist = [a1 * u + v];
-            let mut next = [m * (a0 * u + a2 * v + a) / k_hat];
-            uni.correct(&mut next, &c_hist, &[]);
-            let a_new = a0 * (next[0] - u) - a2 * v - a;
-            v += dt / 2.0 * (a + a_new);
-            a = a_new;
-            u = next[0];
-            let mut fixed = [a];
-            uni.fix_acceleration(&mut fixed);
-            a = fixed[0];
-            let spring = m * g - k * u;
-            uni.record(step as f64 * dt, dt, &[spring.max(0.0)]);
-            worst = worst.max((energy(u, v) - e0).abs() / e0);
+            mass.step();
+            let spring = m * g - k * mass.u;
+            mass.uni.record(step as f64 * dt, dt, &[spring.max(0.0)]);
+            worst = worst.max((energy(mass.u, mass.v) - e0).abs() / e0);
         }
+        let uni = &mass.uni;
         assert!(uni.events()[0].lift_offs >= 3);
         assert!(worst < 1e-7, "largest energy error {worst:e} of the total");
     }
