@@ -230,10 +230,6 @@ pub struct Live {
     accumulator: f64,
     history_every: u64,
     steps_since_sample: u64,
-    /// With separating contacts: each contact open after the last step, and when it last
-    /// landed (simulated time, s).
-    was_open: Vec<bool>,
-    landed_at: Vec<f64>,
 }
 
 /// How long a landing flashes in the scene, simulated s (slowed with the playback).
@@ -313,8 +309,6 @@ impl Live {
             restart: None,
             accumulator: 0.0,
             history_every: history_every(dt),
-            was_open: Vec::new(),
-            landed_at: Vec::new(),
             steps_since_sample: 0,
         })
     }
@@ -470,18 +464,6 @@ impl Live {
 
     fn step(&mut self) {
         self.sim.step(&self.road);
-        if let Some(events) = self.sim.contact_events() {
-            let n = events.len();
-            self.was_open.resize(n, false);
-            self.landed_at.resize(n, f64::NEG_INFINITY);
-            for i in 0..n {
-                let open = self.sim.contact_open(i);
-                if self.was_open[i] && !open {
-                    self.landed_at[i] = self.sim.time();
-                }
-                self.was_open[i] = open;
-            }
-        }
         for ((value, stats), channel) in self
             .values
             .iter_mut()
@@ -646,19 +628,15 @@ impl Live {
     /// With separating contacts, how brightly each contact (tyres, braces, straps) flashes for
     /// a landing in the last [`FLASH`] s of simulated time, 0 to 1; empty otherwise.
     pub fn landing_flash(&self) -> Vec<f32> {
-        if !self.sim.is_unilateral() {
+        let Some(events) = self.sim.contact_events() else {
             return Vec::new();
-        }
+        };
         let now = self.sim.time();
-        self.landed_at
+        events
             .iter()
-            .map(|&t| {
-                let age = now - t;
-                if (0.0..FLASH).contains(&age) {
-                    (1.0 - age / FLASH) as f32
-                } else {
-                    0.0
-                }
+            .map(|e| match e.last_landing().map(|t| now - t) {
+                Some(age) if (0.0..FLASH).contains(&age) => (1.0 - age / FLASH) as f32,
+                _ => 0.0,
             })
             .collect()
     }

@@ -75,6 +75,17 @@ pub struct ContactEvents {
     /// The rising force of a landing not yet past its peak, N.
     #[serde(skip)]
     landing: Option<f64>,
+    /// When it last closed (landed), s.
+    #[serde(skip)]
+    landed_at: Option<f64>,
+}
+
+impl ContactEvents {
+    /// When it last closed (a wheel met the road, the beam landed on a brace), s; the closing
+    /// time interpolated within its step.
+    pub fn last_landing(&self) -> Option<f64> {
+        self.landed_at
+    }
 }
 
 /// The unilateral contacts of a simulation and the precomputed parts of their step.
@@ -407,7 +418,9 @@ impl Unilateral {
                     e.landing = None;
                 }
                 (Some(t0), false) => {
-                    e.longest_open = e.longest_open.max(crossing() - t0);
+                    let closed = crossing();
+                    e.longest_open = e.longest_open.max(closed - t0);
+                    e.landed_at = Some(closed);
                     e.opened_at = None;
                     e.landing = Some(total[i]);
                 }
