@@ -3,7 +3,7 @@
 
 use std::f64::consts::PI;
 
-use beamride::physics::studies::{run_study, study_row};
+use beamride::physics::studies::{run_study, study_rms_row, study_row};
 use beamride::physics::{
     ContactModel, GRAVITY, Location, Method, Model, Obstacle, Quantity, REFERENCE_FREQUENCY,
     Rayleigh, Report, RoadClass, RoadProfile, Scenario, Shared, Simulation, Spacing, Statics,
@@ -428,5 +428,23 @@ fn time_run_rows_carry_peaks_in_order() {
                 .of(Quantity::TyreForce)
                 .all(|f| f.peak.unwrap() > f.rms)
         );
+    }
+}
+
+/// A chart's row (RMS only, no trip statistics) carries the RMS values of the full row bit for
+/// bit: the variances are frozen before the spectral moments refine further. Checked for a
+/// study that reuses the structure (speed) and one that rebuilds it (brace stiffness), on a
+/// road and a truck where every channel is nonzero.
+#[test]
+fn rms_rows_equal_full_rows() {
+    let mut base = Scenario::default();
+    base.road.grade = RoadClass::C;
+    for (study, value) in [(Study::Speed, 23.0), (Study::BraceStiffness, 3e6)] {
+        let shared = Shared::new(&base, Method::Spectral).unwrap();
+        let full = study_row(study, &shared, value, Method::Spectral).unwrap();
+        let rms = study_rms_row(study, &shared, value).unwrap();
+        assert_eq!(all_rms(&rms.report), all_rms(&full.report), "{study:?}");
+        assert_eq!(rms.report.stage_errors, full.report.stage_errors);
+        assert!(rms.report.trip.is_none() && full.report.trip.is_some());
     }
 }

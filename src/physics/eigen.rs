@@ -137,16 +137,23 @@ impl ComplexModes {
         }
         // A badly conditioned eigenvector matrix means nearly defective modes: the modal sum
         // would be inaccurate, so say so instead of returning noise.
+        let vs = faer::Mat::<faer::c64>::from_fn(m, m, |i, k| v[(i, k)] * s[k]);
+        let reproduced = &vs * &v_inv;
         let mut residual = 0.0f64;
         let mut norm = 0.0f64;
-        for i in 0..m {
-            for j in 0..m {
-                let mut acc = faer::c64::new(0.0, 0.0);
-                for k in 0..m {
-                    acc += v[(i, k)] * s[k] * v_inv[(k, j)];
+        for j in 0..m {
+            for i in 0..m {
+                let (z, aij) = (reproduced[(i, j)], a[(i, j)]);
+                // Comparisons, not f64::max: a NaN stays in `residual` (f64::max would drop
+                // it), and in wasm f64::max is a library call.
+                for e in [(z.re - aij).abs(), z.im.abs()] {
+                    if e > residual || e.is_nan() {
+                        residual = e;
+                    }
                 }
-                residual = residual.max((acc.re - a[(i, j)]).abs().max(acc.im.abs()));
-                norm = norm.max(a[(i, j)].abs());
+                if aij.abs() > norm {
+                    norm = aij.abs();
+                }
             }
         }
         if residual.is_nan() || residual > 1e-8 * norm {

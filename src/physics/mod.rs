@@ -46,7 +46,7 @@ pub use output::report::{
     ChannelValue, ContactReport, Method, Report, SeparationReport, exceedance_probability,
     newmark_report, newmark_report_on, report, spectral_report, spectral_report_with,
 };
-pub use output::studies::{self, Shared, Spacing, Study, StudyRow, Sweep};
+pub use output::studies::{self, Shared, Spacing, Study, StudyRow, Sweep, study_rms_row};
 pub use output::trip::{
     Crossing, EULER_GAMMA, HOUR, TripChannel, TripReport, alpha1, davenport_peak_factor,
     irregularity_factor, largest_expected_moment, largest_expected_stress, level_upcrossing_rate,

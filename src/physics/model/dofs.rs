@@ -149,6 +149,29 @@ impl Functional {
             && self.road == other.road
     }
 
+    /// `Some(a)` when `self` is `other` with every coefficient times `a`, to rounding (a
+    /// stress is a bending moment over the section modulus): then one transfer function,
+    /// times `a`, serves both. `None` when `other` has no nonzero coefficient.
+    pub(crate) fn multiple_of(&self, other: &Self) -> Option<f64> {
+        let pairs = |a: &LinearForm, b: &LinearForm| -> Option<Vec<(f64, f64)>> {
+            (a.len() == b.len() && a.iter().zip(b).all(|(x, y)| x.0 == y.0))
+                .then(|| a.iter().zip(b).map(|(x, y)| (x.1, y.1)).collect())
+        };
+        let mut all = pairs(&self.displacement, &other.displacement)?;
+        all.extend(pairs(&self.velocity, &other.velocity)?);
+        all.extend(pairs(&self.acceleration, &other.acceleration)?);
+        if self.road.len() != other.road.len() {
+            return None;
+        }
+        for (x, y) in self.road.iter().zip(&other.road) {
+            all.extend([(x.0, y.0), (x.1, y.1)]);
+        }
+        let &(c, d) = all.iter().find(|&&(_, d)| d != 0.0)?;
+        let a = c / d;
+        let close = |c: f64, d: f64| (c - a * d).abs() <= 1e-14 * c.abs().max((a * d).abs());
+        (a.is_finite() && all.iter().all(|&(c, d)| c == a * d || close(c, d))).then_some(a)
+    }
+
     /// Its value for state `(u, v, a)` and the road terms `road[i] = (r̄_i, dr̄_i/dt)`.
     pub fn evaluate(&self, u: &[f64], v: &[f64], a: &[f64], road: &[(f64, f64)]) -> f64 {
         match self.weighting {
@@ -162,5 +185,44 @@ impl Functional {
             y += e * height + g * rate;
         }
         y
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn functional(scale: f64) -> Functional {
+        Functional {
+            displacement: vec![(0, 2.0 * scale), (3, -0.7 * scale)],
+            velocity: vec![(1, 0.1 * scale)],
+            acceleration: vec![(2, 1e-3 * scale)],
+            road: vec![(0.5 * scale, 0.0), (0.0, -2.0 * scale)],
+            ..Functional::default()
+        }
+    }
+
+    #[test]
+    fn a_multiple_is_found_with_its_factor() {
+        let w = 0.005_663_602_112_515_398;
+        let moment = functional(1.0);
+        let stress = functional(1.0 / w);
+        let Some(a) = stress.multiple_of(&moment) else {
+            panic!("a stress is a multiple of its moment");
+        };
+        assert!((a * w - 1.0).abs() < 1e-14, "factor {a}");
+        assert_eq!(moment.multiple_of(&moment), Some(1.0));
+        // One coefficient off, one index moved, one term missing: not a multiple.
+        let mut off = functional(3.0);
+        off.velocity[0].1 *= 1.0 + 1e-9;
+        assert_eq!(off.multiple_of(&moment), None);
+        let mut moved = functional(3.0);
+        moved.displacement[1].0 = 4;
+        assert_eq!(moved.multiple_of(&moment), None);
+        let mut fewer = functional(3.0);
+        fewer.road.pop();
+        assert_eq!(fewer.multiple_of(&moment), None);
+        // Nothing is a multiple of zero.
+        assert_eq!(moment.multiple_of(&functional(0.0)), None);
     }
 }

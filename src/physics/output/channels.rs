@@ -5,7 +5,7 @@
 //! are all keyed by channel. A new quantity is a new [`Quantity`] and one line in
 //! [`standard_channels`].
 
-use serde::Serialize;
+use serde::{Deserialize, Serialize};
 
 use crate::physics::model::Structure;
 use crate::physics::model::dofs::{Functional, LinearForm, Weighting};
@@ -13,7 +13,7 @@ use crate::physics::model::statics::Statics;
 use crate::physics::section::Section;
 
 /// What a channel measures.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Serialize)]
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Serialize, Deserialize)]
 #[serde(rename_all = "snake_case")]
 pub enum Quantity {
     /// Beam deflection at a point, m.
@@ -167,7 +167,7 @@ impl Quantity {
 }
 
 /// Where a channel is.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Serialize)]
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Serialize, Deserialize)]
 #[serde(rename_all = "snake_case")]
 pub enum Location {
     /// Observation point `i` (0-based, in the scenario's order).

@@ -11,6 +11,7 @@ use super::trip::{TripReport, trip_report};
 use super::warnings::{Warning, load_warnings, no_trip_statistics, run_warnings, slowest_decay};
 use crate::physics::error::ScenarioError;
 use crate::physics::input::road::RoadProfile;
+use crate::physics::model::dofs::Functional;
 use crate::physics::scenario::Scenario;
 use crate::physics::section::Section;
 use crate::physics::solve::integrator::{RunningStats, Separation, Simulation, TimeGrid};
@@ -334,6 +335,47 @@ pub fn spectral_report_with(
     Ok(report)
 }
 
+/// The RMS values of a model's channels without their trip statistics: the spectral moments
+/// (`m1`, `m2`, `m4`) are not integrated, which saves their refinement. The RMS values are
+/// those of [`spectral_report_with`] bit for bit (its variances are frozen before the moments
+/// refine further); `trip` is `None`. What a chart's sweep needs.
+pub fn spectral_rms_report_with(
+    model: &Model,
+    solver: &SpectralSolver,
+) -> Result<Report, ScenarioError> {
+    let channels = model.channels();
+    let staged = by_stage(&channels);
+    let slices: Vec<&[&Functional]> = staged.iter().map(Vec::as_slice).collect();
+    let stages = solver.variances_in_stages(&model.input, &slices, DEFAULT_TOLERANCE);
+    let mut next = vec![0; stages.len()];
+    let rms: Vec<f64> = channels
+        .iter()
+        .map(|c| {
+            let v = stages[c.stage].variances[next[c.stage]];
+            next[c.stage] += 1;
+            v.sqrt()
+        })
+        .collect();
+    let mut report = Report::assemble(Method::Spectral, model, &channels, &rms, None);
+    report.stage_errors = stages.iter().map(|r| r.relative_error).collect();
+    report.add_trip_and_warnings(&model.scenario, &channels, None);
+    Ok(report)
+}
+
+/// The channels' functionals grouped by refinement stage, each group in channel order.
+fn by_stage(channels: &[Channel]) -> Vec<Vec<&Functional>> {
+    let stages = channels.iter().map(|c| c.stage).max().map_or(0, |s| s + 1);
+    (0..stages)
+        .map(|s| {
+            channels
+                .iter()
+                .filter(|c| c.stage == s)
+                .map(|c| &c.functional)
+                .collect()
+        })
+        .collect()
+}
+
 /// The spectral moments of a model's channels, in channel order, with the stage results.
 struct ChannelMoments {
     /// Per refinement stage: its variances (in stage order) and error.
@@ -348,21 +390,11 @@ impl ChannelMoments {
     /// Integrates the channels stage by stage (the paper's quantities, then those added since),
     /// then their moments.
     fn of(model: &Model, channels: &[Channel], solver: &SpectralSolver) -> Self {
-        let stages = channels.iter().map(|c| c.stage).max().map_or(0, |s| s + 1);
-        let by_stage: Vec<Vec<&crate::physics::model::dofs::Functional>> = (0..stages)
-            .map(|s| {
-                channels
-                    .iter()
-                    .filter(|c| c.stage == s)
-                    .map(|c| &c.functional)
-                    .collect()
-            })
-            .collect();
-        let slices: Vec<&[&crate::physics::model::dofs::Functional]> =
-            by_stage.iter().map(Vec::as_slice).collect();
+        let staged = by_stage(channels);
+        let slices: Vec<&[&Functional]> = staged.iter().map(Vec::as_slice).collect();
         let staged = solver.moments_in_stages(&model.input, &slices, DEFAULT_TOLERANCE);
         // Back into channel order.
-        let mut next = vec![0; stages];
+        let mut next = vec![0; staged.moments.len()];
         let moments = channels
             .iter()
             .map(|c| {

@@ -14,8 +14,10 @@ use crate::physics::road_class::RoadClass;
 use crate::physics::scenario::{ContactModel, Scenario, Strap};
 use crate::physics::solve::spectral::SpectralSolver;
 
-/// One of the paper's studies: which scenario value is swept.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+/// One of the paper's studies: which scenario value is swept. (Serialised by its
+/// [`Study::name`].)
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, serde::Serialize, serde::Deserialize)]
+#[serde(rename_all = "kebab-case")]
 pub enum Study {
     /// Footprint (patch contact) length `lc`, m (Fig. 2; `lc = 0` is point contact).
     ContactLength,
@@ -361,6 +363,25 @@ pub fn study_row(
         }
     } else {
         report::report(&Model::new(&scenario)?, method)?
+    };
+    Ok(StudyRow { value, report })
+}
+
+/// One row's stationary RMS values only, as a chart draws them: the spectral row of
+/// [`study_row`] with the same RMS values, bit for bit, but without the trip statistics
+/// ([`report::spectral_rms_report_with`]), which would cost more than the RMS values.
+pub fn study_rms_row(study: Study, shared: &Shared, value: f64) -> Result<StudyRow, ScenarioError> {
+    let scenario = study.apply(&shared.base, value)?;
+    let report = match (&shared.solver, scenario.same_structure(&shared.base)) {
+        (Some(solver), true) => {
+            let model = Model::with_structure(&scenario, shared.model.structure.clone())?;
+            report::spectral_rms_report_with(&model, solver)?
+        }
+        _ => {
+            let model = Model::new(&scenario)?;
+            let solver = SpectralSolver::new(&model.structure)?;
+            report::spectral_rms_report_with(&model, &solver)?
+        }
     };
     Ok(StudyRow { value, report })
 }

@@ -32,8 +32,8 @@ pub const DEFAULT_TOLERANCE: f64 = 1e-4;
 /// Per distinct functional: residues on the modal coordinates and the road feedthrough.
 #[derive(Clone, Debug)]
 struct Projection {
+    /// On the modal coordinates of `Z` and `Ż` (empty: the functional is zero).
     on_displacement: Vec<Complex64>,
-    on_velocity: Vec<Complex64>,
     /// On the modal coordinates of `Z`; `Z̈ = −ω²·Z` exactly in the frequency domain.
     on_acceleration: Vec<Complex64>,
     road: Vec<(f64, f64)>,
@@ -42,8 +42,9 @@ struct Projection {
 /// The projections of a list of functionals, each distinct set of coefficients once.
 struct Projections {
     distinct: Vec<Projection>,
-    /// For each functional: its projection and its weighting.
-    of: Vec<(usize, Weighting)>,
+    /// For each functional: its projection, the square of its factor on that projection's
+    /// transfer function, and its weighting.
+    of: Vec<(usize, f64, Weighting)>,
 }
 
 /// `|W|²` of the usual weightings at one angular frequency, computed once for all functionals
@@ -162,15 +163,31 @@ impl SpectralSolver {
                 .map(|&(j, c)| self.modes.shapes[k * n + j] * c)
                 .sum()
         };
-        Projection {
-            on_displacement: (0..m).map(|k| dot(&o.displacement, k)).collect(),
-            on_velocity: if o.velocity.is_empty() {
-                Vec::new()
+        let zero = |form: &[(usize, f64)]| form.iter().all(|&(_, c)| c == 0.0);
+        if zero(&o.displacement)
+            && zero(&o.velocity)
+            && zero(&o.acceleration)
+            && o.road.iter().all(|&(e, g)| e == 0.0 && g == 0.0)
+        {
+            // Identically zero (the moment at a free end): nothing to evaluate.
+            return Projection {
+                on_displacement: Vec::new(),
+                on_acceleration: Vec::new(),
+                road: Vec::new(),
+            };
+        }
+        // Ż = Σ λ_k·φ_k·q_k: the velocity terms fold into the displacement ones.
+        let on_velocity = |k: usize| {
+            if o.velocity.is_empty() {
+                Complex64::new(0.0, 0.0)
             } else {
-                (0..m)
-                    .map(|k| dot(&o.velocity, k) * self.modes.eigenvalues[k])
-                    .collect()
-            },
+                dot(&o.velocity, k) * self.modes.eigenvalues[k]
+            }
+        };
+        Projection {
+            on_displacement: (0..m)
+                .map(|k| dot(&o.displacement, k) + on_velocity(k))
+                .collect(),
             on_acceleration: if o.acceleration.is_empty() {
                 Vec::new()
             } else {
@@ -186,15 +203,24 @@ impl SpectralSolver {
         let mut of = Vec::with_capacity(functionals.len());
         for f in functionals {
             let f = f.borrow();
-            let index = match firsts.iter().position(|g| g.same_coefficients(f)) {
-                Some(i) => i,
-                None => {
-                    firsts.push(f);
-                    distinct.push(self.project(f));
-                    distinct.len() - 1
-                }
-            };
-            of.push((index, f.weighting));
+            // The same coefficients (a velocity and the displacement it derives): the same
+            // transfer function. A multiple (a stress of its moment): the same, scaled.
+            let found = firsts
+                .iter()
+                .position(|g| g.same_coefficients(f))
+                .map(|i| (i, 1.0))
+                .or_else(|| {
+                    firsts
+                        .iter()
+                        .enumerate()
+                        .find_map(|(i, g)| f.multiple_of(g).map(|a| (i, a * a)))
+                });
+            let (index, power) = found.unwrap_or_else(|| {
+                firsts.push(f);
+                distinct.push(self.project(f));
+                (distinct.len() - 1, 1.0)
+            });
+            of.push((index, power, f.weighting));
         }
         Projections { distinct, of }
     }
@@ -239,14 +265,6 @@ impl SpectralSolver {
     fn evaluate(p: &Projection, q: &[Complex64], u: &[Complex64], w: f64) -> Complex64 {
         let iw = Complex64::new(0.0, w);
         let mut y: Complex64 = p.on_displacement.iter().zip(q).map(|(a, b)| a * b).sum();
-        if !p.on_velocity.is_empty() {
-            y += p
-                .on_velocity
-                .iter()
-                .zip(q)
-                .map(|(a, b)| a * b)
-                .sum::<Complex64>();
-        }
         if !p.on_acceleration.is_empty() {
             y -= w
                 * w
@@ -408,8 +426,8 @@ impl SpectralSolver {
                 *y = Self::evaluate(p, &q, &u, w).norm_sqr() * weight;
             }
             let powers = Powers::at(w);
-            for (o, &(p, weighting)) in out.iter_mut().zip(&projections.of) {
-                *o = y2[p] * powers.of(weighting);
+            for (o, &(p, power, weighting)) in out.iter_mut().zip(&projections.of) {
+                *o = y2[p] * power * powers.of(weighting);
             }
             if moments {
                 let (variances, higher) = out.split_at_mut(count);
@@ -462,8 +480,8 @@ impl SpectralSolver {
                 *y = Self::evaluate(p, &q, &u, w).norm_sqr() * power;
             }
             let powers = Powers::at(w);
-            for (v, &(p, weighting)) in out.iter_mut().zip(&projections.of) {
-                *v += y2[p] * powers.of(weighting);
+            for (v, &(p, power, weighting)) in out.iter_mut().zip(&projections.of) {
+                *v += y2[p] * power * powers.of(weighting);
             }
         }
         out
