@@ -155,6 +155,64 @@ async function runCase(browser, base, { name, fragment, expect, screenshot, then
   return state;
 }
 
+/**
+ * Sweeps off the page's thread (issue 11, item 6): the design chart of a 32-element beam (a row
+ * costs ~30 ms there) recomputes again and again while the test changes the grade, until 300
+ * frames have been drawn while a sweep computed (frames that edit the model or restart the
+ * sweep are not counted: their cost is the model's rebuild). A small window keeps SwiftShader's
+ * frames frequent enough to collect them in half a minute.
+ */
+async function sweepCase(browser, base) {
+  const name = "sweeps in the Web Worker";
+  const fragment = "#tab=design&nel=32";
+  console.log(`\n== ${name}: ${base}${fragment}`);
+  const page = await browser.newPage({ viewport: { width: 640, height: 400 } });
+  const errors = [];
+  page.on("console", (m) => {
+    if (m.type() === "error" && !NOISE.some((re) => re.test(m.text()))) errors.push(m.text());
+  });
+  page.on("pageerror", (e) => errors.push(`page error: ${e.message}`));
+  await page.goto(base + fragment);
+  await page.waitForFunction(
+    () => window.beamride && window.beamride.beamride_state() !== "", null,
+    { timeout: 60000, polling: 20 });
+  const frameTime = async () => JSON.parse(await page.evaluate(() => window.beamride.beamride_frame_time()));
+  const grades = ["C", "D", "B"];
+  const started = Date.now();
+  let f = await frameTime();
+  for (let i = 0; f.sweep_frames < SWEEP_FRAMES && Date.now() - started < 120000; i++) {
+    await page.evaluate((h) => { window.location.hash = h; }, `${fragment}&grade=${grades[i % 3]}`);
+    await page.waitForTimeout(2000);
+    f = await frameTime();
+  }
+  const frames = f.sweep_frames_ms.slice(-SWEEP_FRAMES).sort((a, b) => a - b);
+  const at = (q) => frames[Math.min(frames.length - 1, Math.floor(q * frames.length))] ?? NaN;
+  sweepStats = { frames: f.sweep_frames, worst: at(1), median: at(0.5), p95: at(0.95),
+    rowMs: f.sweep_row_ms, worker: f.sweep_worker };
+  console.log(`     ${f.sweep_frames} frames drawn while the sweep computed in ` +
+    `${((Date.now() - started) / 1000).toFixed(0)} s; app frame time over the last ${frames.length}: ` +
+    `median ${at(0.5).toFixed(1)} ms, 95 % ${at(0.95).toFixed(1)} ms, worst ${at(1).toFixed(1)} ms; ` +
+    `a 32-element row took ${f.sweep_row_ms.toFixed(1)} ms in the worker`);
+  // The same page once the sweep is done, for comparison: the last 120 frames without one.
+  await page.waitForTimeout(15000);
+  const idle = await frameTime();
+  sweepStats.idleWorst = idle.worst_frame_ms;
+  sweepStats.idleMedian = idle.median_frame_ms;
+  console.log(`     then, no sweep computing: median ${idle.median_frame_ms.toFixed(1)} ms, ` +
+    `worst ${idle.worst_frame_ms.toFixed(1)} ms over the last ${idle.frames} frames`);
+  check(f.sweep_worker, "the sweeps run in the Web Worker");
+  check(frames.length >= SWEEP_FRAMES, `${SWEEP_FRAMES} frames drawn while a sweep computed`);
+  check(errors.length === 0, `no console errors${errors.length ? ": " + errors.join(" | ") : ""}`);
+  await page.close();
+}
+
+/** Frames drawn during sweeps the sweep case collects. */
+const SWEEP_FRAMES = 300;
+/** What `sweepCase` measured. */
+let sweepStats = null;
+/** The design chart's row time at the defaults (`design` case), ms. */
+let defaultRowMs = NaN;
+
 const server = await serve(dist, 0);
 const base = `http://127.0.0.1:${server.address().port}/`;
 const browser = await chromium.launch({ executablePath: chromiumPath, headless: true });
@@ -178,9 +236,12 @@ try {
       s.contact.length === 0.3 && s.vehicle.axles[0].tyre_stiffness === 4e6 && s.road.seed === 7,
   });
   await runCase(browser, base, {
-    name: "design chart tab (sweep spread over frames)", fragment: "#tab=design&speed=15",
-    expect: (s) => s.run.speed === 15,
+    name: "design chart tab (rows from the Web Worker)", fragment: "#tab=design&speed=15",
+    // A second sweep, once the page has started: the row time is that of a warm module.
+    then: "#tab=design&speed=15&grade=C",
+    expect: (s) => s.run.speed === 15 && s.road.grade === "C",
   });
+  defaultRowMs = frameTimes.at(-1).sweep_row_ms;
   await runCase(browser, base, { name: "speed chart tab", fragment: "#tab=speed&grade=C" });
   await runCase(browser, base, { name: "PSD tab", fragment: "#tab=psd&speed=30" });
   await runCase(browser, base, { name: "modes tab", fragment: "#tab=modes&nel=8" });
@@ -206,6 +267,7 @@ try {
   } finally {
     subServer.close();
   }
+  await sweepCase(browser, base);
   const bad = await runCase(browser, base, {
     name: "malformed fragment falls back to the defaults",
     fragment: "#speed=fast&grade=Z",
@@ -222,6 +284,16 @@ try {
   const slowest = Math.max(...loads.map((l) => l.firstFrameMs));
   console.log(`${first.firstFrameMs <= 2000 ? "ok  " : "OVER"} first frame ${first.firstFrameMs} ms ` +
     `after the navigation on a fresh page (target 2000 ms; slowest case ${slowest} ms)`);
+  // Sweeps (issue 11, item 6): a brace-stiffness row at the defaults ≤ 1 ms in wasm; no frame's
+  // app work over 4 ms while a sweep computes (worst of 300 frames).
+  console.log(`${defaultRowMs <= 1 ? "ok  " : "OVER"} one brace-stiffness row at the defaults took ` +
+    `${defaultRowMs.toFixed(2)} ms in the worker (median of the design chart's rows; target 1 ms)`);
+  if (sweepStats) {
+    console.log(`${sweepStats.worst <= 4 ? "ok  " : "OVER"} worst app frame while a sweep computed: ` +
+      `${sweepStats.worst.toFixed(1)} ms of ${Math.min(sweepStats.frames, SWEEP_FRAMES)} frames ` +
+      `(median ${sweepStats.median.toFixed(1)}, 95 % ${sweepStats.p95.toFixed(1)}; target 4 ms; ` +
+      `the same page without a sweep: worst ${sweepStats.idleWorst.toFixed(1)} of 120)`);
+  }
   console.log("\napp frame time in the browser (ms; wasm work per frame, excl. GPU/WebGL):");
   for (const f of frameTimes) {
     console.log(`  ${f.name.padEnd(50)} median ${f.median_frame_ms.toFixed(2)}  mean ${f.frame_ms.toFixed(2)}  worst ${f.worst_frame_ms.toFixed(2)}` +

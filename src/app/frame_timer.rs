@@ -1,10 +1,13 @@
 //! The frame-time readout: how long the app's own work takes per frame (simulation steps,
-//! charts, building the UI), over the last frames: mean and worst.
+//! charts, building the UI), over the last frames: mean and worst; and apart, the frames drawn
+//! while a chart's sweep was computing (what a sweep costs the page's thread).
 
 use web_time::Instant;
 
 /// Frames the statistics cover.
 const WINDOW: usize = 120;
+/// Frames during sweeps the sweep statistics cover.
+pub const SWEEP_WINDOW: usize = 300;
 
 /// Frame-time statistics over the last `WINDOW` (120) frames.
 #[derive(Debug)]
@@ -17,6 +20,12 @@ pub struct FrameTimer {
     count: usize,
     sim_now: f64,
     sweep_now: f64,
+    /// Whether this frame a chart's sweep had rows left and the model was not edited.
+    sweeping_now: bool,
+    /// Frame times while sweeping, the last [`SWEEP_WINDOW`].
+    sweeping: Vec<f64>,
+    /// Frames while sweeping, in all.
+    sweeping_count: usize,
 }
 
 impl Default for FrameTimer {
@@ -30,6 +39,9 @@ impl Default for FrameTimer {
             count: 0,
             sim_now: 0.0,
             sweep_now: 0.0,
+            sweeping_now: false,
+            sweeping: Vec::new(),
+            sweeping_count: 0,
         }
     }
 }
@@ -40,6 +52,14 @@ impl FrameTimer {
         self.started = Some(Instant::now());
         self.sim_now = 0.0;
         self.sweep_now = 0.0;
+        self.sweeping_now = false;
+    }
+
+    /// Counts this frame among those drawn while a sweep computes (call it for a frame in
+    /// which the shown chart's sweep has rows left and the model was not edited: an edit's
+    /// own cost is the model's rebuild, not the sweep's).
+    pub fn sweeping(&mut self) {
+        self.sweeping_now = true;
     }
 
     /// Records the chart sweeps' share of this frame, s.
@@ -62,6 +82,29 @@ impl FrameTimer {
         self.sweeps[self.next] = self.sweep_now;
         self.next = (self.next + 1) % WINDOW;
         self.count = (self.count + 1).min(WINDOW);
+        if self.sweeping_now {
+            if self.sweeping.len() == SWEEP_WINDOW {
+                self.sweeping.remove(0);
+            }
+            self.sweeping
+                .push(self.frames[(self.next + WINDOW - 1) % WINDOW]);
+            self.sweeping_count += 1;
+        }
+    }
+
+    /// Frames drawn while a sweep computed, in all.
+    pub fn sweep_frames(&self) -> usize {
+        self.sweeping_count
+    }
+
+    /// The last [`SWEEP_WINDOW`] frame times drawn while a sweep computed, oldest first, s.
+    pub fn while_sweeping(&self) -> &[f64] {
+        &self.sweeping
+    }
+
+    /// Worst frame time of the last [`SWEEP_WINDOW`] frames drawn while a sweep computed, s.
+    pub fn worst_while_sweeping(&self) -> f64 {
+        self.sweeping.iter().copied().fold(0.0, f64::max)
     }
 
     fn window<'a>(&self, v: &'a [f64; WINDOW]) -> &'a [f64] {

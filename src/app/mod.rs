@@ -11,7 +11,8 @@
 //!   [`plot_size`]: how large they draw their plots;
 //! - [`lessons`]: named links with a paragraph for a teacher, opened from the top bar;
 //!   [`presentation`]: light theme, UI scale, full scene and the narrow (phone) layout;
-//! - [`sweep`]: parameter sweeps (`physics::studies`) spread over frames; [`quantity`]: picking
+//! - [`sweep`]: parameter sweeps (`physics::studies`) for the charts, their rows computed by
+//!   [`sweep_worker`] (in a Web Worker on the page, else within the frame); [`quantity`]: picking
 //!   a [`crate::physics::Quantity`]; [`frame_timer`]: the frame-time readout;
 //! - `web` (wasm only): entry point, exported state functions, browser file and URL access.
 //!
@@ -39,6 +40,7 @@ pub mod speed_chart;
 pub mod state;
 pub mod sweep;
 pub mod sweep_chart;
+pub mod sweep_worker;
 pub mod time_plot;
 pub mod trip_controls;
 pub mod trip_readout;
@@ -47,7 +49,7 @@ pub mod views;
 #[cfg(target_arch = "wasm32")]
 pub mod web;
 
-use std::cell::{Cell, RefCell};
+use std::cell::RefCell;
 
 use web_time::{Duration, Instant};
 
@@ -67,11 +69,11 @@ const SWEEP_BUDGET: Duration = Duration::from_micros(1500);
 
 thread_local! {
     static EXPORTED: RefCell<Exported> = const { RefCell::new(Exported::EMPTY) };
-    static FRAME_TIME: Cell<FrameTimes> = const { Cell::new(FrameTimes::ZERO) };
+    static FRAME_TIME: RefCell<FrameTimes> = const { RefCell::new(FrameTimes::ZERO) };
 }
 
 /// The frame-time readout the page can read (see [`exported_frame_time`]).
-#[derive(Clone, Copy, Debug, PartialEq, serde::Serialize)]
+#[derive(Clone, Debug, PartialEq, serde::Serialize)]
 struct FrameTimes {
     /// Smoothed (mean) app frame time, ms.
     #[serde(rename = "frame_ms")]
@@ -88,6 +90,16 @@ struct FrameTimes {
     sweeps_ms: f64,
     /// Simulation steps of the last frame.
     steps: usize,
+    /// Frames drawn while the shown chart's sweep computed (edits excluded), in all.
+    sweep_frames: usize,
+    /// Worst app frame time of the last 300 of those, ms.
+    worst_sweep_frame_ms: f64,
+    /// The app frame times of the last 300 of those, ms, oldest first.
+    sweep_frames_ms: Vec<f64>,
+    /// Median time one row of the shown chart's sweep took to compute, ms (0 before any).
+    sweep_row_ms: f64,
+    /// Whether the sweeps run in the page's Web Worker (else within the frame).
+    sweep_worker: bool,
     /// Frames the statistics cover.
     frames: usize,
 }
@@ -100,6 +112,11 @@ impl FrameTimes {
         simulation_ms: 0.0,
         sweeps_ms: 0.0,
         steps: 0,
+        sweep_frames: 0,
+        worst_sweep_frame_ms: 0.0,
+        sweep_frames_ms: Vec::new(),
+        sweep_row_ms: 0.0,
+        sweep_worker: false,
         frames: 0,
     };
 }
@@ -125,7 +142,7 @@ impl Exported {
 /// The frame-time readout as JSON: smoothed and worst app frame time, simulation time per
 /// frame (ms) and the steps of the last frame.
 pub fn exported_frame_time() -> String {
-    serde_json::to_string(&FRAME_TIME.with(Cell::get)).unwrap_or_default()
+    FRAME_TIME.with(|f| serde_json::to_string(&*f.borrow()).unwrap_or_default())
 }
 
 /// The current scenario and its stationary RMS as JSON, in the shape of `beamride rms --json`
@@ -172,6 +189,9 @@ pub struct BeamrideApp {
     pub show_controls: bool,
     /// In a narrow window: whether the readouts show.
     pub show_readouts: bool,
+    /// The page's sweep worker: started by the first frame; `Err` when it could not start
+    /// (natively, always: sweeps then run within the frame).
+    sweep_worker: Option<Result<sweep_worker::SweepWorker, String>>,
     #[cfg(target_arch = "wasm32")]
     hash_written: String,
     #[cfg(target_arch = "wasm32")]
@@ -215,6 +235,7 @@ impl BeamrideApp {
             applied_scale: None,
             show_controls: false,
             show_readouts: false,
+            sweep_worker: None,
             #[cfg(target_arch = "wasm32")]
             hash_written: String::new(),
             #[cfg(target_arch = "wasm32")]
@@ -293,8 +314,23 @@ impl BeamrideApp {
         self.timer.simulation_took(start.elapsed().as_secs_f64());
         let start = Instant::now();
         let shown = self.shown_view();
-        self.views[shown].advance(&self.live, SWEEP_BUDGET);
+        let work = sweep::Work {
+            budget: SWEEP_BUDGET,
+            worker: self
+                .sweep_worker
+                .get_or_insert_with(sweep_worker::SweepWorker::spawn)
+                .as_ref()
+                .ok(),
+        };
+        self.views[shown].advance(&self.live, work);
         self.timer.sweep_took(start.elapsed().as_secs_f64());
+    }
+
+    /// The shown view and, if it has a sweep, that sweep's generation and whether it is done.
+    fn sweep_state(&self) -> Option<(usize, u64, bool)> {
+        let shown = self.shown_view();
+        let sweep = self.views[shown].sweep()?;
+        Some((shown, sweep.generation(), sweep.done()))
     }
 
     /// The scene as drawn in the last frame (where the beam is on the screen).
@@ -566,22 +602,43 @@ impl BeamrideApp {
     /// One frame: advance, show, apply the edits made. `wall_dt` is the frame's duration, s.
     pub fn frame(&mut self, ui: &mut egui::Ui, wall_dt: f64) {
         self.timer.begin();
+        let revision = self.live.revision();
+        // The shown sweep before this frame: a frame counts as drawn while it computes when it
+        // neither restarts it nor edits the model (whose own cost is the rebuild).
+        let before = self.sweep_state();
         self.sync();
         self.advance(wall_dt);
         self.show(ui);
         self.sync();
         #[cfg(target_arch = "wasm32")]
         self.sync_hash();
+        if before.is_some_and(|(_, _, done)| !done)
+            && before.map(|(v, g, _)| (v, g)) == self.sweep_state().map(|(v, g, _)| (v, g))
+            && self.live.revision() == revision
+        {
+            self.timer.sweeping();
+        }
         self.timer.end();
+        let sweep = self.views[self.shown_view()].sweep();
+        let sweep_row_ms = sweep.and_then(|s| s.row_ms()).unwrap_or(0.0);
+        let sweep_worker = self
+            .sweep_worker
+            .as_ref()
+            .is_some_and(|w| w.as_ref().is_ok_and(|w| w.running()));
         let t = &self.timer;
         FRAME_TIME.with(|f| {
-            f.set(FrameTimes {
+            f.replace(FrameTimes {
                 mean_ms: 1e3 * t.mean(),
                 median_ms: 1e3 * t.median(),
                 worst_ms: 1e3 * t.worst(),
                 simulation_ms: 1e3 * t.simulation(),
                 sweeps_ms: 1e3 * t.sweeps(),
                 steps: self.live.last_steps(),
+                sweep_frames: t.sweep_frames(),
+                worst_sweep_frame_ms: 1e3 * t.worst_while_sweeping(),
+                sweep_frames_ms: t.while_sweeping().iter().map(|s| 1e3 * s).collect(),
+                sweep_row_ms,
+                sweep_worker,
                 frames: t.frames(),
             });
         });

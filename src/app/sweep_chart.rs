@@ -2,16 +2,14 @@
 //! observation point drawn against the swept value, with the quantity picker, the progress of
 //! the sweep, a line at the current value and the current exact values as points.
 
-use egui_plot::{Legend, Line, Plot, Points, VLine};
-use web_time::Duration;
-
 use crate::physics::{Location, Scenario};
+use egui_plot::{Legend, Line, Plot, Points, VLine};
 
 use super::draw::point_colour;
 use super::live::Live;
 use super::plot_size;
 use super::quantity::{Quantity, point_quantities, power_of_ten, rms_label, select};
-use super::sweep::StudySweep;
+use super::sweep::{StudySweep, Work};
 use super::view::{View, ViewFrame};
 
 /// How a sweep chart is named and what its current value is.
@@ -73,9 +71,13 @@ impl View for SweepChart {
         self.spec.name
     }
 
-    /// Computes more of the sweep within `budget` (every frame the chart is shown).
-    fn advance(&mut self, live: &Live, budget: Duration) {
-        self.sweep.advance(live, budget);
+    /// Takes or computes more of the sweep (every frame the chart is shown).
+    fn advance(&mut self, live: &Live, work: Work<'_>) {
+        self.sweep.advance(live, work);
+    }
+
+    fn sweep(&self) -> Option<&StudySweep> {
+        Some(&self.sweep)
     }
 
     /// Whether the sweep has rows left to compute.

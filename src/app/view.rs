@@ -1,9 +1,8 @@
 //! What a plot tab is: the [`View`] trait every chart implements (registered in
 //! [`super::views::plot_views`]).
 
-use web_time::Duration;
-
 use super::live::Live;
+use super::sweep::{StudySweep, Work};
 
 /// What a view is given to draw itself besides the live physics.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -25,9 +24,14 @@ pub trait View {
     /// Draws the view.
     fn ui(&mut self, ui: &mut egui::Ui, live: &Live, frame: &ViewFrame);
 
-    /// Work to do between frames while the view is shown (a sweep computing a few points),
-    /// within `budget`.
-    fn advance(&mut self, _live: &Live, _budget: Duration) {}
+    /// Work to do between frames while the view is shown (a sweep taking the rows its worker
+    /// sent, or computing a few within `work.budget`).
+    fn advance(&mut self, _live: &Live, _work: Work<'_>) {}
+
+    /// The view's sweep, if it has one (for the frame-time readout).
+    fn sweep(&self) -> Option<&StudySweep> {
+        None
+    }
 
     /// Whether the view wants another frame (it moves, or has work left).
     fn animating(&self) -> bool {

@@ -2,7 +2,16 @@
 //! functions the end-to-end test calls. (The browser services the app uses — URL fragment,
 //! download, file picker — are in `browser`.)
 
+use std::cell::RefCell;
+
 use wasm_bindgen::prelude::*;
+
+use super::sweep_worker::WorkerQueue;
+
+thread_local! {
+    /// The sweep worker's jobs, in the worker's instance of this module (unused on the page).
+    static WORKER_QUEUE: RefCell<WorkerQueue> = RefCell::new(WorkerQueue::default());
+}
 
 /// Starts the app on the page's canvas `#beamride_canvas`, with the scenario of the URL
 /// fragment. Panics reach the console through `console_error_panic_hook`.
@@ -10,6 +19,7 @@ use wasm_bindgen::prelude::*;
 pub fn start() {
     console_error_panic_hook::set_once();
     wasm_bindgen_futures::spawn_local(async {
+        // In the sweep worker there is no window: nothing to start.
         let Some(document) = web_sys::window().and_then(|w| w.document()) else {
             return;
         };
@@ -69,4 +79,20 @@ pub fn beamride_road() -> String {
 #[wasm_bindgen]
 pub fn beamride_frame_time() -> String {
     super::exported_frame_time()
+}
+
+/// In the sweep worker: takes a job (JSON of a `SweepJob`) from the page, replacing the earlier
+/// job of its study. An error names what was wrong with the message.
+#[wasm_bindgen]
+pub fn beamride_worker_post(message: &str) -> Result<(), JsValue> {
+    WORKER_QUEUE
+        .with(|q| q.borrow_mut().post(message))
+        .map_err(|e| JsValue::from_str(&format!("not a sweep job: {e}")))
+}
+
+/// In the sweep worker: computes the next row (JSON of a `SweepRow`) for the page, or returns
+/// nothing when every job is done.
+#[wasm_bindgen]
+pub fn beamride_worker_step() -> Option<String> {
+    WORKER_QUEUE.with(|q| q.borrow_mut().step())
 }
