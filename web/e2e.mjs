@@ -85,9 +85,10 @@ function native(command, toml, ...extra) {
 /** Each case's page load: bytes transferred and time to the first frame. */
 const loads = [];
 
-async function runCase(browser, base, { name, fragment, expect, screenshot, then }) {
-  console.log(`\n== ${name}: ${base}${fragment}`);
-  const page = await browser.newPage({ viewport: { width: 1600, height: 1000 } });
+async function runCase(browser, base, { name, fragment, expect, screenshot, then,
+  viewport = { width: 1600, height: 1000 } }) {
+  console.log(`\n== ${name}: ${base}${fragment} (${viewport.width} × ${viewport.height})`);
+  const page = await browser.newPage({ viewport });
   const errors = [];
   page.on("console", (m) => {
     if (m.type() === "error" && !NOISE.some((re) => re.test(m.text()))) errors.push(m.text());
@@ -268,6 +269,12 @@ try {
     subServer.close();
   }
   await sweepCase(browser, base);
+  // A lesson's link (the braces moved toward least bending, riding with the truck) on a phone.
+  await runCase(browser, base, {
+    name: "lesson link on a phone", viewport: { width: 390, height: 844 },
+    fragment: "#braces.front.beam_position=6.75&braces.rear.beam_position=1.9&view=truck",
+    expect: (s) => s.braces.front.beam_position === 6.75 && s.braces.rear.beam_position === 1.9,
+  });
   const bad = await runCase(browser, base, {
     name: "malformed fragment falls back to the defaults",
     fragment: "#speed=fast&grade=Z",

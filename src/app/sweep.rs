@@ -1,6 +1,7 @@
 //! Parameter sweeps for the charts. A sweep is one of the paper's studies ([`Study`]) from
 //! `physics::studies` over the live scenario: its values come from [`Study::sweep`], each row
-//! from [`study_rms_row`] (the RMS values of the report at that value, [`RowRms`]).
+//! from `physics::studies::study_rms_row` (the RMS values of the report at that value,
+//! [`RowRms`]).
 //!
 //! The rows are computed by a [`SweepTask`] (in `sweep_worker`), one at a time, either
 //! - in a Web Worker with its own instance of the wasm module (the page: [`SweepWorker`]), so

@@ -153,23 +153,34 @@ impl Functional {
     /// stress is a bending moment over the section modulus): then one transfer function,
     /// times `a`, serves both. `None` when `other` has no nonzero coefficient.
     pub(crate) fn multiple_of(&self, other: &Self) -> Option<f64> {
-        let pairs = |a: &LinearForm, b: &LinearForm| -> Option<Vec<(f64, f64)>> {
-            (a.len() == b.len() && a.iter().zip(b).all(|(x, y)| x.0 == y.0))
-                .then(|| a.iter().zip(b).map(|(x, y)| (x.1, y.1)).collect())
+        let forms = [
+            (&self.displacement, &other.displacement),
+            (&self.velocity, &other.velocity),
+            (&self.acceleration, &other.acceleration),
+        ];
+        let same_terms = |(a, b): &(&LinearForm, &LinearForm)| {
+            a.len() == b.len() && a.iter().zip(b.iter()).all(|(x, y)| x.0 == y.0)
         };
-        let mut all = pairs(&self.displacement, &other.displacement)?;
-        all.extend(pairs(&self.velocity, &other.velocity)?);
-        all.extend(pairs(&self.acceleration, &other.acceleration)?);
-        if self.road.len() != other.road.len() {
+        if !forms.iter().all(same_terms) || self.road.len() != other.road.len() {
             return None;
         }
-        for (x, y) in self.road.iter().zip(&other.road) {
-            all.extend([(x.0, y.0), (x.1, y.1)]);
-        }
-        let &(c, d) = all.iter().find(|&&(_, d)| d != 0.0)?;
+        // Every (own, other's) coefficient pair, without allocating: this runs for each pair
+        // of functionals when a solver projects them.
+        let coefficients = || {
+            forms
+                .iter()
+                .flat_map(|(a, b)| a.iter().zip(b.iter()).map(|(x, y)| (x.1, y.1)))
+                .chain(
+                    self.road
+                        .iter()
+                        .zip(&other.road)
+                        .flat_map(|(x, y)| [(x.0, y.0), (x.1, y.1)]),
+                )
+        };
+        let (c, d) = coefficients().find(|&(_, d)| d != 0.0)?;
         let a = c / d;
         let close = |c: f64, d: f64| (c - a * d).abs() <= 1e-14 * c.abs().max((a * d).abs());
-        (a.is_finite() && all.iter().all(|&(c, d)| c == a * d || close(c, d))).then_some(a)
+        (a.is_finite() && coefficients().all(|(c, d)| c == a * d || close(c, d))).then_some(a)
     }
 
     /// Its value for state `(u, v, a)` and the road terms `road[i] = (r̄_i, dr̄_i/dt)`.
