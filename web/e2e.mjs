@@ -207,6 +207,26 @@ async function sweepCase(browser, base) {
   await page.close();
 }
 
+/** A panic inside the wasm module (on purpose, `beamride_test_panic`) leaves a readable message
+ * on the page, not a frozen canvas. */
+async function panicCase(browser, base) {
+  console.log("\n== a panic inside wasm");
+  const page = await browser.newPage({ viewport: { width: 1280, height: 720 } });
+  await page.goto(base);
+  await page.waitForFunction(
+    () => window.beamride && window.beamride.beamride_state() !== "", null,
+    { timeout: 60000, polling: 20 });
+  // The panic unwinds into JS as a RuntimeError; the page's message is what a reader sees.
+  await page.evaluate(() => { try { window.beamride.beamride_test_panic(); } catch { /* shown */ } });
+  await page.waitForTimeout(500);
+  const text = await page.evaluate(() => document.getElementById("panic_text")?.textContent ?? "");
+  const visible = await page.locator("#panic_text").isVisible().catch(() => false);
+  console.log(`     page says: ${text}`);
+  check(visible && text.includes("the browser test asked for a panic") && text.includes("Reload"),
+    "a panic inside wasm is shown on the page with its message and what to do");
+  await page.close();
+}
+
 /** Frames drawn during sweeps the sweep case collects. */
 const SWEEP_FRAMES = 300;
 /** What `sweepCase` measured. */
@@ -269,6 +289,7 @@ try {
     subServer.close();
   }
   await sweepCase(browser, base);
+  await panicCase(browser, base);
   // A lesson's link (the braces moved toward least bending, riding with the truck) on a phone.
   await runCase(browser, base, {
     name: "lesson link on a phone", viewport: { width: 390, height: 844 },

@@ -14,10 +14,15 @@ thread_local! {
 }
 
 /// Starts the app on the page's canvas `#beamride_canvas`, with the scenario of the URL
-/// fragment. Panics reach the console through `console_error_panic_hook`.
+/// fragment. A panic reaches the console through `console_error_panic_hook` and is shown on the
+/// page ([`show_panic`]): the canvas then stops, and the reader must not be left at a frozen
+/// picture. (Set before eframe's runner, whose own hook calls this one.)
 #[wasm_bindgen(start)]
 pub fn start() {
-    console_error_panic_hook::set_once();
+    std::panic::set_hook(Box::new(|info| {
+        console_error_panic_hook::hook(info);
+        show_panic(&info.to_string());
+    }));
     wasm_bindgen_futures::spawn_local(async {
         // In the sweep worker there is no window: nothing to start.
         let Some(document) = web_sys::window().and_then(|w| w.document()) else {
@@ -47,6 +52,34 @@ pub fn start() {
             Err(e) => show_loading_error(&document, &format!("the app failed to start: {e:?}")),
         }
     });
+}
+
+/// Puts `message` (a panic's) over the stopped canvas, in `#panic_text`, with what to do. In
+/// the sweep worker there is no page: nothing is shown (the page falls back to sweeping itself).
+fn show_panic(message: &str) {
+    let Some(document) = web_sys::window().and_then(|w| w.document()) else {
+        return;
+    };
+    let element = document.get_element_by_id("panic_text").or_else(|| {
+        let element = document.create_element("div").ok()?;
+        element.set_id("panic_text");
+        document.body()?.append_child(&element).ok()?;
+        Some(element)
+    });
+    if let Some(element) = element {
+        element.set_text_content(Some(&format!(
+            "beamride stopped on an internal error, which is a bug: {message}. Reload the \
+             page to start again (the link in the address bar keeps your settings); the \
+             browser's console has the details."
+        )));
+    }
+}
+
+/// Panics on purpose, for the browser test of [`show_panic`]: a panic inside the wasm module
+/// must leave a readable message on the page, not a frozen canvas.
+#[wasm_bindgen]
+pub fn beamride_test_panic() {
+    panic!("the browser test asked for a panic (beamride_test_panic)");
 }
 
 fn show_loading_error(document: &web_sys::Document, message: &str) {
