@@ -347,14 +347,10 @@ pub fn spectral_rms_report_with(
     let staged = by_stage(&channels);
     let slices: Vec<&[&Functional]> = staged.iter().map(Vec::as_slice).collect();
     let stages = solver.variances_in_stages(&model.input, &slices, DEFAULT_TOLERANCE);
-    let mut next = vec![0; stages.len()];
-    let rms: Vec<f64> = channels
-        .iter()
-        .map(|c| {
-            let v = stages[c.stage].variances[next[c.stage]];
-            next[c.stage] += 1;
-            v.sqrt()
-        })
+    let variances: Vec<&[f64]> = stages.iter().map(|r| r.variances.as_slice()).collect();
+    let rms: Vec<f64> = in_channel_order(&channels, &variances)
+        .into_iter()
+        .map(f64::sqrt)
         .collect();
     let mut report = Report::assemble(Method::Spectral, model, &channels, &rms, None);
     report.stage_errors = stages.iter().map(|r| r.relative_error).collect();
@@ -376,6 +372,20 @@ fn by_stage(channels: &[Channel]) -> Vec<Vec<&Functional>> {
         .collect()
 }
 
+/// Per-stage values (in each stage's channel order, as [`by_stage`] groups them) back in
+/// channel order.
+fn in_channel_order<T: Copy>(channels: &[Channel], by_stage: &[&[T]]) -> Vec<T> {
+    let mut next = vec![0; by_stage.len()];
+    channels
+        .iter()
+        .map(|c| {
+            let value = by_stage[c.stage][next[c.stage]];
+            next[c.stage] += 1;
+            value
+        })
+        .collect()
+}
+
 /// The spectral moments of a model's channels, in channel order, with the stage results.
 struct ChannelMoments {
     /// Per refinement stage: its variances (in stage order) and error.
@@ -393,16 +403,9 @@ impl ChannelMoments {
         let staged = by_stage(channels);
         let slices: Vec<&[&Functional]> = staged.iter().map(Vec::as_slice).collect();
         let staged = solver.moments_in_stages(&model.input, &slices, DEFAULT_TOLERANCE);
-        // Back into channel order.
-        let mut next = vec![0; staged.moments.len()];
-        let moments = channels
-            .iter()
-            .map(|c| {
-                let m = staged.moments[c.stage][next[c.stage]];
-                next[c.stage] += 1;
-                m
-            })
-            .collect();
+        let moments: Vec<&[SpectralMoments]> =
+            staged.moments.iter().map(Vec::as_slice).collect();
+        let moments = in_channel_order(channels, &moments);
         Self {
             stages: staged.variances,
             moments,
