@@ -403,8 +403,7 @@ impl ChannelMoments {
         let staged = by_stage(channels);
         let slices: Vec<&[&Functional]> = staged.iter().map(Vec::as_slice).collect();
         let staged = solver.moments_in_stages(&model.input, &slices, DEFAULT_TOLERANCE);
-        let moments: Vec<&[SpectralMoments]> =
-            staged.moments.iter().map(Vec::as_slice).collect();
+        let moments: Vec<&[SpectralMoments]> = staged.moments.iter().map(Vec::as_slice).collect();
         let moments = in_channel_order(channels, &moments);
         Self {
             stages: staged.variances,
