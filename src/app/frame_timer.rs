@@ -102,11 +102,6 @@ impl FrameTimer {
         &self.sweeping
     }
 
-    /// Worst frame time of the last [`SWEEP_WINDOW`] frames drawn while a sweep computed, s.
-    pub fn worst_while_sweeping(&self) -> f64 {
-        self.sweeping.iter().copied().fold(0.0, f64::max)
-    }
-
     fn window<'a>(&self, v: &'a [f64; WINDOW]) -> &'a [f64] {
         &v[..self.count]
     }

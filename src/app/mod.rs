@@ -92,9 +92,8 @@ struct FrameTimes {
     steps: usize,
     /// Frames drawn while the shown chart's sweep computed (edits excluded), in all.
     sweep_frames: usize,
-    /// Worst app frame time of the last 300 of those, ms.
-    worst_sweep_frame_ms: f64,
-    /// The app frame times of the last 300 of those, ms, oldest first.
+    /// The app frame times of the last 300 of those, ms, oldest first (the page takes their
+    /// worst and percentiles).
     sweep_frames_ms: Vec<f64>,
     /// Median time one row of the shown chart's sweep took to compute, ms (0 before any).
     sweep_row_ms: f64,
@@ -113,7 +112,6 @@ impl FrameTimes {
         sweeps_ms: 0.0,
         steps: 0,
         sweep_frames: 0,
-        worst_sweep_frame_ms: 0.0,
         sweep_frames_ms: Vec::new(),
         sweep_row_ms: 0.0,
         sweep_worker: false,
@@ -612,8 +610,9 @@ impl BeamrideApp {
         self.sync();
         #[cfg(target_arch = "wasm32")]
         self.sync_hash();
-        if before.is_some_and(|(_, _, done)| !done)
-            && before.map(|(v, g, _)| (v, g)) == self.sweep_state().map(|(v, g, _)| (v, g))
+        if let (Some((view, generation, false)), Some((view_now, generation_now, _))) =
+            (before, self.sweep_state())
+            && (view, generation) == (view_now, generation_now)
             && self.live.revision() == revision
         {
             self.timer.sweeping();
@@ -627,7 +626,12 @@ impl BeamrideApp {
             .is_some_and(|w| w.as_ref().is_ok_and(|w| w.running()));
         let t = &self.timer;
         FRAME_TIME.with(|f| {
-            f.replace(FrameTimes {
+            let mut f = f.borrow_mut();
+            // Refilled in place: no allocation per frame.
+            let mut sweep_frames_ms = std::mem::take(&mut f.sweep_frames_ms);
+            sweep_frames_ms.clear();
+            sweep_frames_ms.extend(t.while_sweeping().iter().map(|s| 1e3 * s));
+            *f = FrameTimes {
                 mean_ms: 1e3 * t.mean(),
                 median_ms: 1e3 * t.median(),
                 worst_ms: 1e3 * t.worst(),
@@ -635,12 +639,11 @@ impl BeamrideApp {
                 sweeps_ms: 1e3 * t.sweeps(),
                 steps: self.live.last_steps(),
                 sweep_frames: t.sweep_frames(),
-                worst_sweep_frame_ms: 1e3 * t.worst_while_sweeping(),
-                sweep_frames_ms: t.while_sweeping().iter().map(|s| 1e3 * s).collect(),
+                sweep_frames_ms,
                 sweep_row_ms,
                 sweep_worker,
                 frames: t.frames(),
-            });
+            };
         });
         if self.animating() {
             ui.ctx().request_repaint();

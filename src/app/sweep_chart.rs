@@ -2,8 +2,9 @@
 //! observation point drawn against the swept value, with the quantity picker, the progress of
 //! the sweep, a line at the current value and the current exact values as points.
 
-use crate::physics::{Location, Scenario};
 use egui_plot::{Legend, Line, Plot, Points, VLine};
+
+use crate::physics::{Location, Scenario};
 
 use super::draw::point_colour;
 use super::live::Live;
