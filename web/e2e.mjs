@@ -82,18 +82,31 @@ function native(command, toml, ...extra) {
   return execFileSync(bin, [command, ...extra, "--json", "--scenario", file], { encoding: "utf8" }).trim();
 }
 
-/** Each case's page load: bytes transferred and time to the first frame. */
-const loads = [];
-
-async function runCase(browser, base, { name, fragment, expect, screenshot, then,
-  viewport = { width: 1600, height: 1000 } }) {
-  console.log(`\n== ${name}: ${base}${fragment} (${viewport.width} × ${viewport.height})`);
+/** A new page of `viewport` size, and the console errors (noise excepted) it will log. */
+async function watchedPage(browser, viewport) {
   const page = await browser.newPage({ viewport });
   const errors = [];
   page.on("console", (m) => {
     if (m.type() === "error" && !NOISE.some((re) => re.test(m.text()))) errors.push(m.text());
   });
   page.on("pageerror", (e) => errors.push(`page error: ${e.message}`));
+  return { page, errors };
+}
+
+/** Waits until the app has started (its exported state is set). */
+async function appStarted(page) {
+  await page.waitForFunction(
+    () => window.beamride && window.beamride.beamride_state() !== "", null,
+    { timeout: 60000, polling: 20 });
+}
+
+/** Each case's page load: bytes transferred and time to the first frame. */
+const loads = [];
+
+async function runCase(browser, base, { name, fragment, expect, screenshot, then,
+  viewport = { width: 1600, height: 1000 } }) {
+  console.log(`\n== ${name}: ${base}${fragment} (${viewport.width} × ${viewport.height})`);
+  const { page, errors } = await watchedPage(browser, viewport);
   // What the page load transfers (bodies as sent, compressed, plus headers) until the first
   // frame, and how long that first frame takes from the navigation.
   let transferred = 0;
@@ -103,9 +116,7 @@ async function runCase(browser, base, { name, fragment, expect, screenshot, then
   }).catch(() => {})));
   const started = Date.now();
   await page.goto(base + fragment);
-  await page.waitForFunction(
-    () => window.beamride && window.beamride.beamride_state() !== "", null,
-    { timeout: 60000, polling: 20 });
+  await appStarted(page);
   const firstFrameMs = Date.now() - started;
   await Promise.all(pending);
   loads.push({ name, transferred, firstFrameMs });
@@ -167,16 +178,9 @@ async function sweepCase(browser, base) {
   const name = "sweeps in the Web Worker";
   const fragment = "#tab=design&nel=32";
   console.log(`\n== ${name}: ${base}${fragment}`);
-  const page = await browser.newPage({ viewport: { width: 640, height: 400 } });
-  const errors = [];
-  page.on("console", (m) => {
-    if (m.type() === "error" && !NOISE.some((re) => re.test(m.text()))) errors.push(m.text());
-  });
-  page.on("pageerror", (e) => errors.push(`page error: ${e.message}`));
+  const { page, errors } = await watchedPage(browser, { width: 640, height: 400 });
   await page.goto(base + fragment);
-  await page.waitForFunction(
-    () => window.beamride && window.beamride.beamride_state() !== "", null,
-    { timeout: 60000, polling: 20 });
+  await appStarted(page);
   const frameTime = async () => JSON.parse(await page.evaluate(() => window.beamride.beamride_frame_time()));
   const grades = ["C", "D", "B"];
   const started = Date.now();
@@ -213,9 +217,7 @@ async function panicCase(browser, base) {
   console.log("\n== a panic inside wasm");
   const page = await browser.newPage({ viewport: { width: 1280, height: 720 } });
   await page.goto(base);
-  await page.waitForFunction(
-    () => window.beamride && window.beamride.beamride_state() !== "", null,
-    { timeout: 60000, polling: 20 });
+  await appStarted(page);
   // The panic unwinds into JS as a RuntimeError; the page's message is what a reader sees.
   await page.evaluate(() => { try { window.beamride.beamride_test_panic(); } catch { /* shown */ } });
   await page.waitForTimeout(500);
