@@ -174,3 +174,65 @@ fn no_text_overlaps_with_the_brace_slack_warning() {
 fn no_text_overlaps_riding_with_the_truck() {
     assert_none(&check("view=truck&bend=3000&ex=100", |h| h.run_steps(30)));
 }
+
+/// Numbers painted right of the y-axis label `axis`, within a plot `half` points high on either
+/// side of that label's centre (its value-axis tick labels), with their heights on the screen,
+/// by value. The outer 15 points of that span are left out: the time axis's labels sit there.
+fn tick_labels(texts: &[PaintedText], axis: &PaintedText, half: f32) -> Vec<(f64, f32)> {
+    let centre = axis.rect.center().y;
+    let mut labels: Vec<(f64, f32)> = texts
+        .iter()
+        .filter(|t| {
+            t.shows()
+                && t.rect.min.x > axis.rect.max.x
+                && t.rect.min.x < axis.rect.max.x + 60.0
+                && (t.rect.center().y - centre).abs() < half - 15.0
+        })
+        .filter_map(|t| Some((t.text.replace('−', "-").parse().ok()?, t.rect.center().y)))
+        .collect();
+    labels.sort_by(|a, b| a.0.total_cmp(&b.0));
+    labels
+}
+
+/// Both time-history plots label several values on their y axes at 1280 × 720 once the beam
+/// swings ±50 mm: egui_plot's default grid steps by tens, and the deflection plot showed only
+/// "0" (its 10 mm labels too close to draw, its 100 mm ones outside the range).
+#[test]
+fn the_time_histories_label_several_values() {
+    let mut h = harness_of_size(BeamrideApp::from_fragment(""), 1280.0, 720.0);
+    h.run_steps(240);
+    let texts = painted_texts(&h.output().shapes);
+    let label = |name: &str| {
+        texts
+            .iter()
+            .find(|t| t.text == name)
+            .unwrap_or_else(|| panic!("no {name:?}"))
+    };
+    let (road, beam) = (label("road [mm]"), label("beam deflection [mm]"));
+    // The two plots are equally high, one above the other, each centred on its axis label.
+    let half = 0.5 * (beam.rect.center().y - road.rect.center().y);
+    for axis in [road, beam] {
+        let labels = tick_labels(&texts, axis, half);
+        let sorted: Vec<f64> = labels.iter().map(|l| l.0).collect();
+        assert!(sorted.len() >= 3, "{:?} labels only {sorted:?}", axis.text);
+        // Evenly stepped: 1, 2 or 5 times a power of ten, 30 to 80 points apart.
+        let step = sorted[1] - sorted[0];
+        let mantissa = step / 10f64.powf(step.log10().floor());
+        assert!(
+            [1.0, 2.0, 5.0].iter().any(|m| (mantissa - m).abs() < 1e-9),
+            "{:?} steps {step}: {sorted:?}",
+            axis.text
+        );
+        for w in labels.windows(2) {
+            let apart = (w[1].1 - w[0].1).abs();
+            assert!(
+                (30.0..=81.0).contains(&apart),
+                "{:?}: {labels:?}",
+                axis.text
+            );
+        }
+        for w in sorted.windows(2) {
+            assert!((w[1] - w[0] - step).abs() < 1e-9 * step, "{sorted:?}");
+        }
+    }
+}

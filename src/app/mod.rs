@@ -8,7 +8,7 @@
 //!   [`readouts`];
 //! - the plot tabs, each a [`view::View`] registered in [`views::plot_views`]: [`time_plot`],
 //!   [`psd_plot`], [`design_chart`] and [`speed_chart`] (both a [`sweep_chart`]), [`modes_view`];
-//!   [`plot_size`]: how large they draw their plots;
+//!   [`plot_size`]: how large they draw their plots, and their grid;
 //! - [`lessons`]: named links with a paragraph for a teacher, opened from the top bar;
 //!   [`presentation`]: light theme, UI scale, full scene and the narrow (phone) layout;
 //! - [`sweep`]: parameter sweeps (`physics::studies`) for the charts, their rows computed by

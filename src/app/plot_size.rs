@@ -1,5 +1,8 @@
-//! The size the plot tabs give their plots: the width of the panel less a margin on the right,
-//! so the last tick label, centred on the plot's right edge, is not cut by the panel.
+//! What the plot tabs share in how they draw their plots: their size (the width of the panel
+//! less a margin on the right, so the last tick label, centred on the plot's right edge, is not
+//! cut by the panel) and the grid of their linear value axes.
+
+use egui_plot::{GridInput, GridMark, uniform_grid_spacer};
 
 /// Room kept right of a plot, points.
 pub const RIGHT_MARGIN: f32 = 16.0;
@@ -12,4 +15,100 @@ pub fn width(ui: &egui::Ui) -> f32 {
 /// Height of a plot filling what is left of `ui`'s height, points (at least `min`).
 pub fn remaining_height(ui: &egui::Ui, min: f32) -> f32 {
     (ui.available_height() - 4.0).max(min)
+}
+
+/// The smallest of 1, 2, 5 times a power of ten that is at least `min` (> 0).
+pub fn one_two_five_at_least(min: f64) -> f64 {
+    let decade = 10f64.powf(min.log10().floor());
+    [1.0, 2.0, 5.0, 10.0]
+        .into_iter()
+        .map(|m| m * decade)
+        .find(|&step| step >= min)
+        .unwrap_or(10.0 * decade)
+}
+
+/// Points between two labels at which egui_plot draws them fully (it hides labels closer than
+/// 20 points and fades them up to 30).
+const LABEL_SPACING: f64 = 30.0;
+/// Points of egui_plot's finest grid step (`Plot::grid_spacing`'s minimum, whose size in plot
+/// units is [`GridInput::base_step_size`]).
+const FINEST_SPACING: f64 = 8.0;
+
+/// The next 1-2-5 step after `step` (itself 1, 2 or 5 times a power of ten).
+fn next_one_two_five(step: f64) -> f64 {
+    one_two_five_at_least(step * 1.5)
+}
+
+/// The grid's three steps for a finest step of at least `base` plot units (8 points): the
+/// finest 1-2-5 step, the first of its 1-2-5 multiples at least [`LABEL_SPACING`] points apart
+/// (the labelled one), and the next 1-2-5 multiple of that. Each divides the next, so coarser
+/// lines and labels fall on finer ones.
+pub fn one_two_five_steps(base: f64) -> [f64; 3] {
+    let finest = one_two_five_at_least(base);
+    let multiple_of = |step: f64, of: f64| ((step / of).round() * of - step).abs() < 1e-9 * step;
+    let mut labelled = finest;
+    while labelled < base * LABEL_SPACING / FINEST_SPACING || !multiple_of(labelled, finest) {
+        labelled = next_one_two_five(labelled);
+    }
+    let mut coarsest = next_one_two_five(labelled);
+    while !multiple_of(coarsest, labelled) {
+        coarsest = next_one_two_five(coarsest);
+    }
+    [finest, labelled, coarsest]
+}
+
+/// A grid of 1-2-5 steps (1, 2, 5, 10, 20, …) whose labels are 30–80 points apart:
+/// egui_plot's default grid steps by tens only, so a plot 130 points high showing ±45 mm had
+/// its 10 mm labels too close to draw and its next ones, every 100 mm, outside but for the 0.
+pub fn one_two_five_grid() -> impl Fn(GridInput) -> Vec<GridMark> {
+    uniform_grid_spacer(|input| one_two_five_steps(input.base_step_size))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn steps_are_one_two_five_times_a_power_of_ten() {
+        let cases = [
+            (0.003, 0.005),
+            (1.0, 1.0),
+            (1.01, 2.0),
+            (2.0, 2.0),
+            (2.5, 5.0),
+            (7.0, 10.0),
+            (12.0, 20.0),
+            (430.0, 500.0),
+        ];
+        for (min, step) in cases {
+            let got = one_two_five_at_least(min);
+            assert!((got / step - 1.0).abs() < 1e-12, "{min}: {got}, not {step}");
+        }
+    }
+
+    #[test]
+    fn grid_steps_nest_and_label_every_thirty_points_or_more() {
+        for k in 0..400 {
+            // Finest steps from 1e-4 to 1e4 plot units (8 points each).
+            let base = 1e-4 * 10f64.powf(8.0 * f64::from(k) / 400.0);
+            let [finest, labelled, coarsest] = one_two_five_steps(base);
+            let points = |step: f64| step / base * FINEST_SPACING;
+            assert!(finest >= base && points(finest) < 2.5 * FINEST_SPACING + 1e-9);
+            assert!(
+                points(labelled) >= LABEL_SPACING,
+                "{base}: labels {labelled}"
+            );
+            // At most 80 points: the worst case is a finest step of 2 (base just over 1), whose
+            // first labelled multiple 10 lies 80 points on (5 is not a multiple of 2).
+            assert!(points(labelled) <= 80.0 + 1e-9, "{base}: {labelled}");
+            for (a, b) in [(finest, labelled), (labelled, coarsest)] {
+                let ratio = b / a;
+                assert!(
+                    (ratio - ratio.round()).abs() < 1e-9 && ratio >= 1.0,
+                    "{a} ∤ {b}"
+                );
+            }
+            assert!(coarsest > labelled || labelled == finest && coarsest > finest);
+        }
+    }
 }

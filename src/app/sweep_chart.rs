@@ -105,6 +105,7 @@ impl View for SweepChart {
             .legend(Legend::default())
             .x_axis_label(study.axis_label())
             .y_axis_label(rms_label(q))
+            .y_grid_spacer(plot_size::one_two_five_grid())
             .include_y(0.0)
             .allow_scroll(false);
         if study.log_axis() {

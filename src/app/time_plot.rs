@@ -37,6 +37,7 @@ impl View for TimePlot {
             .legend(Legend::default())
             .link_axis(link, [true, false])
             .y_axis_label("road [mm]")
+            .y_grid_spacer(plot_size::one_two_five_grid())
             .allow_scroll(false)
             .show(ui, |plot| {
                 for i in 0..h.axles() {
@@ -51,6 +52,7 @@ impl View for TimePlot {
             .link_axis(link, [true, false])
             .x_axis_label("t [s]")
             .y_axis_label("beam deflection [mm]")
+            .y_grid_spacer(plot_size::one_two_five_grid())
             .allow_scroll(false)
             .show(ui, |plot| {
                 for (i, p) in points.iter().enumerate().take(h.points()) {
