@@ -82,6 +82,16 @@ pub fn elastic_deflection(structure: &Structure, line: &RigidLine, x: f64) -> Fu
     f
 }
 
+/// The smallest "nice" number (1, 2 or 5 times a power of ten) at least `min` (> 0).
+pub fn nice_at_least(min: f64) -> f64 {
+    let decade = 10f64.powf(min.log10().floor());
+    [1.0, 2.0, 5.0, 10.0]
+        .into_iter()
+        .map(|m| m * decade)
+        .find(|&step| step >= min)
+        .unwrap_or(10.0 * decade)
+}
+
 /// "Nice" numbers: 1, 2 or 5 times a power of ten, the nearest to `x` on a log scale.
 pub fn nice(x: f64) -> f64 {
     if !(x.is_finite() && x > 0.0) {
@@ -185,8 +195,7 @@ impl BeamSamples {
         if !(m.is_finite() && m > 0.0) {
             return 1.0;
         }
-        let n = nice(m);
-        if n < m { nice(2.5 * n) } else { n }
+        nice_at_least(m)
     }
 }
 
@@ -194,6 +203,24 @@ impl BeamSamples {
 mod tests {
     use super::*;
     use crate::physics::{Model, Scenario};
+
+    #[test]
+    fn nice_at_least_rounds_up_to_one_two_five() {
+        let cases = [
+            (0.003, 0.005),
+            (1.0, 1.0),
+            (1.01, 2.0),
+            (2.0, 2.0),
+            (2.5, 5.0),
+            (7.0, 10.0),
+            (12.0, 20.0),
+            (430.0, 500.0),
+        ];
+        for (min, step) in cases {
+            let got = nice_at_least(min);
+            assert!((got / step - 1.0).abs() < 1e-12, "{min}: {got}, not {step}");
+        }
+    }
 
     #[test]
     fn nice_numbers() {

@@ -4,6 +4,8 @@
 
 use egui_plot::{GridInput, GridMark, uniform_grid_spacer};
 
+use super::bending::nice_at_least;
+
 /// Room kept right of a plot, points.
 pub const RIGHT_MARGIN: f32 = 16.0;
 
@@ -17,16 +19,6 @@ pub fn remaining_height(ui: &egui::Ui, min: f32) -> f32 {
     (ui.available_height() - 4.0).max(min)
 }
 
-/// The smallest of 1, 2, 5 times a power of ten that is at least `min` (> 0).
-pub fn one_two_five_at_least(min: f64) -> f64 {
-    let decade = 10f64.powf(min.log10().floor());
-    [1.0, 2.0, 5.0, 10.0]
-        .into_iter()
-        .map(|m| m * decade)
-        .find(|&step| step >= min)
-        .unwrap_or(10.0 * decade)
-}
-
 /// Points between two labels at which egui_plot draws them fully (it hides labels closer than
 /// 20 points and fades them up to 30).
 const LABEL_SPACING: f64 = 30.0;
@@ -36,7 +28,7 @@ const FINEST_SPACING: f64 = 8.0;
 
 /// The next 1-2-5 step after `step` (itself 1, 2 or 5 times a power of ten).
 fn next_one_two_five(step: f64) -> f64 {
-    one_two_five_at_least(step * 1.5)
+    nice_at_least(step * 1.5)
 }
 
 /// The grid's three steps for a finest step of at least `base` plot units (8 points): the
@@ -44,7 +36,7 @@ fn next_one_two_five(step: f64) -> f64 {
 /// (the labelled one), and the next 1-2-5 multiple of that. Each divides the next, so coarser
 /// lines and labels fall on finer ones.
 pub fn one_two_five_steps(base: f64) -> [f64; 3] {
-    let finest = one_two_five_at_least(base);
+    let finest = nice_at_least(base);
     let multiple_of = |step: f64, of: f64| ((step / of).round() * of - step).abs() < 1e-9 * step;
     let mut labelled = finest;
     while labelled < base * LABEL_SPACING / FINEST_SPACING || !multiple_of(labelled, finest) {
@@ -67,24 +59,6 @@ pub fn one_two_five_grid() -> impl Fn(GridInput) -> Vec<GridMark> {
 #[cfg(test)]
 mod tests {
     use super::*;
-
-    #[test]
-    fn steps_are_one_two_five_times_a_power_of_ten() {
-        let cases = [
-            (0.003, 0.005),
-            (1.0, 1.0),
-            (1.01, 2.0),
-            (2.0, 2.0),
-            (2.5, 5.0),
-            (7.0, 10.0),
-            (12.0, 20.0),
-            (430.0, 500.0),
-        ];
-        for (min, step) in cases {
-            let got = one_two_five_at_least(min);
-            assert!((got / step - 1.0).abs() < 1e-12, "{min}: {got}, not {step}");
-        }
-    }
 
     #[test]
     fn grid_steps_nest_and_label_every_thirty_points_or_more() {
