@@ -168,12 +168,14 @@ fn playback_ui(ui: &mut Ui, state: &mut State, live: &Live, requests: &mut Reque
 }
 
 fn drive_ui(ui: &mut Ui, s: &mut Scenario) {
-    ui.add(
-        Slider::new(&mut s.run.speed, SPEED_RANGE.0..=SPEED_RANGE.1)
-            .text("speed [m/s]")
-            .fixed_decimals(1),
-    )
-    .on_hover_text("Vehicle speed v. The road's frequencies in time are v·n");
+    let speed = ui
+        .add(
+            Slider::new(&mut s.run.speed, SPEED_RANGE.0..=SPEED_RANGE.1)
+                .text("speed [m/s]")
+                .fixed_decimals(1),
+        )
+        .on_hover_text("Vehicle speed v. The road's frequencies in time are v·n");
+    super::widget_rects::note(ui, "speed slider", &speed);
     ui.checkbox(&mut s.run.nonlinear, "tyres and braces may separate")
         .on_hover_text(
             "The animation's time run lets a tyre leave the road and the beam lift off its \

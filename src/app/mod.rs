@@ -48,6 +48,7 @@ pub mod view;
 pub mod views;
 #[cfg(target_arch = "wasm32")]
 pub mod web;
+pub mod widget_rects;
 
 use std::cell::RefCell;
 

@@ -132,20 +132,21 @@ impl Sharing {
     fn file_ui(&mut self, ui: &mut Ui, toml: &str) -> Option<SharingRequest> {
         let mut request = None;
         ui.horizontal(|ui| {
-            if ui
+            let save = ui
                 .button("Save TOML…")
-                .on_hover_text("Download the scenario as TOML (the CLI reads it with --scenario)")
-                .clicked()
-            {
+                .on_hover_text("Download the scenario as TOML (the CLI reads it with --scenario)");
+            super::widget_rects::note(ui, "save toml", &save);
+            if save.clicked() {
                 match super::browser::download("beamride-scenario.toml", toml) {
                     Ok(()) => self.note = "scenario downloaded".to_owned(),
                     Err(e) => request = Some(SharingRequest::Failed(e)),
                 }
             }
-            if ui
+            let load = ui
                 .button("Load TOML…")
-                .on_hover_text("Open a scenario TOML file")
-                .clicked()
+                .on_hover_text("Open a scenario TOML file");
+            super::widget_rects::note(ui, "load toml", &load);
+            if load.clicked()
                 && let Err(e) = super::browser::pick_file()
             {
                 request = Some(SharingRequest::Failed(e));

@@ -114,6 +114,13 @@ pub fn beamride_frame_time() -> String {
     super::exported_frame_time()
 }
 
+/// Where the widgets the browser test drives with the mouse were last drawn, as JSON
+/// (`{"name": [left, top, right, bottom]}` in CSS pixels).
+#[wasm_bindgen]
+pub fn beamride_widgets() -> String {
+    super::widget_rects::exported()
+}
+
 /// In the sweep worker: takes a job (JSON of a `SweepJob`) from the page, replacing the earlier
 /// job of its study. An error names what was wrong with the message.
 #[wasm_bindgen]
