@@ -204,3 +204,129 @@ fn every_plot_tab_draws() {
     }
     assert!(h.state().message.is_none());
 }
+
+/// Types `text` into the number field of the slider labelled `label` and presses Enter.
+fn type_into(h: &mut egui_kittest::Harness<'static, BeamrideApp>, label: &str, text: &str) {
+    h.get_by_role_and_label(Role::SpinButton, label).click();
+    h.run_steps(2);
+    // The field is now a focused text edit with its text selected: typing replaces it.
+    h.get_by(|n| n.is_focused()).type_text(text);
+    h.key_press(egui::Key::Enter);
+    h.run_steps(3);
+}
+
+/// A value typed into a slider's field is taken as typed, or refused with the one range the
+/// scenario allows; text that is not a number is named; nothing is clamped without a word.
+#[test]
+fn typed_values_are_taken_or_refused_with_a_word() {
+    let mut h = harness(BeamrideApp::new(State::default()));
+    // Beyond the slider's 40 m/s but within what the model allows: taken as typed.
+    type_into(&mut h, "speed [m/s]", "80");
+    assert_eq!(h.state().live.scenario().run.speed, 80.0);
+    assert!(h.state().message.is_none(), "{:?}", h.state().message);
+
+    for (typed, said) in [
+        (
+            "999",
+            "run.speed = 999 is not allowed: expected 0 < v ≤ 100 m/s",
+        ),
+        ("-5", "run.speed = -5 is not allowed"),
+        ("abc", "'abc' typed for speed [m/s] is not a number"),
+    ] {
+        type_into(&mut h, "speed [m/s]", typed);
+        let app = h.state();
+        assert_eq!(app.live.scenario().run.speed, 80.0, "{typed}");
+        assert_eq!(app.state.scenario.run.speed, 80.0, "{typed}");
+        let message = app.message.clone().unwrap_or_default();
+        assert!(message.contains(said), "{typed}: {message}");
+        h.get_by_label_contains(said);
+    }
+
+    // A playback setting is clamped to its slider, and says so.
+    type_into(&mut h, "playback rate [×]", "50");
+    assert_eq!(h.state().state.playback.rate, 2.0);
+    let message = h.state().message.clone().unwrap_or_default();
+    assert!(
+        message.contains("50 is outside 0.1 to 2, so 2 is used"),
+        "{message}"
+    );
+}
+
+/// The stiffness field reads 1.00e8, not 100000000, and a value typed in that form is read.
+#[test]
+fn stiffness_field_reads_in_powers_of_ten() {
+    let mut h = harness(BeamrideApp::new(State::default()));
+    let painted = |h: &mut egui_kittest::Harness<'static, BeamrideApp>| {
+        h.run_steps(1);
+        common::painted_texts(&h.output().shapes)
+            .into_iter()
+            .map(|t| t.text)
+            .collect::<Vec<_>>()
+    };
+    let texts = painted(&mut h);
+    assert!(texts.iter().any(|t| t == "1.00e8"), "{texts:?}");
+    assert!(!texts.iter().any(|t| t.contains("100000000")), "{texts:?}");
+    type_into(&mut h, "brace stiffness [N/m]", "3.5e7");
+    let b = &h.state().live.scenario().braces;
+    assert_eq!((b.front.stiffness, b.rear.stiffness), (3.5e7, 3.5e7));
+    assert!(painted(&mut h).iter().any(|t| t == "3.50e7"));
+}
+
+/// "Reset to paper" puts the playback back too: a class is not left in slow motion.
+#[test]
+fn reset_to_paper_resets_the_playback() {
+    let mut h = harness(BeamrideApp::new(State::default()));
+    h.get_by_role_and_label(Role::Slider, "playback rate [×]")
+        .set_value_accesskit(0.2);
+    h.get_by_role_and_label(Role::Slider, "motion exaggeration [×]")
+        .set_value_accesskit(100.0);
+    h.run_steps(2);
+    assert_eq!(h.state().state.playback.rate, 0.2);
+    h.get_by_label("Reset to paper").click();
+    h.run_steps(2);
+    let p = &h.state().state.playback;
+    let default = beamride::app::state::Playback::default();
+    assert_eq!(
+        (p.rate, p.exaggeration),
+        (default.rate, default.exaggeration)
+    );
+    assert!(p.playing);
+}
+
+/// Frames of 0.2 s: the simulation takes at most 1/15 s a frame, so it runs at a third of
+/// real time, and the status line says so instead of "×1.00".
+#[test]
+fn slow_frames_show_the_rate_the_animation_really_runs_at() {
+    let status = |wall_dt: f64| {
+        let mut h = egui_kittest::Harness::builder()
+            .with_size(egui::vec2(1600.0, 1000.0))
+            .build_ui_state(
+                move |ui, app: &mut BeamrideApp| app.frame(ui, wall_dt),
+                BeamrideApp::new(State::default()),
+            );
+        h.run_steps(30);
+        common::painted_texts(&h.output().shapes)
+            .into_iter()
+            .map(|t| t.text)
+            .find(|t| t.starts_with("t = "))
+            .unwrap_or_default()
+    };
+    let slow = status(0.2);
+    let shown: f64 = slow
+        .split("playing ×")
+        .nth(1)
+        .and_then(|rest| rest.split(' ').next())
+        .and_then(|x| x.parse().ok())
+        .unwrap_or(f64::NAN);
+    // 1/15 s of simulation per 0.2 s frame, to within the time steps' rounding.
+    assert!((shown - 1.0 / 3.0).abs() < 0.02, "{slow}");
+    assert!(
+        slow.contains("(asked ×1.00: the frames are too slow)"),
+        "{slow}"
+    );
+    let smooth = status(1.0 / 60.0);
+    assert!(
+        smooth.contains("playing ×1.00") && !smooth.contains("asked"),
+        "{smooth}"
+    );
+}

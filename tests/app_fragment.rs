@@ -2,9 +2,10 @@
 //! of panicking.
 #![allow(clippy::unwrap_used)]
 
-use beamride::app::fragment::{from_fragment, to_fragment};
+use beamride::app::fragment::{from_fragment, read_fragment, to_fragment};
 use beamride::app::{BeamrideApp, State};
 use beamride::physics::{ContactModel, Obstacle, RoadClass, Scenario, SectionShape};
+use egui::accesskit::Role;
 use egui_kittest::kittest::Queryable;
 
 mod common;
@@ -203,18 +204,85 @@ fn bad_fragments_are_errors_not_panics() {
 }
 
 #[test]
-fn a_bad_fragment_shows_the_message_and_the_defaults() {
+fn a_bad_entry_is_named_and_the_rest_of_the_link_applied() {
     let app = BeamrideApp::from_fragment("#speed=fast&grade=D");
-    assert_eq!(app.state.scenario, Scenario::default());
+    let mut expected = Scenario::default();
+    expected.road.grade = RoadClass::D;
+    assert_eq!(app.state.scenario, expected);
     assert!(app.message.is_some());
     let mut h = common::harness(app);
-    // The message names the bad entry and says what is shown instead.
-    h.get_by_label_contains("speed=fast");
-    h.get_by_label_contains("showing the paper's defaults");
-    assert_eq!(*h.state().live.scenario(), Scenario::default());
+    // The message names the bad entry, says why in plain words and what is shown instead.
+    h.get_by_label_contains("'speed=fast': ");
+    h.get_by_label_contains("\"fast\" is not a number");
+    h.get_by_label_contains("The rest of the link is shown");
+    assert_eq!(*h.state().live.scenario(), expected);
     h.get_by_label("dismiss").click();
     h.run_steps(2);
     assert!(h.state().message.is_none());
+}
+
+/// One unknown key or one value out of range leaves the rest of a link standing, also the
+/// entries of an added axle that are incomplete one by one.
+#[test]
+fn a_link_keeps_its_good_entries() {
+    let reading = read_fragment("#speed=20&foo=1&grade=c&speed.x=2&k=1e20&nel=6");
+    let s = &reading.state.scenario;
+    assert_eq!(s.run.speed, 20.0);
+    assert_eq!(s.road.grade, RoadClass::C, "grade=c reads as C");
+    assert_eq!(s.beam.elements, 6);
+    assert_eq!(
+        s.braces.front.stiffness,
+        Scenario::default().braces.front.stiffness
+    );
+    let left: Vec<String> = reading.left_out.iter().map(|e| e.why()).collect();
+    assert_eq!(left.len(), 3, "{left:?}");
+    assert!(left[0].starts_with("'foo=1': no such setting"), "{left:?}");
+    assert!(left[1].starts_with("'speed.x=2'"), "{left:?}");
+    assert!(left[2].contains("braces.front.stiffness"), "{left:?}");
+    let message = reading.message().unwrap();
+    assert!(message.contains("these were not applied"), "{message}");
+
+    let mut state = State::default();
+    let rear = state.scenario.vehicle.axles[1].clone();
+    state.scenario.vehicle.axles.push(beamride::physics::Axle {
+        position: rear.position - 1.3,
+        ..rear
+    });
+    let frag = to_fragment(&state);
+    let reading = read_fragment(&format!("#{frag}&foo=1"));
+    assert_eq!(reading.state.scenario, state.scenario, "{frag}");
+    assert_eq!(reading.left_out.len(), 1);
+    assert_eq!(read_fragment(&frag).message(), None);
+}
+
+/// Link errors say what was typed and what is wanted, not the reader's type names.
+#[test]
+fn link_errors_speak_plain_words() {
+    for (bad, plain) in [
+        ("#speed=abc", "\"abc\" is not a number"),
+        ("#grade=Q", "\"Q\" is not one of A, B, C, D, E, F, G, H"),
+        ("#nel=2.5", "\"2.5\" is not a whole number"),
+        ("#nel=-1", "\"-1\" is not a whole number of 0 or more"),
+        ("#run.nonlinear=yes", "\"yes\" is not true or false"),
+        ("#contact=round", "\"round\" is not point or patch"),
+    ] {
+        let message = from_fragment(bad).unwrap_err().to_string();
+        assert!(message.contains(plain), "{bad}: {message}");
+        for rust in ["f64", "usize", "variant", "invalid type", "bool"] {
+            assert!(!message.contains(rust), "{bad}: {message}");
+        }
+    }
+    for (ok, grade) in [("#grade=c", RoadClass::C), ("#grade=h", RoadClass::H)] {
+        assert_eq!(from_fragment(ok).unwrap().scenario.road.grade, grade);
+    }
+    assert_eq!(
+        from_fragment("#contact=POINT")
+            .unwrap()
+            .scenario
+            .contact
+            .model,
+        ContactModel::Point
+    );
 }
 
 #[test]
@@ -238,4 +306,36 @@ fn fragment_messages_name_the_culprit() {
         assert!(message.contains(culprit), "{bad}: {message}");
         assert!(!message.contains('\n'), "{bad}: {message}");
     }
+}
+
+/// A link pasted into the field opens with Enter, as with the button.
+#[test]
+fn enter_in_the_link_field_opens_the_link() {
+    let mut h = common::harness(BeamrideApp::new(State::default()));
+    let fields = h.get_all_by_role_and_label(Role::TextInput, "Link to this view:");
+    let paste = fields.last().unwrap();
+    paste.click();
+    h.run_steps(2);
+    h.get_by(|n| n.is_focused())
+        .type_text("https://example.org/beamride/#speed=20&grade=c");
+    h.key_press(egui::Key::Enter);
+    h.run_steps(3);
+    let s = h.state().live.scenario();
+    assert_eq!((s.run.speed, s.road.grade), (20.0, RoadClass::C));
+    assert!(h.state().message.is_none(), "{:?}", h.state().message);
+}
+
+/// A message floats over the window: the panels stay where they were, so a click aimed
+/// before it appeared still lands.
+#[test]
+fn a_message_does_not_move_the_controls() {
+    let mut h = common::harness(BeamrideApp::new(State::default()));
+    let before = h.get_by_label("Reset to paper").rect();
+    h.state_mut().message = Some("a note that is long enough to wrap ".repeat(8));
+    h.run_steps(2);
+    h.get_by_label_contains("Note: a note");
+    assert_eq!(h.get_by_label("Reset to paper").rect(), before);
+    h.get_by_label("dismiss").click();
+    h.run_steps(2);
+    assert!(h.state().message.is_none());
 }

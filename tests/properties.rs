@@ -253,12 +253,28 @@ proptest! {
         if with_noise {
             link.push_str(&noise);
         }
-        if let Ok(state) = beamride::app::fragment::from_fragment(&format!("#{link}")) {
+        let strict = beamride::app::fragment::from_fragment(&format!("#{link}"));
+        if let Ok(state) = &strict {
             prop_assert!(state.scenario.validate().is_ok());
-            let again = beamride::app::fragment::to_fragment(&state);
+            let again = beamride::app::fragment::to_fragment(state);
             let back = beamride::app::fragment::from_fragment(&again).unwrap();
-            prop_assert_eq!(back.scenario, state.scenario);
+            prop_assert_eq!(&back.scenario, &state.scenario);
         }
+        // Read leniently, the same link is always a valid scenario: the strict reading's
+        // when that succeeds, else with at least one entry left out and named; what it
+        // applied writes back to a link that reads strictly.
+        let reading = beamride::app::fragment::read_fragment(&link);
+        prop_assert!(reading.state.scenario.validate().is_ok());
+        match &strict {
+            Ok(state) => {
+                prop_assert_eq!(&reading.state, state);
+                prop_assert!(reading.left_out.is_empty());
+            }
+            Err(_) => prop_assert!(reading.message().is_some()),
+        }
+        let again = beamride::app::fragment::to_fragment(&reading.state);
+        let back = beamride::app::fragment::from_fragment(&again).unwrap();
+        prop_assert_eq!(back.scenario, reading.state.scenario);
     }
 
     /// Any TOML text, arbitrary or a valid scenario with one line replaced by arbitrary text: a

@@ -9,7 +9,7 @@
 // BEAMRIDE_BIN (the native binary, default $CARGO_TARGET_DIR/debug/beamride), CHROMIUM
 // (default /usr/bin/chromium), SCREENSHOT (a PNG path to save the first case's page to).
 import { execFileSync } from "node:child_process";
-import { mkdirSync, mkdtempSync, symlinkSync, writeFileSync } from "node:fs";
+import { mkdirSync, mkdtempSync, readFileSync, symlinkSync, writeFileSync } from "node:fs";
 import { tmpdir } from "node:os";
 import { join, resolve, dirname } from "node:path";
 import { fileURLToPath } from "node:url";
@@ -229,6 +229,102 @@ async function panicCase(browser, base) {
   await page.close();
 }
 
+/** Where the app last drew its widget `name` ([left, top, right, bottom], CSS pixels),
+ * scrolling the panel under `scrollAt` down until it is in the viewport. */
+async function widget(page, name, scrollAt) {
+  const height = page.viewportSize().height;
+  for (let i = 0; i < 20; i++) {
+    const rects = JSON.parse(await page.evaluate(() => window.beamride.beamride_widgets()));
+    const r = rects[name];
+    if (r && r[1] >= 0 && r[3] <= height) return r;
+    await page.mouse.move(scrollAt.x, scrollAt.y);
+    await page.mouse.wheel(0, 300);
+    await page.waitForTimeout(300);
+  }
+  throw new Error(`widget '${name}' was never drawn in the viewport`);
+}
+
+const centre = (r) => ({ x: (r[0] + r[2]) / 2, y: (r[1] + r[3]) / 2 });
+const scenarioOf = async (page) =>
+  JSON.parse(await page.evaluate(() => window.beamride.beamride_state())).scenario;
+
+/** The speed slider dragged with the mouse (press on its rail, move, release), as a user
+ * would: the scenario follows the pointer, and the app's numbers still equal the native
+ * solver's for what it ends on. */
+async function dragCase(browser, base) {
+  console.log("\n== the speed slider dragged with the mouse");
+  const { page, errors } = await watchedPage(browser, { width: 1280, height: 720 });
+  await page.goto(base);
+  await appStarted(page);
+  await page.waitForTimeout(500);
+  const r = await widget(page, "speed slider", { x: 150, y: 400 });
+  // egui's slider rail is the widget's left `slider_width` (100 points) of the response.
+  const y = (r[1] + r[3]) / 2;
+  const at = (fraction) => r[0] + 100 * fraction;
+  await page.mouse.move(at(0.3), y);
+  await page.mouse.down();
+  await page.mouse.move(at(0.85), y, { steps: 12 });
+  await page.mouse.up();
+  await page.waitForTimeout(800);
+  const fast = (await scenarioOf(page)).run.speed;
+  await page.mouse.move(at(0.5), y);
+  await page.mouse.down();
+  await page.mouse.move(at(0.05), y, { steps: 12 });
+  await page.mouse.up();
+  await page.waitForTimeout(800);
+  const slow = (await scenarioOf(page)).run.speed;
+  console.log(`     dragged to 85 % of the rail: ${fast} m/s; back to 5 %: ${slow} m/s`);
+  // 0.5–40 m/s over the rail less the handle's width at each end.
+  check(fast > 25 && fast < 40 && slow < 5, "the speed follows the mouse along the slider");
+  const toml = await page.evaluate(() => window.beamride.beamride_scenario_toml());
+  const state = JSON.parse(await page.evaluate(() => window.beamride.beamride_state()));
+  const diffs = differences(state, JSON.parse(native("rms", toml)));
+  check(diffs.length === 0, `after the drag the app's RMS equals native \`beamride rms\`` +
+    (diffs.length ? `\n     ${diffs.slice(0, 5).join("\n     ")}` : ""));
+  check(errors.length === 0, `no console errors${errors.length ? ": " + errors.join(" | ") : ""}`);
+  await page.close();
+}
+
+/** The scenario saved as TOML through the browser's download, and a TOML file loaded through
+ * its file chooser, both by clicking the app's buttons. */
+async function fileCase(browser, base) {
+  console.log("\n== TOML saved through the download and loaded through the file chooser");
+  const { page, errors } = await watchedPage(browser, { width: 1600, height: 1000 });
+  await page.goto(base + "#speed=17&grade=D&k=4e7");
+  await appStarted(page);
+  await page.waitForTimeout(500);
+  const save = await widget(page, "save toml", { x: 150, y: 500 });
+  const [download] = await Promise.all([
+    page.waitForEvent("download", { timeout: 10000 }),
+    page.mouse.click(centre(save).x, centre(save).y),
+  ]);
+  const saved = readFileSync(await download.path(), "utf8");
+  const shown = await page.evaluate(() => window.beamride.beamride_scenario_toml());
+  console.log(`     downloaded ${download.suggestedFilename()}, ${saved.length} bytes`);
+  check(saved === shown && download.suggestedFilename().endsWith(".toml"),
+    "the downloaded TOML is the scenario shown");
+  // The CLI reads the file the page saved, to the same numbers.
+  const fromFile = JSON.parse(native("rms", saved));
+  const state = JSON.parse(await page.evaluate(() => window.beamride.beamride_state()));
+  check(differences(state, fromFile).length === 0 && fromFile.scenario.run.speed === 17,
+    "`beamride rms --scenario` of the saved file gives the page's numbers");
+
+  const other = saved.replace(/^speed = .*$/m, "speed = 23.5").replace(/^grade = .*$/m, 'grade = "E"');
+  const load = await widget(page, "load toml", { x: 150, y: 500 });
+  const [chooser] = await Promise.all([
+    page.waitForEvent("filechooser", { timeout: 10000 }),
+    page.mouse.click(centre(load).x, centre(load).y),
+  ]);
+  await chooser.setFiles({ name: "other.toml", mimeType: "text/plain", buffer: Buffer.from(other) });
+  await page.waitForTimeout(1500);
+  const loaded = await scenarioOf(page);
+  console.log(`     loaded other.toml: ${loaded.run.speed} m/s, grade ${loaded.road.grade}`);
+  check(loaded.run.speed === 23.5 && loaded.road.grade === "E" &&
+    loaded.braces.front.stiffness === 4e7, "the chosen TOML file is the scenario now");
+  check(errors.length === 0, `no console errors${errors.length ? ": " + errors.join(" | ") : ""}`);
+  await page.close();
+}
+
 /** Frames drawn during sweeps the sweep case collects. */
 const SWEEP_FRAMES = 300;
 /** What `sweepCase` measured. */
@@ -290,6 +386,8 @@ try {
   } finally {
     subServer.close();
   }
+  await dragCase(browser, base);
+  await fileCase(browser, base);
   await sweepCase(browser, base);
   await panicCase(browser, base);
   // A lesson's link (the braces moved toward least bending, riding with the truck) on a phone.
@@ -304,6 +402,11 @@ try {
   });
   check(differences(bad.scenario, defaults.scenario).length === 0,
     "malformed fragment: defaults shown (the message is drawn on the canvas)");
+  await runCase(browser, base, {
+    name: "a link with one bad entry keeps the others",
+    fragment: "#speed=fast&grade=c&foo=1&k=2e7",
+    expect: (s) => s.run.speed === 10 && s.road.grade === "C" && s.braces.rear.stiffness === 2e7,
+  });
   // The page's weight and start (issue 11: ≤ 3 MB transferred, first frame ≤ 2 s), on the first
   // load (a fresh browser cache).
   const first = loads[0];

@@ -7,8 +7,14 @@ use crate::physics::{ContactModel, MAX_ELEMENTS, Obstacle, RoadClass, Scenario, 
 
 use super::bending::{BENDING_RANGE, BENDING_TARGET};
 use super::live::Live;
-use super::state::{State, Viewpoint};
+use super::state::{Playback, State, Viewpoint};
 use super::sweep::{SPEED_RANGE, STIFFNESS_RANGE};
+use super::typed_input::Typing;
+
+/// The playback rates the slider offers (simulated seconds per second).
+pub const RATE_RANGE: (f64, f64) = (0.1, 2.0);
+/// The motion exaggerations the slider offers.
+pub const MOTION_RANGE: (f64, f64) = (1.0, 500.0);
 
 /// Largest contact length a slider offers, m (further capped by the tyre's `2·γ·R`).
 pub const MAX_CONTACT_LENGTH: f64 = 0.5;
@@ -21,10 +27,12 @@ pub const STRAP_PRETENSION: f64 = 5e3;
 pub const MAX_STRAP_PRETENSION: f64 = 20e3;
 
 /// What the controls ask of the app besides scenario edits.
-#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+#[derive(Clone, Debug, Default, PartialEq, Eq)]
 pub struct Requests {
     /// Put the truck back at the start of the road, at rest.
     pub restart: bool,
+    /// A value typed into a slider that was not taken as typed, and why.
+    pub message: Option<String>,
 }
 
 /// The control panel.
@@ -51,46 +59,61 @@ impl Controls {
     /// Shows the controls; edits `state`.
     pub fn ui(&mut self, ui: &mut Ui, state: &mut State, live: &Live) -> Requests {
         let mut requests = Requests::default();
+        let typing = Typing::default();
         ui.horizontal(|ui| {
             if ui
                 .button("Reset to paper")
                 .on_hover_text(
                     "Every parameter back to the paper's Table 1 (errata applied): 10 m/s, \
-                     grade B, patch contact 0.16 m, braces 1e8 N/m, 4 elements",
+                     grade B, patch contact 0.16 m, braces 1e8 N/m, 4 elements; the playback \
+                     rate, exaggerations and view back to their defaults",
                 )
                 .clicked()
             {
                 state.scenario = Scenario::default();
                 state.separate_braces = false;
+                // The playback too (rate, exaggerations, viewpoint): a class told "the paper's
+                // case" should not watch it in slow motion. Playing or paused stays.
+                state.playback = Playback {
+                    playing: state.playback.playing,
+                    ..Playback::default()
+                };
             }
         });
         ui.separator();
-        playback_ui(ui, state, live, &mut requests);
+        playback_ui(ui, state, live, &mut requests, &typing);
         egui::CollapsingHeader::new("Vehicle and road")
             .default_open(true)
-            .show(ui, |ui| drive_ui(ui, &mut state.scenario));
+            .show(ui, |ui| drive_ui(ui, &mut state.scenario, &typing));
         egui::CollapsingHeader::new("Braces")
             .default_open(true)
             .show(ui, |ui| {
-                braces_ui(ui, state);
-                straps_ui(ui, &mut state.scenario);
+                braces_ui(ui, state, &typing);
+                straps_ui(ui, &mut state.scenario, &typing);
             });
         egui::CollapsingHeader::new("Beam")
             .default_open(true)
-            .show(ui, |ui| beam_ui(ui, &mut state.scenario));
+            .show(ui, |ui| beam_ui(ui, &mut state.scenario, &typing));
         egui::CollapsingHeader::new("Road realisation and obstacle")
             .default_open(true)
-            .show(ui, |ui| road_ui(ui, &mut state.scenario, live));
+            .show(ui, |ui| road_ui(ui, &mut state.scenario, live, &typing));
         egui::CollapsingHeader::new("Trip, stress and fatigue")
             .default_open(false)
             .show(ui, |ui| {
                 super::trip_controls::trip_ui(ui, &mut state.scenario)
             });
+        requests.message = typing.take();
         requests
     }
 }
 
-fn playback_ui(ui: &mut Ui, state: &mut State, live: &Live, requests: &mut Requests) {
+fn playback_ui(
+    ui: &mut Ui,
+    state: &mut State,
+    live: &Live,
+    requests: &mut Requests,
+    typing: &Typing,
+) {
     let p = &mut state.playback;
     ui.horizontal(|ui| {
         let label = if p.playing { "Pause" } else { "Play" };
@@ -109,17 +132,19 @@ fn playback_ui(ui: &mut Ui, state: &mut State, live: &Live, requests: &mut Reque
             requests.restart = true;
         }
     });
-    ui.add(
-        Slider::new(&mut p.rate, 0.1..=2.0)
-            .logarithmic(true)
-            .text("playback rate [×]"),
-    )
+    ui.add(typing.clamped(
+        Slider::new(&mut p.rate, RATE_RANGE.0..=RATE_RANGE.1).logarithmic(true),
+        "playback rate [×]",
+        RATE_RANGE.0,
+        RATE_RANGE.1,
+    ))
     .on_hover_text("Simulated seconds per second: below 1 is slow motion");
-    ui.add(
-        Slider::new(&mut p.exaggeration, 1.0..=500.0)
-            .logarithmic(true)
-            .text("motion exaggeration [×]"),
-    )
+    ui.add(typing.clamped(
+        Slider::new(&mut p.exaggeration, MOTION_RANGE.0..=MOTION_RANGE.1).logarithmic(true),
+        "motion exaggeration [×]",
+        MOTION_RANGE.0,
+        MOTION_RANGE.1,
+    ))
     .on_hover_text(
         "Factor on the drawn rigid motion: the road, the body and axles, the braces and the \
          beam's motion as a rigid bar on its braces. Sizes are to scale; a bar under the scene \
@@ -128,11 +153,12 @@ fn playback_ui(ui: &mut Ui, state: &mut State, live: &Live, requests: &mut Reque
     let auto = live.beam_samples().auto_bending();
     let mut bending = p.bending_exaggeration.unwrap_or(auto);
     if ui
-        .add(
-            Slider::new(&mut bending, BENDING_RANGE.0..=BENDING_RANGE.1)
-                .logarithmic(true)
-                .text("bending exaggeration [×]"),
-        )
+        .add(typing.clamped(
+            Slider::new(&mut bending, BENDING_RANGE.0..=BENDING_RANGE.1).logarithmic(true),
+            "bending exaggeration [×]",
+            BENDING_RANGE.0,
+            BENDING_RANGE.1,
+        ))
         .on_hover_text(
             "Factor on the drawn bending of the beam: its deflection about the straight line \
              through its points on the braces. The bending is a fraction of a millimetre, the \
@@ -167,11 +193,14 @@ fn playback_ui(ui: &mut Ui, state: &mut State, live: &Live, requests: &mut Reque
     });
 }
 
-fn drive_ui(ui: &mut Ui, s: &mut Scenario) {
+fn drive_ui(ui: &mut Ui, s: &mut Scenario, typing: &Typing) {
     let speed = ui
         .add(
-            Slider::new(&mut s.run.speed, SPEED_RANGE.0..=SPEED_RANGE.1)
-                .text("speed [m/s]")
+            typing
+                .scenario(
+                    Slider::new(&mut s.run.speed, SPEED_RANGE.0..=SPEED_RANGE.1),
+                    "speed [m/s]",
+                )
                 .fixed_decimals(1),
         )
         .on_hover_text("Vehicle speed v. The road's frequencies in time are v·n");
@@ -188,14 +217,15 @@ fn drive_ui(ui: &mut Ui, s: &mut Scenario) {
              Gd(n0), so twice the RMS",
         );
         egui::ComboBox::from_id_salt("grade")
-            .selected_text(format!("{}", s.road.grade))
+            .selected_text(format!("{}: {}", s.road.grade, s.road.grade.quality()))
             .show_ui(ui, |ui| {
                 for g in RoadClass::ALL {
-                    ui.selectable_value(
-                        &mut s.road.grade,
-                        g,
-                        format!("{g}  (Gd(n0) = {:.0e} m³)", g.roughness()),
-                    );
+                    ui.selectable_value(&mut s.road.grade, g, format!("{g}: {}", g.quality()))
+                        .on_hover_text(format!(
+                            "Roughness Gd(n0) = {:.1e} m³: the road height's spectral density \
+                             at 0.1 cycles/m",
+                            g.roughness()
+                        ));
                 }
             })
             .response
@@ -210,8 +240,11 @@ fn drive_ui(ui: &mut Ui, s: &mut Scenario) {
     let max_lc = s.contact.max_length().min(MAX_CONTACT_LENGTH);
     ui.add_enabled(
         s.contact.model == ContactModel::Patch && s.contact.tyre.is_none(),
-        Slider::new(&mut s.contact.length, 0.0..=max_lc)
-            .text("contact length [m]")
+        typing
+            .scenario(
+                Slider::new(&mut s.contact.length, 0.0..=max_lc),
+                "contact length [m]",
+            )
             .fixed_decimals(3),
     )
     .on_hover_text(format!(
@@ -221,7 +254,12 @@ fn drive_ui(ui: &mut Ui, s: &mut Scenario) {
     ));
 }
 
-fn braces_ui(ui: &mut Ui, state: &mut State) {
+/// A stiffness as `1.00e8`: its digits would widen the panel.
+fn stiffness_text(k: f64, _decimals: std::ops::RangeInclusive<usize>) -> String {
+    format!("{k:.2e}")
+}
+
+fn braces_ui(ui: &mut Ui, state: &mut State, typing: &Typing) {
     let s = &mut state.scenario;
     let range = STIFFNESS_RANGE.0..=STIFFNESS_RANGE.1;
     let tip = "Brace stiffness k, log scale. Stiff braces tie the beam to the body; soft ones \
@@ -236,24 +274,33 @@ fn braces_ui(ui: &mut Ui, state: &mut State) {
     }
     if state.separate_braces {
         ui.add(
-            Slider::new(&mut s.braces.front.stiffness, range.clone())
-                .logarithmic(true)
-                .text("front brace k1 [N/m]"),
+            typing
+                .scenario(
+                    Slider::new(&mut s.braces.front.stiffness, range.clone()).logarithmic(true),
+                    "front brace k1 [N/m]",
+                )
+                .custom_formatter(stiffness_text),
         )
         .on_hover_text(tip);
         ui.add(
-            Slider::new(&mut s.braces.rear.stiffness, range)
-                .logarithmic(true)
-                .text("rear brace k2 [N/m]"),
+            typing
+                .scenario(
+                    Slider::new(&mut s.braces.rear.stiffness, range).logarithmic(true),
+                    "rear brace k2 [N/m]",
+                )
+                .custom_formatter(stiffness_text),
         )
         .on_hover_text(tip);
     } else {
         let mut k = s.braces.front.stiffness;
         if ui
             .add(
-                Slider::new(&mut k, range)
-                    .logarithmic(true)
-                    .text("brace stiffness [N/m]"),
+                typing
+                    .scenario(
+                        Slider::new(&mut k, range).logarithmic(true),
+                        "brace stiffness [N/m]",
+                    )
+                    .custom_formatter(stiffness_text),
             )
             .on_hover_text(tip)
             .changed()
@@ -265,7 +312,7 @@ fn braces_ui(ui: &mut Ui, state: &mut State) {
 
 /// Tie-down straps: two over the beam (the strap-pretension study's), and one pretension for
 /// every strap the scenario has.
-fn straps_ui(ui: &mut Ui, s: &mut Scenario) {
+fn straps_ui(ui: &mut Ui, s: &mut Scenario, typing: &Typing) {
     let mut strapped = !s.straps.is_empty();
     if ui
         .checkbox(&mut strapped, "tie-down straps")
@@ -291,8 +338,11 @@ fn straps_ui(ui: &mut Ui, s: &mut Scenario) {
         let mut kn = 1e-3 * first.pretension;
         if ui
             .add(
-                Slider::new(&mut kn, 0.0..=1e-3 * MAX_STRAP_PRETENSION)
-                    .text("strap pretension [kN]")
+                typing
+                    .scenario(
+                        Slider::new(&mut kn, 0.0..=1e-3 * MAX_STRAP_PRETENSION),
+                        "strap pretension [kN]",
+                    )
                     .fixed_decimals(1),
             )
             .on_hover_text(
@@ -307,10 +357,11 @@ fn straps_ui(ui: &mut Ui, s: &mut Scenario) {
     }
 }
 
-fn beam_ui(ui: &mut Ui, s: &mut Scenario) {
-    ui.add(
-        Slider::new(&mut s.beam.elements, 1..=SLIDER_ELEMENTS.min(MAX_ELEMENTS)).text("elements"),
-    )
+fn beam_ui(ui: &mut Ui, s: &mut Scenario, typing: &Typing) {
+    ui.add(typing.scenario(
+        Slider::new(&mut s.beam.elements, 1..=SLIDER_ELEMENTS.min(MAX_ELEMENTS)),
+        "elements",
+    ))
     .on_hover_text(
         "Hermite-cubic beam elements (paper: 4). More elements resolve higher beam modes; a \
              change restarts the motion, settled on the road where the truck is",
@@ -321,7 +372,7 @@ fn beam_ui(ui: &mut Ui, s: &mut Scenario) {
     ));
 }
 
-fn road_ui(ui: &mut Ui, s: &mut Scenario, live: &Live) {
+fn road_ui(ui: &mut Ui, s: &mut Scenario, live: &Live, typing: &Typing) {
     ui.horizontal(|ui| {
         let label = ui
             .label("seed")
@@ -376,8 +427,8 @@ fn road_ui(ui: &mut Ui, s: &mut Scenario, live: &Live) {
         let mut depth = o.height.abs();
         if ui
             .add(
-                Slider::new(&mut depth, 0.0..=0.2)
-                    .text("height [m]")
+                typing
+                    .scenario(Slider::new(&mut depth, 0.0..=0.2), "height [m]")
                     .fixed_decimals(3),
             )
             .on_hover_text("Peak height of the bump or depth of the pothole")
@@ -385,7 +436,7 @@ fn road_ui(ui: &mut Ui, s: &mut Scenario, live: &Live) {
         {
             o.height = if pothole { -depth } else { depth };
         }
-        ui.add(Slider::new(&mut o.length, 0.05..=5.0).text("length [m]"))
+        ui.add(typing.scenario(Slider::new(&mut o.length, 0.05..=5.0), "length [m]"))
             .on_hover_text("Length along the road");
         ui.horizontal(|ui| {
             ui.label(format!("at {:.0} m", o.position));

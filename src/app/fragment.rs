@@ -461,79 +461,120 @@ fn playback_value(key: &str, text: &str, lo: f64, hi: f64) -> Result<f64, Fragme
     }
 }
 
-/// Reads a fragment (with or without the leading `#`) over the defaults. An empty fragment
-/// gives the default state.
-pub fn from_fragment(fragment: &str) -> Result<State, FragmentError> {
-    let fragment = fragment.strip_prefix('#').unwrap_or(fragment);
-    let mut state = State::default();
-    let mut table = toml::Table::new();
-    let defaults = toml::Table::try_from(Scenario::default()).unwrap_or_default();
-    for entry in fragment.split('&').filter(|e| !e.is_empty()) {
-        let bad = |why: &str| FragmentError::Entry(entry.to_owned(), why.to_owned());
-        let (key, raw) = entry
-            .split_once('=')
-            .ok_or_else(|| bad("expected key=value"))?;
-        let text = decode(raw).map_err(|e| bad(&e))?;
-        match key {
-            RATE => state.playback.rate = playback_value(key, &text, 0.01, 10.0)?,
-            EXAGGERATION => state.playback.exaggeration = playback_value(key, &text, 0.1, 1e4)?,
-            BENDING if text == AUTO => state.playback.bending_exaggeration = None,
-            BENDING => {
-                let (lo, hi) = BENDING_RANGE;
-                state.playback.bending_exaggeration = Some(playback_value(key, &text, lo, hi)?);
-            }
-            VIEWPOINT => {
-                state.playback.viewpoint = Viewpoint::of_key(&text).ok_or_else(|| {
-                    bad(&format!(
-                        "expected {} or {}",
-                        Viewpoint::Roadside.key(),
-                        Viewpoint::Truck.key()
-                    ))
-                })?;
-            }
-            TAB => {
-                state.tab = PlotTab::of_key(&text).ok_or_else(|| {
-                    bad(&format!("expected one of {}", plot_view_keys().join(", ")))
-                })?;
-            }
-            THEME => {
-                state.presentation.theme = Theme::of_key(&text).ok_or_else(|| {
-                    bad(&format!(
-                        "expected {} or {}",
-                        Theme::Dark.key(),
-                        Theme::Light.key()
-                    ))
-                })?;
-            }
-            SCALE => {
-                let (lo, hi) = SCALE_RANGE;
-                state.presentation.scale = playback_value(key, &text, lo, hi)?;
-            }
-            FULL => {
-                state.presentation.full_scene = match text.as_str() {
-                    "1" => true,
-                    "0" => false,
-                    _ => return Err(bad("expected 1 or 0")),
-                };
-            }
-            BOTH_BRACES => {
-                let v = value_of(&text);
-                insert(&mut table, "braces.front.stiffness", v.clone()).map_err(|e| bad(&e))?;
-                insert(&mut table, "braces.rear.stiffness", v).map_err(|e| bad(&e))?;
-            }
-            _ => {
-                let full = match full_key(key) {
-                    Some(f) => f.to_owned(),
-                    None if key.contains('.') => key.to_owned(),
-                    None => return Err(bad("unknown key")),
-                };
-                check_shape(&defaults, &full).map_err(|e| bad(&e))?;
-                insert(&mut table, &full, value_of(&text)).map_err(|e| bad(&e))?;
-            }
+/// The scenario fields one entry of a link sets: `(dotted TOML key, value)`.
+struct ScenarioEntry {
+    /// The entry as written in the link, `speed=20`.
+    entry: String,
+    fields: Vec<(String, toml::Value)>,
+}
+
+/// The spelling a field's choices are written in, so a link may say `grade=c` or
+/// `contact=PATCH`.
+fn canonical_case(full_key: &str, text: &str) -> String {
+    match full_key {
+        "road.grade" => text.to_uppercase(),
+        "contact.model" | "beam.section.shape" => text.to_lowercase(),
+        _ => text.to_owned(),
+    }
+}
+
+/// Reads one `key=value` entry: a playback or presentation setting goes into `state`; a
+/// scenario field is returned to be laid over the defaults with the others.
+fn read_entry(
+    state: &mut State,
+    entry: &str,
+    defaults: &toml::Table,
+) -> Result<Vec<(String, toml::Value)>, FragmentError> {
+    let bad = |why: &str| FragmentError::Entry(entry.to_owned(), why.to_owned());
+    let (key, raw) = entry
+        .split_once('=')
+        .ok_or_else(|| bad("expected key=value"))?;
+    let text = decode(raw).map_err(|e| bad(&e))?;
+    match key {
+        RATE => state.playback.rate = playback_value(key, &text, 0.01, 10.0)?,
+        EXAGGERATION => state.playback.exaggeration = playback_value(key, &text, 0.1, 1e4)?,
+        BENDING if text == AUTO => state.playback.bending_exaggeration = None,
+        BENDING => {
+            let (lo, hi) = BENDING_RANGE;
+            state.playback.bending_exaggeration = Some(playback_value(key, &text, lo, hi)?);
+        }
+        VIEWPOINT => {
+            state.playback.viewpoint = Viewpoint::of_key(&text).ok_or_else(|| {
+                bad(&format!(
+                    "expected {} or {}",
+                    Viewpoint::Roadside.key(),
+                    Viewpoint::Truck.key()
+                ))
+            })?;
+        }
+        TAB => {
+            state.tab = PlotTab::of_key(&text)
+                .ok_or_else(|| bad(&format!("expected one of {}", plot_view_keys().join(", "))))?;
+        }
+        THEME => {
+            state.presentation.theme = Theme::of_key(&text).ok_or_else(|| {
+                bad(&format!(
+                    "expected {} or {}",
+                    Theme::Dark.key(),
+                    Theme::Light.key()
+                ))
+            })?;
+        }
+        SCALE => {
+            let (lo, hi) = SCALE_RANGE;
+            state.presentation.scale = playback_value(key, &text, lo, hi)?;
+        }
+        FULL => {
+            state.presentation.full_scene = match text.as_str() {
+                "1" => true,
+                "0" => false,
+                _ => return Err(bad("expected 1 or 0")),
+            };
+        }
+        BOTH_BRACES => {
+            let v = value_of(&text);
+            return Ok(vec![
+                ("braces.front.stiffness".to_owned(), v.clone()),
+                ("braces.rear.stiffness".to_owned(), v),
+            ]);
+        }
+        _ => {
+            let full = match full_key(key) {
+                Some(f) => f.to_owned(),
+                None if key.contains('.') => key.to_owned(),
+                None => {
+                    return Err(bad(&format!(
+                        "no such setting (the short ones are {}, k, rate, ex, bend, view, tab, \
+                         theme, scale, full; any scenario field by its TOML name)",
+                        ALIASES.map(|(short, _)| short).join(", ")
+                    )));
+                }
+            };
+            check_shape(defaults, &full).map_err(|e| bad(&e))?;
+            let value = value_of(&canonical_case(&full, &text));
+            // A key that cannot hold a value (`vehicle.axles.0`) is refused here, alone.
+            insert(&mut toml::Table::new(), &full, value.clone()).map_err(|e| bad(&e))?;
+            return Ok(vec![(full, value)]);
         }
     }
-    let invalid = |e: ScenarioError| FragmentError::Scenario(fragment.to_owned(), e);
-    pad_lists(&mut table, &defaults);
+    Ok(Vec::new())
+}
+
+/// The scenario the `entries` make over the defaults, validated; an error quotes `link`.
+fn scenario_of(
+    entries: &[&ScenarioEntry],
+    defaults: &toml::Table,
+    link: &str,
+) -> Result<Scenario, FragmentError> {
+    let mut table = toml::Table::new();
+    for e in entries {
+        for (key, value) in &e.fields {
+            insert(&mut table, key, value.clone())
+                .map_err(|why| FragmentError::Entry(e.entry.clone(), why))?;
+        }
+    }
+    let invalid = |e: ScenarioError| FragmentError::Scenario(link.to_owned(), e);
+    pad_lists(&mut table, defaults);
     let text = toml::to_string(&table).map_err(|e| invalid(ScenarioError::Parse(e.to_string())))?;
     // TOML's messages quote the offending line; one line is enough here. Inside a list they
     // name the list but not the entry: that is added.
@@ -556,9 +597,127 @@ pub fn from_fragment(fragment: &str) -> Result<State, FragmentError> {
         other => invalid(other),
     })?;
     scenario.validate().map_err(invalid)?;
+    Ok(scenario)
+}
+
+/// A link's playback settings and scenario entries, read entry by entry; the entries that
+/// cannot be read at all are in the error list.
+fn read_entries(fragment: &str) -> (State, Vec<ScenarioEntry>, Vec<FragmentError>) {
+    let mut state = State::default();
+    let defaults = toml::Table::try_from(Scenario::default()).unwrap_or_default();
+    let mut entries = Vec::new();
+    let mut bad = Vec::new();
+    for entry in fragment.split('&').filter(|e| !e.is_empty()) {
+        match read_entry(&mut state, entry, &defaults) {
+            Ok(fields) if fields.is_empty() => {}
+            Ok(fields) => entries.push(ScenarioEntry {
+                entry: entry.to_owned(),
+                fields,
+            }),
+            Err(e) => bad.push(e),
+        }
+    }
+    (state, entries, bad)
+}
+
+/// Reads a fragment (with or without the leading `#`) over the defaults. An empty fragment
+/// gives the default state; any bad entry makes the whole link an error (see
+/// [`read_fragment`] for the reading that keeps the good entries).
+pub fn from_fragment(fragment: &str) -> Result<State, FragmentError> {
+    let fragment = fragment.strip_prefix('#').unwrap_or(fragment);
+    let (mut state, entries, bad) = read_entries(fragment);
+    if let Some(first) = bad.into_iter().next() {
+        return Err(first);
+    }
+    let defaults = toml::Table::try_from(Scenario::default()).unwrap_or_default();
+    let scenario = scenario_of(&entries.iter().collect::<Vec<_>>(), &defaults, fragment)?;
     state.separate_braces = scenario.braces.front.stiffness != scenario.braces.rear.stiffness;
     state.scenario = scenario;
     Ok(state)
+}
+
+/// A link read as far as it could be: what it sets, and the entries left out.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Reading {
+    /// The state of the entries that could be applied, over the defaults.
+    pub state: State,
+    /// The entries left out, each with why.
+    pub left_out: Vec<FragmentError>,
+}
+
+impl Reading {
+    /// What to tell the user: which entries were not applied and why; `None` when all were.
+    pub fn message(&self) -> Option<String> {
+        if self.left_out.is_empty() {
+            return None;
+        }
+        let parts: Vec<String> = self.left_out.iter().map(FragmentError::why).collect();
+        Some(format!(
+            "from the link, {} not applied: {}. The rest of the link is shown.",
+            if parts.len() == 1 {
+                "this was"
+            } else {
+                "these were"
+            },
+            parts.join("; ")
+        ))
+    }
+}
+
+impl FragmentError {
+    /// The entry at fault and why, `'speed=999': run.speed = 999 is not allowed: …`.
+    pub fn why(&self) -> String {
+        match self {
+            Self::Entry(entry, why) => format!("'{entry}': {why}"),
+            Self::Scenario(entry, e) => format!("'{entry}': {e}"),
+        }
+    }
+}
+
+/// Reads a fragment as far as it goes: an entry that is malformed, unknown or not allowed
+/// is left out and named, and the others are applied. Entries are laid on in the order
+/// written; one that does not make a valid scenario with those before it is tried again at
+/// the end together with the other such entries (the fields of an added axle come in
+/// several entries, each incomplete alone).
+pub fn read_fragment(fragment: &str) -> Reading {
+    let fragment = fragment.strip_prefix('#').unwrap_or(fragment);
+    let (mut state, entries, mut left_out) = read_entries(fragment);
+    let defaults = toml::Table::try_from(Scenario::default()).unwrap_or_default();
+    let all: Vec<&ScenarioEntry> = entries.iter().collect();
+    let scenario = match scenario_of(&all, &defaults, fragment) {
+        Ok(s) => s,
+        Err(_) => {
+            let mut kept: Vec<&ScenarioEntry> = Vec::new();
+            let mut deferred = Vec::new();
+            for e in &entries {
+                kept.push(e);
+                if scenario_of(&kept, &defaults, &e.entry).is_err() {
+                    kept.pop();
+                    deferred.push(e);
+                }
+            }
+            let together: Vec<&ScenarioEntry> = kept.iter().chain(&deferred).copied().collect();
+            if scenario_of(&together, &defaults, fragment).is_ok() {
+                kept = together;
+            } else {
+                // One by one: an entry may need a later one (a band's lower edge raised
+                // above the default upper edge, then the upper edge).
+                for e in deferred {
+                    let mut with = kept.clone();
+                    with.push(e);
+                    match scenario_of(&with, &defaults, &e.entry) {
+                        Ok(_) => kept = with,
+                        Err(why) => left_out.push(why),
+                    }
+                }
+            }
+            // The kept entries made a valid scenario one by one.
+            scenario_of(&kept, &defaults, fragment).unwrap_or_default()
+        }
+    };
+    state.separate_braces = scenario.braces.front.stiffness != scenario.braces.rear.stiffness;
+    state.scenario = scenario;
+    Reading { state, left_out }
 }
 
 /// Whether a fragment names any presentation setting (theme, scale, full scene): opening a

@@ -44,6 +44,7 @@ pub mod sweep_worker;
 pub mod time_plot;
 pub mod trip_controls;
 pub mod trip_readout;
+pub mod typed_input;
 pub mod view;
 pub mod views;
 #[cfg(target_arch = "wasm32")]
@@ -63,6 +64,8 @@ pub use view::{View, ViewFrame};
 /// Largest wall-clock step fed to the simulation per frame, s (a stalled tab does not make the
 /// truck jump).
 const MAX_FRAME_DT: f64 = 1.0 / 15.0;
+/// Wall-clock seconds over which the status line's achieved playback rate is averaged.
+const ACHIEVED_RATE_WINDOW: f64 = 1.0;
 /// Most simulation steps per frame.
 const MAX_STEPS_PER_FRAME: usize = 2000;
 /// Time the visible sweep may use per frame.
@@ -188,6 +191,10 @@ pub struct BeamrideApp {
     pub show_controls: bool,
     /// In a narrow window: whether the readouts show.
     pub show_readouts: bool,
+    /// Whether the header shows the frame times (off: they are for whoever tunes the app).
+    pub show_timings: bool,
+    /// Simulated and wall-clock seconds of the last second or so of playing, s.
+    rate_window: (f64, f64),
     /// The page's sweep worker: started by the first frame; `Err` when it could not start
     /// (natively, always: sweeps then run within the frame).
     sweep_worker: Option<Result<sweep_worker::SweepWorker, String>>,
@@ -234,6 +241,8 @@ impl BeamrideApp {
             applied_scale: None,
             show_controls: false,
             show_readouts: false,
+            show_timings: false,
+            rate_window: (0.0, 0.0),
             sweep_worker: None,
             #[cfg(target_arch = "wasm32")]
             hash_written: String::new(),
@@ -246,17 +255,13 @@ impl BeamrideApp {
         app
     }
 
-    /// The app showing the state of a URL fragment; a malformed one gives the defaults and a
-    /// message saying what is wrong.
+    /// The app showing the state of a URL fragment; the entries that cannot be applied are
+    /// left out (the defaults stand for them) with a message naming each.
     pub fn from_fragment(fragment: &str) -> Self {
-        let mut app = match fragment::from_fragment(fragment) {
-            Ok(state) => Self::new(state),
-            Err(e) => {
-                let mut app = Self::new(State::default());
-                app.message = Some(format!("{e} — showing the paper's defaults instead"));
-                app
-            }
-        };
+        let reading = fragment::read_fragment(fragment);
+        let message = reading.message();
+        let mut app = Self::new(reading.state);
+        app.message = message;
         #[cfg(target_arch = "wasm32")]
         {
             let frag = fragment.strip_prefix('#').unwrap_or(fragment).to_owned();
@@ -301,14 +306,29 @@ impl BeamrideApp {
     /// Advances the animation by `wall_dt` seconds of wall-clock time (scaled by the playback
     /// rate) and the visible chart's sweep.
     pub fn advance(&mut self, wall_dt: f64) {
+        let real_dt = wall_dt.clamp(0.0, 1.0);
         let wall_dt = wall_dt.clamp(0.0, MAX_FRAME_DT);
         self.animation_time += wall_dt;
         let start = Instant::now();
         if self.state.playback.playing {
+            let before = self.live.sim().time();
             self.live
                 .advance(wall_dt * self.state.playback.rate, MAX_STEPS_PER_FRAME);
+            let simulated = self.live.sim().time() - before;
+            // Simulated over wall-clock time, both summed with weights fading over about a
+            // second (a ratio of sums: a frame with no time step, then one with two, average
+            // out). A restart (time going back) says nothing about the rate.
+            if simulated >= 0.0 {
+                let keep = 1.0 - (real_dt / ACHIEVED_RATE_WINDOW).min(1.0);
+                let (sim, wall) = self.rate_window;
+                self.rate_window = (keep * sim + simulated, keep * wall + real_dt);
+                let (sim, wall) = self.rate_window;
+                self.scene.achieved_rate = (wall > 0.0).then(|| sim / wall);
+            }
         } else {
             self.live.idle();
+            self.rate_window = (0.0, 0.0);
+            self.scene.achieved_rate = None;
         }
         self.timer.simulation_took(start.elapsed().as_secs_f64());
         let start = Instant::now();
@@ -361,24 +381,30 @@ impl BeamrideApp {
         }
     }
 
-    /// Switches to the state of a fragment; a bad one leaves the state as it is and says why.
+    /// Switches to the state of a fragment, leaving out (and naming) the entries that cannot
+    /// be applied; a link of which nothing can be applied leaves the state as it is.
     pub fn open_fragment(&mut self, frag: &str) {
-        match fragment::from_fragment(frag) {
-            Ok(state) => {
-                self.state.scenario = state.scenario;
-                self.state.playback = state::Playback {
-                    playing: self.state.playback.playing,
-                    ..state.playback
-                };
-                self.state.separate_braces = state.separate_braces;
-                self.state.tab = state.tab;
-                // A link without presentation keys (a lesson) keeps what the class looks at.
-                if fragment::sets_presentation(frag) {
-                    self.state.presentation = state.presentation;
-                }
-                self.message = None;
-            }
-            Err(e) => self.message = Some(e.to_string()),
+        let reading = fragment::read_fragment(frag);
+        self.message = reading.message();
+        let entries = frag
+            .trim_start_matches('#')
+            .split('&')
+            .filter(|e| !e.is_empty())
+            .count();
+        if entries > 0 && reading.left_out.len() == entries {
+            return;
+        }
+        let state = reading.state;
+        self.state.scenario = state.scenario;
+        self.state.playback = state::Playback {
+            playing: self.state.playback.playing,
+            ..state.playback
+        };
+        self.state.separate_braces = state.separate_braces;
+        self.state.tab = state.tab;
+        // A link without presentation keys (a lesson) keeps what the class looks at.
+        if fragment::sets_presentation(frag) {
+            self.state.presentation = state.presentation;
         }
     }
 
@@ -415,6 +441,7 @@ impl BeamrideApp {
                 presentation::leave_full_scene_ui(ui, &mut self.state.presentation);
                 self.central_ui(ui);
             });
+            self.message_ui(ui.ctx());
             return;
         }
         let narrow = presentation::is_narrow(ui.ctx());
@@ -445,6 +472,36 @@ impl BeamrideApp {
                 });
         }
         egui::CentralPanel::default().show(ui, |ui| self.central_ui(ui));
+        self.message_ui(ui.ctx());
+    }
+
+    /// The message, floating over the top of the window until dismissed: in the layout it
+    /// would push everything down under the pointer, so the next click would miss.
+    fn message_ui(&mut self, ctx: &egui::Context) {
+        let Some(m) = self.message.clone() else {
+            return;
+        };
+        let width = (ctx.content_rect().width() - 32.0).clamp(160.0, 760.0);
+        egui::Area::new(egui::Id::unique("message"))
+            .order(egui::Order::Foreground)
+            .anchor(egui::Align2::CENTER_TOP, egui::vec2(0.0, 44.0))
+            .show(ctx, |ui| {
+                egui::Frame::popup(ui.style()).show(ui, |ui| {
+                    ui.set_max_width(width);
+                    ui.horizontal_top(|ui| {
+                        if ui.small_button("dismiss").clicked() {
+                            self.message = None;
+                        }
+                        ui.add(
+                            egui::Label::new(
+                                egui::RichText::new(format!("Note: {m}"))
+                                    .color(ui.visuals().error_fg_color),
+                            )
+                            .wrap(),
+                        );
+                    });
+                });
+            });
     }
 
     /// In a narrow window the panels float over the scene, each opened from the top bar:
@@ -476,6 +533,9 @@ impl BeamrideApp {
 
     fn controls_panel_ui(&mut self, ui: &mut egui::Ui) {
         let requests = self.controls.ui(ui, &mut self.state, &self.live);
+        if let Some(m) = requests.message {
+            self.message = Some(m);
+        }
         if requests.restart
             && let Err(e) = self.live.restart()
         {
@@ -539,6 +599,7 @@ impl BeamrideApp {
                 self.live.last_steps()
             );
             // The timings first, so the subtitle is what is cut short when room runs out.
+            let mut show_timings = self.show_timings;
             egui::containers::Sides::new()
                 .shrink_left()
                 .truncate()
@@ -555,20 +616,18 @@ impl BeamrideApp {
                         );
                     },
                     |ui| {
-                        ui.label(timings).on_hover_text(
-                            "Time of the app's own work per frame: simulation steps, charts and \
-                             building the UI (smoothed; worst of the last second)",
-                        );
+                        ui.toggle_value(&mut show_timings, "frame time")
+                            .on_hover_text(
+                                "Show the time of the app's own work per frame: simulation \
+                                 steps, charts and building the UI (smoothed; worst of the last \
+                                 second)",
+                            );
+                        if show_timings {
+                            ui.label(timings);
+                        }
                     },
                 );
-        }
-        if let Some(m) = self.message.clone() {
-            ui.horizontal(|ui| {
-                ui.colored_label(egui::Color32::from_rgb(200, 30, 30), format!("Note: {m}"));
-                if ui.small_button("dismiss").clicked() {
-                    self.message = None;
-                }
-            });
+            self.show_timings = show_timings;
         }
     }
 

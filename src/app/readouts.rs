@@ -111,8 +111,12 @@ impl Readouts {
                 ui.label(RichText::new("RMS [N]").strong());
                 ui.label(RichText::new("P(sign change)").strong())
                     .on_hover_text(
-                        "Chance that the total force changes sign at a given instant (Gaussian \
-                         response): a tyre leaving the road, a brace going into tension",
+                        "How often the force turns the other way: the chance, at any moment, \
+                         that the static and the vibrating force together pull where at rest \
+                         they push (a tyre leaving the road, the beam lifting off a brace), \
+                         for a Gaussian response. Red above 1 in 1000: the linear model, whose \
+                         contacts also pull, is then in doubt; tick \"tyres and braces may \
+                         separate\" to see what happens",
                     );
                 ui.end_row();
                 let forces = report

@@ -54,6 +54,9 @@ pub struct Scene {
     drawn: Drawn,
     /// The world band of the last frame.
     world: Option<Rect>,
+    /// Simulated seconds per wall-clock second of the last second or so (set by the app),
+    /// so the status line says when slow frames hold the animation below the asked rate.
+    pub achieved_rate: Option<f64>,
 }
 
 /// One part of a legend: a text or a small drawing.
@@ -225,18 +228,22 @@ pub fn bending_factor(live: &Live, playback: &Playback) -> f64 {
         .unwrap_or_else(|| live.beam_samples().auto_bending())
 }
 
-/// The status line.
-fn status_text(live: &Live, playback: &Playback) -> String {
+/// The status line. `achieved` is the rate the animation really runs at, when known.
+fn status_text(live: &Live, playback: &Playback, achieved: Option<f64>) -> String {
     let sim = live.sim();
     let scenario = live.scenario();
     let seen = match playback.viewpoint {
         Viewpoint::Roadside => "",
         Viewpoint::Truck => "  ·  riding with the truck",
     };
-    let playing = if playback.playing {
-        format!("playing ×{:.2}", playback.rate)
-    } else {
-        "paused".to_owned()
+    let playing = match achieved {
+        // Frames slower than 1/15 s, or more steps than a frame may take, hold it back.
+        Some(real) if playback.playing && real < 0.95 * playback.rate => format!(
+            "playing ×{real:.2} (asked ×{:.2}: the frames are too slow)",
+            playback.rate
+        ),
+        _ if playback.playing => format!("playing ×{:.2}", playback.rate),
+        _ => "paused".to_owned(),
     };
     format!(
         "t = {:.1} s  ·  rear wheel at {:.1} m  ·  {} m/s  ·  grade {}  ·  {playing}{seen}",
@@ -410,7 +417,7 @@ impl Scene {
         // The header: the status line and the warnings, one line each.
         let status = one_line(
             &painter,
-            status_text(live, playback),
+            status_text(live, playback, self.achieved_rate),
             FontId::proportional(13.0),
             ink,
             width,

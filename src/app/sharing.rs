@@ -81,14 +81,16 @@ impl Sharing {
             self.note = "link copied".to_owned();
         }
         ui.horizontal(|ui| {
-            ui.add(
-                egui::TextEdit::singleline(&mut self.link_text)
-                    .hint_text("paste a link or #fragment")
-                    .desired_width(170.0),
-            )
-            .on_hover_text("paste a link or #fragment, then Open link")
-            .labelled_by(label.id);
-            if ui.button("Open link").clicked() {
+            let field = ui
+                .add(
+                    egui::TextEdit::singleline(&mut self.link_text)
+                        .hint_text("paste a link or #fragment")
+                        .desired_width(170.0),
+                )
+                .on_hover_text("paste a link or #fragment, then Enter or Open link")
+                .labelled_by(label.id);
+            let entered = field.lost_focus() && ui.input(|i| i.key_pressed(egui::Key::Enter));
+            if ui.button("Open link").clicked() || entered {
                 let text = self.link_text.trim();
                 let frag = text.split_once('#').map_or(text, |(_, f)| f).to_owned();
                 request = Some(SharingRequest::OpenLink(frag));

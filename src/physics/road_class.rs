@@ -49,6 +49,21 @@ impl RoadClass {
         16e-6 * 4f64.powi(self as i32)
     }
 
+    /// The class in plain words, as a road: A–E as ISO 8608's classes are commonly read (very
+    /// good to very poor), F–H, rougher than any kept road, as tracks.
+    pub fn quality(self) -> &'static str {
+        match self {
+            Self::A => "very good road",
+            Self::B => "good road",
+            Self::C => "average road",
+            Self::D => "poor road",
+            Self::E => "very poor road",
+            Self::F => "rough track",
+            Self::G => "very rough track",
+            Self::H => "extremely rough track",
+        }
+    }
+
     /// The class letter.
     pub fn letter(self) -> char {
         (b'A' + self as u8) as char

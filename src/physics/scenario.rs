@@ -6,7 +6,9 @@
 
 use serde::{Deserialize, Serialize};
 
-use super::error::{ScenarioError, finite, in_range, non_negative, positive, range_error};
+use super::error::{
+    ScenarioError, finite, in_range, non_negative, plain_words, positive, range_error,
+};
 use super::road_class::RoadClass;
 use super::section::{SectionParams, SnCurve};
 
@@ -470,7 +472,7 @@ impl Scenario {
         overlay(&mut merged, user);
         merged
             .try_into()
-            .map_err(|e: toml::de::Error| ScenarioError::Parse(e.to_string()))
+            .map_err(|e: toml::de::Error| ScenarioError::Parse(plain_words(&e.to_string())))
     }
 
     /// The scenario as TOML text (what [`Scenario::from_toml`] reads back).
