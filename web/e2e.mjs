@@ -245,6 +245,16 @@ async function widget(page, name, scrollAt) {
 }
 
 const centre = (r) => ({ x: (r[0] + r[2]) / 2, y: (r[1] + r[3]) / 2 });
+/** A click as a hand makes it: the pointer arrives, rests, presses, releases. (Moved, pressed
+ * and released at once, egui may see no hover before the press and no click.) */
+async function clickOn(page, r) {
+  const { x, y } = centre(r);
+  await page.mouse.move(x, y);
+  await page.waitForTimeout(200);
+  await page.mouse.down();
+  await page.waitForTimeout(100);
+  await page.mouse.up();
+}
 const scenarioOf = async (page) =>
   JSON.parse(await page.evaluate(() => window.beamride.beamride_state())).scenario;
 
@@ -296,7 +306,7 @@ async function fileCase(browser, base) {
   const save = await widget(page, "save toml", { x: 150, y: 500 });
   const [download] = await Promise.all([
     page.waitForEvent("download", { timeout: 10000 }),
-    page.mouse.click(centre(save).x, centre(save).y),
+    clickOn(page, save),
   ]);
   const saved = readFileSync(await download.path(), "utf8");
   const shown = await page.evaluate(() => window.beamride.beamride_scenario_toml());
@@ -313,7 +323,7 @@ async function fileCase(browser, base) {
   const load = await widget(page, "load toml", { x: 150, y: 500 });
   const [chooser] = await Promise.all([
     page.waitForEvent("filechooser", { timeout: 10000 }),
-    page.mouse.click(centre(load).x, centre(load).y),
+    clickOn(page, load),
   ]);
   await chooser.setFiles({ name: "other.toml", mimeType: "text/plain", buffer: Buffer.from(other) });
   await page.waitForTimeout(1500);
