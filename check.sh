@@ -18,6 +18,14 @@ cargo clippy --all-targets -- -D warnings
 echo "== cargo clippy (wasm32 library)"
 cargo clippy --lib --target wasm32-unknown-unknown -- -D warnings
 
+# The snapshot tests render with wgpu on the CPU: Debian's lavapipe Vulkan driver.
+if ! ls /usr/share/vulkan/icd.d/lvp_icd*.json >/dev/null 2>&1; then
+  echo "== installing mesa-vulkan-drivers (lavapipe) for the snapshot tests"
+  SUDO=""; [ "$(id -u)" = 0 ] || SUDO="sudo"
+  $SUDO apt-get update
+  $SUDO env DEBIAN_FRONTEND=noninteractive apt-get install -y mesa-vulkan-drivers
+fi
+
 echo "== cargo test"
 cargo test
 

@@ -448,3 +448,24 @@ fn rms_rows_equal_full_rows() {
         assert!(rms.report.trip.is_none() && full.report.trip.is_some());
     }
 }
+
+/// The brace-stiffness study keeps braces set apart at their ratio (so the scenario as set is
+/// a point of its sweep) and equal braces equal, bit for bit.
+#[test]
+fn brace_stiffness_study_keeps_the_braces_ratio() {
+    let mut apart = Scenario::default();
+    apart.braces.front.stiffness = 2e7;
+    apart.braces.rear.stiffness = 1e8;
+    let s = Study::BraceStiffness.apply(&apart, 3e6).unwrap();
+    assert_eq!(s.braces.front.stiffness, 3e6);
+    assert!((s.braces.rear.stiffness / 1.5e7 - 1.0).abs() < 1e-15);
+    // At its own front stiffness the study gives the scenario back.
+    let back = Study::BraceStiffness.apply(&apart, 2e7).unwrap();
+    assert_eq!(back.braces, apart.braces);
+    for k in [1e5, 3.7e7, 1e10] {
+        let s = Study::BraceStiffness
+            .apply(&Scenario::default(), k)
+            .unwrap();
+        assert_eq!((s.braces.front.stiffness, s.braces.rear.stiffness), (k, k));
+    }
+}

@@ -100,7 +100,7 @@ impl Controls {
         egui::CollapsingHeader::new("Trip, stress and fatigue")
             .default_open(false)
             .show(ui, |ui| {
-                super::trip_controls::trip_ui(ui, &mut state.scenario)
+                super::trip_controls::trip_ui(ui, &mut state.scenario, &typing)
             });
         requests.message = typing.take();
         requests

@@ -392,6 +392,8 @@ impl Labels {
                     bounds.contains_rect(*r) && placed.iter().all(|q| !q.expand(1.0).intersects(*r))
                 });
             if let Some(r) = spot {
+                // A pale plate: a point's colour may be the cab's or the road's.
+                painter.rect_filled(r.expand(1.5), 3.0, Color32::from_white_alpha(150));
                 painter.galley(r.min, galley, label.colour);
                 placed.push(r);
             }

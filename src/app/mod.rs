@@ -29,6 +29,7 @@ pub mod frame_timer;
 pub mod lessons;
 pub mod live;
 pub mod modes_view;
+pub mod pin;
 pub mod plot_size;
 pub mod presentation;
 pub mod psd_plot;
@@ -231,7 +232,7 @@ impl BeamrideApp {
             message,
             controls: controls::Controls,
             scene: scene::Scene::default(),
-            readouts: readouts::Readouts,
+            readouts: readouts::Readouts::default(),
             views: views::plot_views(),
             sharing: sharing::Sharing::default(),
             timer: frame_timer::FrameTimer::default(),

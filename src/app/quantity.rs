@@ -62,6 +62,25 @@ pub fn select(
     });
 }
 
+/// A drop-down choosing one of `choices` (a chart's header has no room for nine radio
+/// buttons), its id salted with `id`.
+pub fn select_menu(
+    ui: &mut egui::Ui,
+    id: &str,
+    quantity: &mut Quantity,
+    choices: impl IntoIterator<Item = Quantity>,
+) -> egui::Response {
+    egui::ComboBox::from_id_salt(id)
+        .selected_text(quantity.name())
+        .show_ui(ui, |ui| {
+            for q in choices {
+                ui.selectable_value(quantity, q, q.name())
+                    .on_hover_text(q.description());
+            }
+        })
+        .response
+}
+
 /// Formats a log10 axis value as a power of ten.
 pub fn power_of_ten(log: f64) -> String {
     let v = 10f64.powf(log);

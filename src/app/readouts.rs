@@ -10,7 +10,9 @@ use crate::physics::{Location, Quantity};
 
 use super::draw::point_colour;
 use super::live::Live;
+use super::pin::{ratio_text, scenario_summary};
 use super::quantity::heading;
+use super::sweep_worker::RowRms;
 
 /// How the readouts write a value of `quantity` given in SI units, in the unit shown
 /// ([`Quantity::display`]: mm for displacements).
@@ -33,7 +35,10 @@ pub fn acc_text(a: f64) -> String {
 
 /// The readouts panel.
 #[derive(Debug, Default)]
-pub struct Readouts;
+pub struct Readouts {
+    /// Exact values kept for comparison, with the scenario they were for in a few words.
+    pinned: Option<(String, RowRms)>,
+}
 
 impl Readouts {
     /// Shows the readouts of `live`.
@@ -50,13 +55,34 @@ impl Readouts {
             "The running RMS of the animation's own Newmark run converges to the exact \
              stationary RMS as the run grows; a change of any setting restarts it",
         );
+        ui.horizontal_wrapped(|ui| {
+            if let Some((what, _)) = &self.pinned {
+                ui.label(format!("× pinned: exact value over that of {what}"));
+                if ui.small_button("Unpin values").clicked() {
+                    self.pinned = None;
+                }
+            } else if ui
+                .small_button("Pin exact values")
+                .on_hover_text(
+                    "Keep these exact values; after a change each one shows how many times the \
+                     pinned one it is (grade B pinned, grade C: ×2.00)",
+                )
+                .clicked()
+            {
+                self.pinned = Some((scenario_summary(live.scenario()), RowRms::of(report)));
+            }
+        });
+        let pinned = self.pinned.as_ref().map(|(_, row)| row);
         egui::Grid::new("rms_table")
             .striped(true)
-            .num_columns(3)
+            .num_columns(if pinned.is_some() { 4 } else { 3 })
             .show(ui, |ui| {
                 ui.label("");
                 ui.label(RichText::new("time run").italics());
                 ui.label(RichText::new("exact").italics());
+                if pinned.is_some() {
+                    ui.label(RichText::new("× pinned").italics());
+                }
                 ui.end_row();
                 // Each point, then the section of largest static moment (its stress).
                 let sections = report
@@ -89,6 +115,9 @@ impl Readouts {
                             .on_hover_text(q.description());
                         ui.label(value_text(q, run.rms()));
                         ui.label(RichText::new(value_text(q, c.rms)).strong());
+                        if let Some(row) = pinned {
+                            ui.label(ratio_text(c.rms, row.rms(q, c.location)));
+                        }
                         ui.end_row();
                     }
                 }

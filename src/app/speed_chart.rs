@@ -1,7 +1,7 @@
-//! The speed chart: the RMS at each point over 0.5–40 m/s for the current vehicle, beam and
-//! road (one spectral solver for every speed).
+//! The speed chart: the RMS over 0.5–40 m/s for the current vehicle, beam and road (one
+//! spectral solver for every speed).
 
-use super::sweep::StudySweep;
+use super::sweep::{SPEED_RANGE, StudySweep};
 use super::sweep_chart::{SweepChart, SweepChartSpec};
 
 /// The speed chart.
@@ -11,8 +11,14 @@ pub fn speed_chart() -> SweepChart {
             key: "speed",
             name: "Speed chart",
             id: "speed_chart",
-            title: "Stationary RMS over speed:",
-            now: "current speed",
+            title: |_| {
+                format!(
+                    "Stationary RMS over speed, {}–{} m/s:",
+                    SPEED_RANGE.0, SPEED_RANGE.1
+                )
+            },
+            axis: |_| "vehicle speed v [m/s]".to_owned(),
+            value_text: |v| format!("v = {v:.1} m/s"),
             value: |s| s.run.speed,
         },
         StudySweep::speed(),

@@ -1,16 +1,21 @@
-//! What the design chart and the speed chart share: a [`StudySweep`] of the RMS at each
-//! observation point drawn against the swept value, with the quantity picker, the progress of
-//! the sweep, a line at the current value and the current exact values as points.
+//! What the design chart and the speed chart share: a [`StudySweep`] of the RMS of a quantity
+//! (at each observation point, or of each brace or tyre force) drawn against the swept value,
+//! with the quantity picker, the progress of the sweep, a line at the value as set, the exact
+//! values as set as dots on the curves, values on hover, and a pin that keeps the curves of
+//! one scenario beside the next one's.
 
-use egui_plot::{Legend, Line, Plot, Points, VLine};
+use egui::Color32;
+use egui_plot::{HoverPosition, Legend, Line, LineStyle, Plot, Points, VLine};
 
-use crate::physics::{Location, Scenario};
+use crate::physics::{Location, Quantity, Scenario};
 
 use super::draw::point_colour;
 use super::live::Live;
+use super::pin::scenario_summary;
 use super::plot_size;
-use super::quantity::{Quantity, point_quantities, power_of_ten, rms_label, select};
+use super::quantity::{display_unit, point_quantities, power_of_ten, rms_label, select_menu};
 use super::sweep::{StudySweep, Work};
+use super::sweep_worker::RowRms;
 use super::view::{View, ViewFrame};
 
 /// How a sweep chart is named and what its current value is.
@@ -22,12 +27,29 @@ pub struct SweepChartSpec {
     pub name: &'static str,
     /// egui id of the plot.
     pub id: &'static str,
-    /// Text before the quantity picker.
-    pub title: &'static str,
-    /// Legend name of the line at the current value.
-    pub now: &'static str,
+    /// Text before the quantity picker, for the scenario shown.
+    pub title: fn(&Scenario) -> String,
+    /// The swept value's axis label, for the scenario shown.
+    pub axis: fn(&Scenario) -> String,
+    /// A swept value as text with its unit (the hover label, the legend of the line).
+    pub value_text: fn(f64) -> String,
     /// The swept value of a scenario (where the line goes).
     pub value: fn(&Scenario) -> f64,
+}
+
+/// One curve of the chart: a quantity's RMS at one location.
+struct Series {
+    name: String,
+    location: Location,
+    colour: Color32,
+}
+
+/// Curves kept for comparison.
+#[derive(Debug)]
+struct Pinned {
+    /// The scenario they were computed for, in a few words.
+    what: String,
+    rows: Vec<(f64, Option<RowRms>)>,
 }
 
 /// A chart of a sweep.
@@ -36,6 +58,12 @@ pub struct SweepChart {
     spec: SweepChartSpec,
     sweep: StudySweep,
     quantity: Quantity,
+    pinned: Option<Pinned>,
+}
+
+/// What a sweep chart can show: the points' quantities, then the brace and tyre forces.
+fn chart_quantities() -> impl Iterator<Item = Quantity> {
+    point_quantities().chain([Quantity::BraceForce, Quantity::TyreForce])
 }
 
 impl SweepChart {
@@ -45,12 +73,18 @@ impl SweepChart {
             spec,
             sweep,
             quantity: Quantity::Displacement,
+            pinned: None,
         }
     }
 
     /// The sweep drawn.
     pub fn sweep(&self) -> &StudySweep {
         &self.sweep
+    }
+
+    /// The quantity shown.
+    pub fn quantity(&self) -> Quantity {
+        self.quantity
     }
 
     /// x of a swept value on the chart (`log10` of it on a log axis).
@@ -60,6 +94,69 @@ impl SweepChart {
         } else {
             value
         }
+    }
+
+    /// The swept value at chart position `x`.
+    fn value_at(&self, x: f64) -> f64 {
+        if self.sweep.study().log_axis() {
+            10f64.powf(x)
+        } else {
+            x
+        }
+    }
+
+    /// The curves of `q` for the scenario `live` shows: one per observation point, or one
+    /// per brace or tyre.
+    fn series(live: &Live, q: Quantity) -> Vec<Series> {
+        if q.at_point() {
+            live.model()
+                .points
+                .iter()
+                .enumerate()
+                .map(|(i, p)| Series {
+                    name: p.name.clone(),
+                    location: Location::Point(i),
+                    colour: point_colour(i),
+                })
+                .collect()
+        } else {
+            live.report()
+                .channels
+                .iter()
+                .filter(|c| c.quantity == q)
+                .enumerate()
+                .map(|(i, c)| Series {
+                    name: c.label.clone(),
+                    location: c.location,
+                    colour: point_colour(i),
+                })
+                .collect()
+        }
+    }
+
+    /// The points of one curve of `rows`, in the unit shown.
+    fn curve<'r>(
+        &self,
+        rows: impl Iterator<Item = (f64, Option<&'r RowRms>)>,
+        q: Quantity,
+        at: Location,
+    ) -> Vec<[f64; 2]> {
+        let scale = q.display().0;
+        rows.filter_map(|(x, r)| Some([self.x(x), scale * r?.rms(q, at)?]))
+            .collect()
+    }
+
+    /// Pins the curves shown (all quantities of every row) for `scenario`.
+    pub fn pin(&mut self, scenario: &Scenario) {
+        self.pinned = Some(Pinned {
+            what: scenario_summary(scenario),
+            rows: self.sweep.rows().map(|(x, r)| (x, r.cloned())).collect(),
+        });
+    }
+
+    /// Whether curves are pinned.
+    pub fn is_pinned(&self) -> bool {
+        self.pinned.is_some()
     }
 }
 
@@ -87,48 +184,92 @@ impl View for SweepChart {
     }
 
     fn ui(&mut self, ui: &mut egui::Ui, live: &Live, _frame: &ViewFrame) {
-        let study = self.sweep.study();
+        let scenario = live.scenario();
         ui.horizontal_wrapped(|ui| {
-            ui.label(self.spec.title);
-            select(ui, &mut self.quantity, point_quantities());
+            let title = ui.label((self.spec.title)(scenario));
+            select_menu(ui, self.spec.id, &mut self.quantity, chart_quantities())
+                .labelled_by(title.id);
+            if self.pinned.is_some() {
+                if ui
+                    .button("Unpin curves")
+                    .on_hover_text("Drop the pinned curves")
+                    .clicked()
+                {
+                    self.pinned = None;
+                }
+            } else if ui
+                .add_enabled(self.sweep.done(), egui::Button::new("Pin curves"))
+                .on_hover_text(
+                    "Keep these curves (dashed) while you change a setting, to compare the \
+                     next scenario's with them",
+                )
+                .clicked()
+            {
+                self.pin(scenario);
+            }
             if !self.sweep.done() {
                 ui.label(format!("computing… {:.0} %", 100.0 * self.sweep.progress()));
             }
         });
         let q = self.quantity;
-        let scale = q.display().0;
-        let now = self.x((self.spec.value)(live.scenario()));
-        let points = &live.model().points;
+        let value = (self.spec.value)(scenario);
+        let now = self.x(value);
+        let series = Self::series(live, q);
+        let unit = display_unit(q);
+        let this = &*self;
+        let hover = move |pos: &HoverPosition<'_>| match pos {
+            HoverPosition::NearDataPoint {
+                plot_name,
+                position,
+                ..
+            } if !plot_name.is_empty() => Some(format!(
+                "{plot_name}\n{}\nRMS {:.4} {unit}",
+                (this.spec.value_text)(this.value_at(position.x)),
+                position.y
+            )),
+            _ => None,
+        };
         let mut plot = Plot::new(self.spec.id)
             .width(plot_size::width(ui))
             .height(plot_size::remaining_height(ui, 80.0))
-            .legend(Legend::default())
-            .x_axis_label(study.axis_label())
+            // See-through: in a small chart the legend sits over the curves.
+            .legend(Legend::default().background_alpha(0.55))
+            .x_axis_label((self.spec.axis)(scenario))
             .y_axis_label(rms_label(q))
             .y_grid_spacer(plot_size::one_two_five_grid())
             .include_y(0.0)
-            .allow_scroll(false);
-        if study.log_axis() {
+            .allow_scroll(false)
+            .label_formatter(hover);
+        if self.sweep.study().log_axis() {
             plot = plot.x_axis_formatter(|m, _| power_of_ten(m.value));
         }
         plot.show(ui, |plot| {
-            for (i, p) in points.iter().enumerate() {
-                let pts: Vec<[f64; 2]> = self
-                    .sweep
-                    .rows()
-                    .filter_map(|(x, r)| {
-                        let rms = r?.rms(q, Location::Point(i))?;
-                        Some([self.x(x), scale * rms])
-                    })
-                    .collect();
-                plot.line(Line::new(&p.name, pts).color(point_colour(i)));
+            for s in &series {
+                let pts = this.curve(this.sweep.rows(), q, s.location);
+                plot.line(Line::new(&s.name, pts).color(s.colour));
             }
-            plot.vline(VLine::new(self.spec.now, now));
-            let here: Vec<[f64; 2]> = (0..points.len())
-                .filter_map(|i| live.report().rms(q, Location::Point(i)))
+            if let Some(pinned) = &this.pinned {
+                for s in &series {
+                    let rows = pinned.rows.iter().map(|(x, r)| (*x, r.as_ref()));
+                    let pts = this.curve(rows, q, s.location);
+                    plot.line(
+                        Line::new(format!("{}, pinned: {}", s.name, pinned.what), pts)
+                            .color(s.colour.gamma_multiply(0.6))
+                            .style(LineStyle::dashed_loose()),
+                    );
+                }
+            }
+            plot.vline(VLine::new(
+                format!("as set: {}", (this.spec.value_text)(value)),
+                now,
+            ));
+            let scale = q.display().0;
+            let here: Vec<[f64; 2]> = series
+                .iter()
+                .filter_map(|s| live.report().rms(q, s.location))
                 .map(|rms| [now, scale * rms])
                 .collect();
-            plot.points(Points::new("now", here).radius(4.0));
+            plot.points(Points::new("exact RMS as set", here).radius(4.0));
         });
     }
 }

@@ -4,7 +4,9 @@
 
 use egui::{DragValue, Slider, Ui};
 
-use crate::physics::{HOUR, MAX_TRIP_DURATION, Scenario, SnCurve};
+use crate::physics::{HOUR, Scenario, SnCurve};
+
+use super::typed_input::Typing;
 
 /// Shortest and longest trip the slider offers, h.
 const TRIP_HOURS: (f64, f64) = (0.1, 100.0);
@@ -12,21 +14,21 @@ const TRIP_HOURS: (f64, f64) = (0.1, 100.0);
 const CONCRETE_CRACKING_STRESS: f64 = 2.9e6;
 
 /// Shows the trip controls; edits `s`.
-pub fn trip_ui(ui: &mut Ui, s: &mut Scenario) {
+pub fn trip_ui(ui: &mut Ui, s: &mut Scenario, typing: &Typing) {
     let mut hours = s.trip_duration() / HOUR;
     let response = ui
-        .add(
-            Slider::new(&mut hours, TRIP_HOURS.0..=TRIP_HOURS.1)
-                .logarithmic(true)
-                .text("trip [h]"),
-        )
+        .add(typing.scenario(
+            Slider::new(&mut hours, TRIP_HOURS.0..=TRIP_HOURS.1).logarithmic(true),
+            "trip [h]",
+        ))
         .on_hover_text(
             "The trip the expected peaks, event counts and damage are for (trip.duration); a \
              trip given as a distance in a link or file keeps its distance until moved here",
         );
     if response.changed() {
         s.trip.distance = None;
-        s.trip.duration = Some((hours * HOUR).clamp(1.0, MAX_TRIP_DURATION));
+        // Not clamped: a trip the model cannot take is refused with its range.
+        s.trip.duration = Some(hours * HOUR);
     }
     ui.label(format!(
         "{:.1} km at {} m/s",
@@ -50,8 +52,13 @@ pub fn trip_ui(ui: &mut Ui, s: &mut Scenario) {
         let mut mpa = *f * 1e-6;
         if ui
             .add(
-                DragValue::new(&mut mpa)
-                    .range(0.1..=1000.0)
+                typing
+                    .clamped_field(
+                        DragValue::new(&mut mpa),
+                        "tensile stress limit",
+                        0.1,
+                        1000.0,
+                    )
                     .speed(0.05)
                     .suffix(" MPa"),
             )
@@ -73,13 +80,18 @@ pub fn trip_ui(ui: &mut Ui, s: &mut Scenario) {
         s.fatigue = fatigue.then(SnCurve::default);
     }
     if let Some(c) = &mut s.fatigue {
-        ui.add(Slider::new(&mut c.slope, 3.0..=8.0).text("slope m"));
+        ui.add(typing.scenario(Slider::new(&mut c.slope, 3.0..=8.0), "slope m"));
         let mut mpa = c.reference_range * 1e-6;
         ui.horizontal(|ui| {
             if ui
                 .add(
-                    DragValue::new(&mut mpa)
-                        .range(0.1..=1000.0)
+                    typing
+                        .clamped_field(
+                            DragValue::new(&mut mpa),
+                            "reference stress range",
+                            0.1,
+                            1000.0,
+                        )
                         .speed(0.5)
                         .suffix(" MPa"),
                 )
@@ -89,8 +101,13 @@ pub fn trip_ui(ui: &mut Ui, s: &mut Scenario) {
             }
             ui.label("at");
             ui.add(
-                DragValue::new(&mut c.reference_cycles)
-                    .range(1e3..=1e9)
+                typing
+                    .clamped_field(
+                        DragValue::new(&mut c.reference_cycles),
+                        "reference cycles",
+                        1e3,
+                        1e9,
+                    )
                     .speed(1e4),
             );
             ui.label("cycles");

@@ -7,7 +7,7 @@
 
 use std::cell::RefCell;
 
-use egui::{Slider, SliderClamping};
+use egui::{DragValue, Slider, SliderClamping};
 
 /// What the sliders of one frame could not take as typed, to be shown as the app's message.
 #[derive(Debug, Default)]
@@ -66,21 +66,45 @@ impl Typing {
         slider
             .text(name)
             .update_while_editing(false)
-            .custom_parser(move |text| {
-                let value = parse_typed(text);
-                match value {
-                    None => self.note(format!(
-                        "'{}' typed for {name} is not a number; the value stays as it was",
-                        text.trim()
-                    )),
-                    Some(v) if !(lo..=hi).contains(&v) => self.note(format!(
-                        "{name}: {v} is outside {lo} to {hi}, so {} is used",
-                        v.clamp(lo, hi)
-                    )),
-                    Some(_) => {}
-                }
-                value
-            })
+            .custom_parser(self.clamping_parser(name, lo, hi))
+    }
+
+    /// A number field named `name` whose values stay within `lo..=hi` (egui clamps what is
+    /// typed into a `DragValue`): a typed value outside is clamped, and the message says so.
+    pub fn clamped_field<'a>(
+        &'a self,
+        field: DragValue<'a>,
+        name: &'a str,
+        lo: f64,
+        hi: f64,
+    ) -> DragValue<'a> {
+        field
+            .range(lo..=hi)
+            .update_while_editing(false)
+            .custom_parser(self.clamping_parser(name, lo, hi))
+    }
+
+    fn clamping_parser<'a>(
+        &'a self,
+        name: &'a str,
+        lo: f64,
+        hi: f64,
+    ) -> impl 'a + Fn(&str) -> Option<f64> {
+        move |text| {
+            let value = parse_typed(text);
+            match value {
+                None => self.note(format!(
+                    "'{}' typed for {name} is not a number; the value stays as it was",
+                    text.trim()
+                )),
+                Some(v) if !(lo..=hi).contains(&v) => self.note(format!(
+                    "{name}: {v} is outside {lo} to {hi}, so {} is used",
+                    v.clamp(lo, hi)
+                )),
+                Some(_) => {}
+            }
+            value
+        }
     }
 }
 

@@ -586,6 +586,18 @@ impl Scenario {
         self.braces.rear.stiffness = stiffness;
     }
 
+    /// Sets the front brace's stiffness to `front`, N/m, and scales the rear one with it, so
+    /// their ratio stays (equal braces stay equal, bit for bit).
+    pub fn scale_brace_stiffness(&mut self, front: f64) {
+        let ratio = self.braces.rear.stiffness / self.braces.front.stiffness;
+        self.braces.front.stiffness = front;
+        self.braces.rear.stiffness = if ratio.is_finite() {
+            front * ratio
+        } else {
+            front
+        };
+    }
+
     /// Checks every field; the error names the field, its value and the allowed range.
     pub fn validate(&self) -> Result<(), ScenarioError> {
         let b = &self.beam;

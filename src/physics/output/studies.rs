@@ -25,7 +25,8 @@ pub enum Study {
     Speed,
     /// ISO 8608 road grade, by class index (A = 0 … H = 7) (Table 2).
     Grade,
-    /// Stiffness of both braces `k1 = k2`, N/m (Fig. 4).
+    /// Stiffness of both braces `k1 = k2`, N/m (Fig. 4). The value is the front brace's; a
+    /// rear brace set apart keeps its ratio to the front one.
     BraceStiffness,
     /// Pretension of every tie-down strap, N, in nonlinear time runs (the question a
     /// load-securing plan answers: how tight, for how few lift-offs and impacts).
@@ -244,7 +245,8 @@ impl Study {
             }
             Self::Speed => s.run.speed = value,
             Self::Grade => s.road.grade = road_class(value)?,
-            Self::BraceStiffness => s.set_brace_stiffness(value),
+            // Braces set apart keep their ratio: the sweep passes through the scenario as set.
+            Self::BraceStiffness => s.scale_brace_stiffness(value),
             Self::StrapPretension => {
                 if s.straps.is_empty() {
                     s.straps = default_straps(&s);

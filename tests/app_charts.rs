@@ -1,0 +1,125 @@
+//! The sweep charts and the pins (issue 11's chart defects): braces set apart are swept at
+//! their ratio so the scenario as set lies on the curves; brace forces can be shown; pinned
+//! curves and values stay for comparison, and grade B → C reads ×2.00.
+#![allow(clippy::unwrap_used)]
+
+use std::time::Duration;
+
+use beamride::app::design_chart::design_chart;
+use beamride::app::live::Live;
+use beamride::app::sweep::Work;
+use beamride::app::view::View;
+use beamride::app::{BeamrideApp, State};
+use beamride::physics::{Location, Quantity, RoadClass, Scenario};
+use egui::accesskit::Role;
+use egui_kittest::kittest::Queryable;
+
+mod common;
+
+/// The exact RMS of the scenario as set equals the sweep's row at its front-brace stiffness,
+/// for equal braces and for braces set apart (k2 = 5 k1): the dots sit on the curves.
+#[test]
+fn the_scenario_as_set_lies_on_the_brace_chart() {
+    for rear in [1e8, 5e8] {
+        let mut s = Scenario::default();
+        s.braces.front.stiffness = 1e8;
+        s.braces.rear.stiffness = rear;
+        let live = Live::new(&s).unwrap();
+        let mut chart = design_chart();
+        while !chart.sweep().done() {
+            chart.advance(&live, Work::in_frame(Duration::from_secs(10)));
+        }
+        let (_, row) = chart
+            .sweep()
+            .rows()
+            .find(|(k, _)| (k / 1e8 - 1.0).abs() < 1e-9)
+            .expect("1e8 N/m is a swept value");
+        let row = row.unwrap();
+        for q in [Quantity::Displacement, Quantity::BraceForce] {
+            let at = if q.at_point() {
+                Location::Point(0)
+            } else {
+                Location::Brace(1)
+            };
+            let swept = row.rms(q, at).unwrap();
+            let exact = live.report().rms(q, at).unwrap();
+            assert!(
+                (swept / exact - 1.0).abs() < 1e-9,
+                "k2 = {rear:e}: {q:?} swept {swept} vs as set {exact}"
+            );
+        }
+    }
+}
+
+fn texts(h: &mut egui_kittest::Harness<'static, BeamrideApp>) -> Vec<String> {
+    h.run_steps(1);
+    common::painted_texts(&h.output().shapes)
+        .into_iter()
+        .map(|t| t.text)
+        .collect()
+}
+
+/// Runs frames until the shown chart's sweep is done.
+fn until_swept(h: &mut egui_kittest::Harness<'static, BeamrideApp>) {
+    for _ in 0..400 {
+        h.run_steps(1);
+        if texts(h).iter().all(|t| !t.starts_with("computing…")) {
+            return;
+        }
+    }
+    panic!("the sweep never finished");
+}
+
+/// Brace forces on the chart, a pin that keeps the grade-B curves under the grade-C ones, and
+/// pinned readouts that read ×2.00 (RMS doubles per grade).
+#[test]
+fn brace_forces_and_pins() {
+    let mut state = State::default();
+    state.tab = beamride::app::state::PlotTab::of_key("design").unwrap();
+    let mut h = common::harness(BeamrideApp::new(state));
+    until_swept(&mut h);
+    h.get_by(|n| n.role() == Role::ComboBox && n.value().as_deref() == Some("displacement"))
+        .click();
+    h.run_steps(2);
+    h.get_by_label("brace force").click();
+    h.run_steps(2);
+    let shown = texts(&mut h);
+    assert!(
+        shown.iter().any(|t| t == "brace 1 force") && shown.iter().any(|t| t == "brace 2 force"),
+        "{shown:?}"
+    );
+    assert!(
+        shown.iter().any(|t| t == "RMS brace force [N]"),
+        "{shown:?}"
+    );
+
+    h.get_by_label("Pin curves").click();
+    h.get_by_label("Pin exact values").click();
+    h.run_steps(2);
+    h.state_mut().state.scenario.road.grade = RoadClass::C;
+    h.run_steps(2);
+    until_swept(&mut h);
+    let shown = texts(&mut h);
+    let pinned = "brace 1 force, pinned: grade B, 10 m/s, patch contact, k 1.0e8 N/m";
+    assert!(shown.iter().any(|t| t == pinned), "{shown:?}");
+    h.get_by_label_contains("× pinned: exact value over that of grade B");
+    // Every exact RMS of the table doubles from B to C.
+    let ratios: Vec<&String> = shown
+        .iter()
+        .filter(|t| {
+            t.strip_prefix('×')
+                .is_some_and(|r| r.starts_with(|c: char| c.is_ascii_digit()))
+        })
+        .collect();
+    assert!(ratios.len() >= 12, "{ratios:?}");
+    assert!(ratios.iter().all(|t| *t == "×2.00"), "{ratios:?}");
+
+    h.get_by_label("Unpin curves").click();
+    h.get_by_label("Unpin values").click();
+    h.run_steps(2);
+    let shown = texts(&mut h);
+    assert!(
+        !shown.iter().any(|t| t == pinned || t == "×2.00"),
+        "{shown:?}"
+    );
+}

@@ -1,0 +1,61 @@
+//! Snapshot images of the whole window at 1280 × 720, one per plot tab and one riding with the
+//! truck (the bending view), rendered by wgpu on the CPU (Debian's lavapipe Vulkan driver,
+//! which check.sh installs) and compared pixel by pixel with the images committed under
+//! `tests/snapshots/`. A changed layout, a text drawn over another, a chart gone blank fails
+//! here; after an intended change, `UPDATE_SNAPSHOTS=1 cargo test --test app_snapshots`
+//! writes the new images, to be looked at and committed.
+//!
+//! Frames are of a fixed 1/60 s: the tabs are drawn paused at the start of the road, the
+//! bending view after 3 s of driving (its time histories filled, the beam bent), and each
+//! sweep is run to its end, so every frame drawn is the same on every run.
+#![allow(clippy::unwrap_used)]
+
+use beamride::app::state::{PlotTab, Viewpoint};
+use beamride::app::views::plot_view_keys;
+use beamride::app::{BeamrideApp, State};
+use egui_kittest::{Harness, SnapshotOptions};
+
+/// The app paused after `frames` frames of driving, showing `tab`, in a 1280 × 720 window
+/// rendered by wgpu.
+fn paused(tab: &str, viewpoint: Viewpoint, frames: usize) -> Harness<'static, BeamrideApp> {
+    let mut state = State::default();
+    state.playback.playing = frames > 0;
+    state.playback.viewpoint = viewpoint;
+    state.tab = PlotTab::of_key(tab).unwrap();
+    let mut h = Harness::builder()
+        .with_size(egui::vec2(1280.0, 720.0))
+        .wgpu()
+        .build_ui_state(
+            |ui, app: &mut BeamrideApp| app.frame(ui, 1.0 / 60.0),
+            BeamrideApp::new(state),
+        );
+    h.run_steps(frames);
+    h.state_mut().state.playback.playing = false;
+    // Until the tab's sweep (if any) is done: rows are computed within a time budget a frame.
+    for _ in 0..600 {
+        h.run_steps(1);
+        if !h.state().animating() {
+            break;
+        }
+    }
+    h.run_steps(2);
+    h
+}
+
+/// Lavapipe renders the same bits on every run; the threshold only forgives the last bit of
+/// anti-aliasing, not a moved widget.
+fn options() -> SnapshotOptions {
+    SnapshotOptions::new().threshold(1.0).max_failed_pixels(40)
+}
+
+#[test]
+fn every_tab_at_1280_by_720() {
+    let mut results = egui_kittest::SnapshotResults::new();
+    for key in plot_view_keys() {
+        let mut h = paused(key, Viewpoint::Roadside, 0);
+        results.add(h.try_snapshot_options(format!("tab_{key}_1280x720"), &options()));
+    }
+    let mut h = paused("time", Viewpoint::Truck, 180);
+    results.add(h.try_snapshot_options("ride_with_the_truck_1280x720", &options()));
+    results.unwrap();
+}
