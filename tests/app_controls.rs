@@ -320,13 +320,10 @@ fn slow_frames_show_the_rate_the_animation_really_runs_at() {
         .unwrap_or(f64::NAN);
     // 1/15 s of simulation per 0.2 s frame, to within the time steps' rounding.
     assert!((shown - 1.0 / 3.0).abs() < 0.02, "{slow}");
-    assert!(
-        slow.contains("(asked ×1.00: the frames are too slow)"),
-        "{slow}"
-    );
+    assert!(slow.contains(" of ×1.00 (slow frames)"), "{slow}");
     let smooth = status(1.0 / 60.0);
     assert!(
-        smooth.contains("playing ×1.00") && !smooth.contains("asked"),
+        smooth.contains("playing ×1.00") && !smooth.contains("slow"),
         "{smooth}"
     );
 }

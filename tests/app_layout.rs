@@ -10,7 +10,7 @@
 #![allow(clippy::unwrap_used)]
 
 use beamride::app::views::plot_views;
-use beamride::app::{BeamrideApp, PlotTab};
+use beamride::app::{BeamrideApp, PlotTab, State};
 use egui::Rect;
 use egui::accesskit::Role;
 use egui_kittest::Harness;
@@ -234,5 +234,21 @@ fn the_time_histories_label_several_values() {
         for w in sorted.windows(2) {
             assert!((w[1] - w[0] - step).abs() < 1e-9 * step, "{sorted:?}");
         }
+    }
+}
+
+/// At 125 % and 150 % browser zoom on a 1280 × 720 screen (1024 × 576 and 853 × 480 points) the
+/// side panels leave the scene at least 40 % of the window's width (it was 13 % at 150 %).
+#[test]
+fn the_scene_keeps_its_room_when_zoomed() {
+    for (w, h) in [(1024.0, 576.0), (853.0, 480.0), (1280.0, 720.0)] {
+        let harness = harness_of_size(BeamrideApp::new(State::default()), w, h);
+        let world = harness.state().scene().world_rect().unwrap();
+        assert!(
+            world.width() >= 0.4 * w && world.height() >= 100.0,
+            "{w}×{h}: the scene is {:.0} × {:.0}",
+            world.width(),
+            world.height()
+        );
     }
 }

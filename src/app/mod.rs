@@ -65,6 +65,9 @@ pub use view::{View, ViewFrame};
 /// Largest wall-clock step fed to the simulation per frame, s (a stalled tab does not make the
 /// truck jump).
 const MAX_FRAME_DT: f64 = 1.0 / 15.0;
+/// The most of the window's width the two side panels take together (at 1280 points the
+/// controls' widest row, 330 points, still fits).
+const SIDE_PANELS_SHARE: f32 = 0.6;
 /// Wall-clock seconds over which the status line's achieved playback rate is averaged.
 const ACHIEVED_RATE_WINDOW: f64 = 1.0;
 /// Most simulation steps per frame.
@@ -196,6 +199,8 @@ pub struct BeamrideApp {
     pub show_timings: bool,
     /// Simulated and wall-clock seconds of the last second or so of playing, s.
     rate_window: (f64, f64),
+    /// The controls' slider length, points (shorter when the window squeezes the panel).
+    slider_width: f32,
     /// The page's sweep worker: started by the first frame; `Err` when it could not start
     /// (natively, always: sweeps then run within the frame).
     sweep_worker: Option<Result<sweep_worker::SweepWorker, String>>,
@@ -244,6 +249,7 @@ impl BeamrideApp {
             show_readouts: false,
             show_timings: false,
             rate_window: (0.0, 0.0),
+            slider_width: 100.0,
             sweep_worker: None,
             #[cfg(target_arch = "wasm32")]
             hash_written: String::new(),
@@ -461,13 +467,23 @@ impl BeamrideApp {
         if narrow {
             self.narrow_windows(ui.ctx());
         } else {
+            // The side panels leave the scene at least 40 % of the window: at 125–150 % zoom
+            // on a 1280-pixel screen (1024–853 points) their 300 + 400 points left it a strip.
+            let width = ui.ctx().content_rect().width();
+            let side = |share: f32, floor: f32| (share * SIDE_PANELS_SHARE * width).max(floor);
+            let controls = side(3.0 / 7.0, 200.0);
+            // Shorter sliders in a panel squeezed by a small or zoomed window, so their labels
+            // fit (the panel's widest row is 230 points besides its slider).
+            self.slider_width = (controls - 230.0).clamp(50.0, 100.0);
             egui::Panel::left("controls")
                 .default_size(300.0)
+                .max_size(controls)
                 .show(ui, |ui| {
                     egui::ScrollArea::vertical().show(ui, |ui| self.controls_panel_ui(ui));
                 });
             egui::Panel::right("readouts")
                 .default_size(400.0)
+                .max_size(side(4.0 / 7.0, 240.0))
                 .show(ui, |ui| {
                     egui::ScrollArea::vertical().show(ui, |ui| self.readouts_panel_ui(ui));
                 });
@@ -511,6 +527,7 @@ impl BeamrideApp {
         let screen = ctx.content_rect();
         let width = (screen.width() - 16.0).clamp(200.0, 360.0);
         let height = (screen.height() - 80.0).max(200.0);
+        self.slider_width = (width - 230.0).clamp(50.0, 100.0);
         let window = |title: &'static str| {
             egui::Window::new(title)
                 .default_pos(screen.left_top() + egui::vec2(8.0, 48.0))
@@ -533,6 +550,7 @@ impl BeamrideApp {
     }
 
     fn controls_panel_ui(&mut self, ui: &mut egui::Ui) {
+        ui.spacing_mut().slider_width = self.slider_width;
         let requests = self.controls.ui(ui, &mut self.state, &self.live);
         if let Some(m) = requests.message {
             self.message = Some(m);

@@ -238,10 +238,9 @@ fn status_text(live: &Live, playback: &Playback, achieved: Option<f64>) -> Strin
     };
     let playing = match achieved {
         // Frames slower than 1/15 s, or more steps than a frame may take, hold it back.
-        Some(real) if playback.playing && real < 0.95 * playback.rate => format!(
-            "playing ×{real:.2} (asked ×{:.2}: the frames are too slow)",
-            playback.rate
-        ),
+        Some(real) if playback.playing && real < 0.95 * playback.rate => {
+            format!("playing ×{real:.2} of ×{:.2} (slow frames)", playback.rate)
+        }
         _ if playback.playing => format!("playing ×{:.2}", playback.rate),
         _ => "paused".to_owned(),
     };
