@@ -56,9 +56,42 @@ pub fn one_two_five_grid() -> impl Fn(GridInput) -> Vec<GridMark> {
     uniform_grid_spacer(|input| one_two_five_steps(input.base_step_size))
 }
 
+/// A hover label for a plot's curves: the curve's name and the nearest point's coordinates as
+/// `x` and `y` say (egui_plot shows none without one).
+pub fn hover_label<'a>(
+    x: impl Fn(f64) -> String + 'a,
+    y: impl Fn(f64) -> String + 'a,
+) -> impl Fn(&egui_plot::HoverPosition<'_>) -> Option<String> + 'a {
+    move |pos| match pos {
+        egui_plot::HoverPosition::NearDataPoint {
+            plot_name,
+            position,
+            ..
+        } if !plot_name.is_empty() => {
+            Some(format!("{plot_name}\n{}\n{}", x(position.x), y(position.y)))
+        }
+        _ => None,
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn hover_labels_name_the_curve_near_the_pointer_only() {
+        let label = hover_label(|t| format!("t = {t:.1} s"), |y| format!("{y:.2} mm"));
+        let near = egui_plot::HoverPosition::NearDataPoint {
+            plot_name: "#1",
+            position: egui_plot::PlotPoint::new(1.25, -3.5),
+            index: 7,
+        };
+        assert_eq!(label(&near).as_deref(), Some("#1\nt = 1.2 s\n-3.50 mm"));
+        let elsewhere = egui_plot::HoverPosition::Elsewhere {
+            position: egui_plot::PlotPoint::new(0.0, 0.0),
+        };
+        assert_eq!(label(&elsewhere), None);
+    }
 
     #[test]
     fn grid_steps_nest_and_label_every_thirty_points_or_more() {

@@ -52,6 +52,10 @@ impl View for PsdPlot {
             .x_axis_label("frequency [Hz]")
             .y_axis_label(format!("log10 PSD [{}]", psd_unit(q)))
             .x_axis_formatter(|m, _| power_of_ten(m.value))
+            .label_formatter(plot_size::hover_label(
+                |log_f| format!("f = {:.3} Hz", 10f64.powf(log_f)),
+                move |log_s| format!("{:.3e} {}", 10f64.powf(log_s), psd_unit(q)),
+            ))
             .allow_scroll(false)
             .show(ui, |plot| {
                 for (i, (curve, p)) in psd.deflection.iter().zip(points).enumerate() {

@@ -5,7 +5,7 @@
 //! one scenario beside the next one's.
 
 use egui::Color32;
-use egui_plot::{HoverPosition, Legend, Line, LineStyle, Plot, Points, VLine};
+use egui_plot::{Legend, Line, LineStyle, Plot, Points, VLine};
 
 use crate::physics::{Location, Quantity, Scenario};
 
@@ -217,18 +217,10 @@ impl View for SweepChart {
         let series = Self::series(live, q);
         let unit = display_unit(q);
         let this = &*self;
-        let hover = move |pos: &HoverPosition<'_>| match pos {
-            HoverPosition::NearDataPoint {
-                plot_name,
-                position,
-                ..
-            } if !plot_name.is_empty() => Some(format!(
-                "{plot_name}\n{}\nRMS {:.4} {unit}",
-                (this.spec.value_text)(this.value_at(position.x)),
-                position.y
-            )),
-            _ => None,
-        };
+        let hover = plot_size::hover_label(
+            move |x| (this.spec.value_text)(this.value_at(x)),
+            move |y| format!("RMS {y:.4} {unit}"),
+        );
         let mut plot = Plot::new(self.spec.id)
             .width(plot_size::width(ui))
             .height(plot_size::remaining_height(ui, 80.0))

@@ -38,6 +38,10 @@ impl View for TimePlot {
             .link_axis(link, [true, false])
             .y_axis_label("road [mm]")
             .y_grid_spacer(plot_size::one_two_five_grid())
+            .label_formatter(plot_size::hover_label(
+                |t| format!("t = {t:.2} s"),
+                |mm| format!("{mm:.2} mm"),
+            ))
             .allow_scroll(false)
             .show(ui, |plot| {
                 for i in 0..h.axles() {
@@ -53,6 +57,10 @@ impl View for TimePlot {
             .x_axis_label("t [s]")
             .y_axis_label("beam deflection [mm]")
             .y_grid_spacer(plot_size::one_two_five_grid())
+            .label_formatter(plot_size::hover_label(
+                |t| format!("t = {t:.2} s"),
+                |mm| format!("{mm:.3} mm"),
+            ))
             .allow_scroll(false)
             .show(ui, |plot| {
                 for (i, p) in points.iter().enumerate().take(h.points()) {
