@@ -121,10 +121,7 @@ impl FrameTimer {
 
     /// Median frame time over the window, s.
     pub fn median(&self) -> f64 {
-        let mut v = self.frames;
-        let w = &mut v[..self.count];
-        w.sort_by(f64::total_cmp);
-        if w.is_empty() { 0.0 } else { w[w.len() / 2] }
+        median(&self.frames[..self.count]).unwrap_or(0.0)
     }
 
     /// Mean simulation time per frame over the window, s.
@@ -143,10 +140,29 @@ impl FrameTimer {
     }
 }
 
+/// The median of `values` (the upper one of an even count), `None` when there are none.
+pub fn median(values: &[f64]) -> Option<f64> {
+    let mut sorted = values.to_vec();
+    sorted.sort_by(f64::total_cmp);
+    sorted.get(sorted.len() / 2).copied()
+}
+
 fn mean(v: &[f64]) -> f64 {
     if v.is_empty() {
         0.0
     } else {
         v.iter().sum::<f64>() / v.len() as f64
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn median_of_odd_even_and_no_values() {
+        assert_eq!(median(&[3.0, 1.0, 2.0]), Some(2.0));
+        assert_eq!(median(&[4.0, 1.0, 3.0, 2.0]), Some(3.0));
+        assert_eq!(median(&[]), None);
     }
 }

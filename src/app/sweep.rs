@@ -142,9 +142,7 @@ impl StudySweep {
 
     /// Median compute time of the last rows received, ms (`None` before the first).
     pub fn row_ms(&self) -> Option<f64> {
-        let mut t = self.took_ms.clone();
-        t.sort_by(f64::total_cmp);
-        t.get(t.len() / 2).copied()
+        super::frame_timer::median(&self.took_ms)
     }
 
     /// The key of `scenario`: it with the swept value set to the first one, so that moving the
