@@ -242,14 +242,22 @@ fn typed_values_are_taken_or_refused_with_a_word() {
         h.get_by_label_contains(said);
     }
 
-    // A playback setting is clamped to its slider, and says so.
+    // A playback setting takes what a link may set, beyond the slider's 0.1–2; past that it is
+    // clamped, and says so.
+    type_into(&mut h, "playback rate [×]", "5");
+    assert_eq!(h.state().state.playback.rate, 5.0);
     type_into(&mut h, "playback rate [×]", "50");
-    assert_eq!(h.state().state.playback.rate, 2.0);
+    assert_eq!(h.state().state.playback.rate, 10.0);
     let message = h.state().message.clone().unwrap_or_default();
     assert!(
-        message.contains("50 is outside 0.1 to 2, so 2 is used"),
+        message.contains("50 is outside 0.01 to 10, so 10 is used"),
         "{message}"
     );
+    // A rate from a link stays as the link says, though the slider ends at 2.
+    let mut h = harness(BeamrideApp::from_fragment("#rate=4&ex=1000"));
+    h.run_steps(2);
+    let p = &h.state().state.playback;
+    assert_eq!((p.rate, p.exaggeration), (4.0, 1000.0));
 }
 
 /// The stiffness field reads 1.00e8, not 100000000, and a value typed in that form is read.

@@ -7,7 +7,7 @@ use crate::physics::{ContactModel, MAX_ELEMENTS, Obstacle, RoadClass, Scenario, 
 
 use super::bending::{BENDING_RANGE, BENDING_TARGET};
 use super::live::Live;
-use super::state::{Playback, State, Viewpoint};
+use super::state::{MOTION_LIMITS, Playback, RATE_LIMITS, State, Viewpoint};
 use super::sweep::{SPEED_RANGE, STIFFNESS_RANGE};
 use super::typed_input::Typing;
 
@@ -135,15 +135,15 @@ fn playback_ui(
     ui.add(typing.clamped(
         Slider::new(&mut p.rate, RATE_RANGE.0..=RATE_RANGE.1).logarithmic(true),
         "playback rate [×]",
-        RATE_RANGE.0,
-        RATE_RANGE.1,
+        RATE_LIMITS.0,
+        RATE_LIMITS.1,
     ))
     .on_hover_text("Simulated seconds per second: below 1 is slow motion");
     ui.add(typing.clamped(
         Slider::new(&mut p.exaggeration, MOTION_RANGE.0..=MOTION_RANGE.1).logarithmic(true),
         "motion exaggeration [×]",
-        MOTION_RANGE.0,
-        MOTION_RANGE.1,
+        MOTION_LIMITS.0,
+        MOTION_LIMITS.1,
     ))
     .on_hover_text(
         "Factor on the drawn rigid motion: the road, the body and axles, the braces and the \

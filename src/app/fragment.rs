@@ -19,7 +19,10 @@
 use crate::physics::{MAX_AXLES, MAX_POINTS, Scenario, ScenarioError};
 
 use super::bending::BENDING_RANGE;
-use super::state::{Playback, PlotTab, Presentation, SCALE_RANGE, State, Theme, Viewpoint};
+use super::state::{
+    MOTION_LIMITS, Playback, PlotTab, Presentation, RATE_LIMITS, SCALE_RANGE, State, Theme,
+    Viewpoint,
+};
 use super::views::plot_view_keys;
 
 /// Short fragment keys and the scenario field each stands for.
@@ -491,8 +494,14 @@ fn read_entry(
         .ok_or_else(|| bad("expected key=value"))?;
     let text = decode(raw).map_err(|e| bad(&e))?;
     match key {
-        RATE => state.playback.rate = playback_value(key, &text, 0.01, 10.0)?,
-        EXAGGERATION => state.playback.exaggeration = playback_value(key, &text, 0.1, 1e4)?,
+        RATE => {
+            let (lo, hi) = RATE_LIMITS;
+            state.playback.rate = playback_value(key, &text, lo, hi)?;
+        }
+        EXAGGERATION => {
+            let (lo, hi) = MOTION_LIMITS;
+            state.playback.exaggeration = playback_value(key, &text, lo, hi)?;
+        }
         BENDING if text == AUTO => state.playback.bending_exaggeration = None,
         BENDING => {
             let (lo, hi) = BENDING_RANGE;
@@ -543,10 +552,25 @@ fn read_entry(
                 Some(f) => f.to_owned(),
                 None if key.contains('.') => key.to_owned(),
                 None => {
+                    let short: Vec<&str> = ALIASES
+                        .iter()
+                        .map(|(short, _)| *short)
+                        .chain([
+                            BOTH_BRACES,
+                            RATE,
+                            EXAGGERATION,
+                            BENDING,
+                            VIEWPOINT,
+                            TAB,
+                            THEME,
+                            SCALE,
+                            FULL,
+                        ])
+                        .collect();
                     return Err(bad(&format!(
-                        "no such setting (the short ones are {}, k, rate, ex, bend, view, tab, \
-                         theme, scale, full; any scenario field by its TOML name)",
-                        ALIASES.map(|(short, _)| short).join(", ")
+                        "no such setting (the short ones are {}; any scenario field by its \
+                         TOML name)",
+                        short.join(", ")
                     )));
                 }
             };

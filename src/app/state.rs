@@ -114,6 +114,10 @@ impl Theme {
 
 /// Smallest and largest UI scale offered (a factor on egui's zoom).
 pub const SCALE_RANGE: (f64, f64) = (0.75, 2.0);
+/// The playback rates a link or a typed value may set (the slider offers 0.1–2).
+pub const RATE_LIMITS: (f64, f64) = (0.01, 10.0);
+/// The motion exaggerations a link or a typed value may set (the slider offers 1–500).
+pub const MOTION_LIMITS: (f64, f64) = (0.1, 1e4);
 
 /// How the window is shown in front of a class.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]

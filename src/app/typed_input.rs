@@ -54,8 +54,9 @@ impl Typing {
             })
     }
 
-    /// A slider labelled `name` of a playback setting: a typed value outside `lo..=hi` is
-    /// clamped to it, and the message says so.
+    /// A slider labelled `name` of a playback setting allowed within `lo..=hi` (wider than
+    /// what dragging offers): a value from a link is shown as it is; a typed value outside
+    /// is clamped to it, and the message says so.
     pub fn clamped<'a>(
         &'a self,
         slider: Slider<'a>,
@@ -65,6 +66,7 @@ impl Typing {
     ) -> Slider<'a> {
         slider
             .text(name)
+            .clamping(SliderClamping::Never)
             .update_while_editing(false)
             .custom_parser(self.clamping_parser(name, lo, hi))
     }
@@ -103,7 +105,7 @@ impl Typing {
                 )),
                 Some(_) => {}
             }
-            value
+            value.map(|v| v.clamp(lo, hi))
         }
     }
 }
