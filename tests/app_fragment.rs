@@ -241,6 +241,28 @@ fn a_link_keeps_its_good_entries() {
     assert!(left[2].contains("braces.front.stiffness"), "{left:?}");
     let message = reading.message().unwrap();
     assert!(message.contains("these were not applied"), "{message}");
+    assert_eq!(reading.applied, 3);
+    // A link of which nothing applies says so, and the app says what it shows instead.
+    let app = BeamrideApp::from_fragment("#speed=fast&grade=Z");
+    assert_eq!(app.state.scenario, Scenario::default());
+    let message = app.message.unwrap_or_default();
+    assert!(
+        message.starts_with("nothing in the link could be applied: 'speed=fast'")
+            && message.ends_with("Showing the paper's defaults instead."),
+        "{message}"
+    );
+    let mut app = BeamrideApp::from_fragment("#grade=D");
+    app.open_fragment("#speed=500");
+    assert_eq!(
+        app.state.scenario.road.grade,
+        RoadClass::D,
+        "the view stays"
+    );
+    assert!(
+        app.message
+            .unwrap_or_default()
+            .ends_with("The view stays as it was.")
+    );
 
     let mut state = State::default();
     let rear = state.scenario.vehicle.axles[1].clone();

@@ -265,6 +265,9 @@ proptest! {
         // applied writes back to a link that reads strictly.
         let reading = beamride::app::fragment::read_fragment(&link);
         prop_assert!(reading.state.scenario.validate().is_ok());
+        // Every entry is applied or left out, once.
+        let entries = link.strip_prefix('#').unwrap_or(&link).split('&').filter(|e| !e.is_empty());
+        prop_assert_eq!(reading.applied + reading.left_out.len(), entries.count());
         match &strict {
             Ok(state) => {
                 prop_assert_eq!(&reading.state, state);

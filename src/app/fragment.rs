@@ -667,6 +667,8 @@ pub struct Reading {
     pub state: State,
     /// The entries left out, each with why.
     pub left_out: Vec<FragmentError>,
+    /// How many entries were applied.
+    pub applied: usize,
 }
 
 impl Reading {
@@ -676,15 +678,19 @@ impl Reading {
             return None;
         }
         let parts: Vec<String> = self.left_out.iter().map(FragmentError::why).collect();
-        Some(format!(
-            "from the link, {} not applied: {}. The rest of the link is shown.",
-            if parts.len() == 1 {
-                "this was"
-            } else {
-                "these were"
-            },
-            parts.join("; ")
-        ))
+        let parts = parts.join("; ");
+        Some(if self.applied == 0 {
+            format!("nothing in the link could be applied: {parts}.")
+        } else {
+            format!(
+                "from the link, {} not applied: {parts}. The rest of the link is shown.",
+                if self.left_out.len() == 1 {
+                    "this was"
+                } else {
+                    "these were"
+                }
+            )
+        })
     }
 }
 
@@ -741,7 +747,14 @@ pub fn read_fragment(fragment: &str) -> Reading {
     };
     state.separate_braces = scenario.braces.front.stiffness != scenario.braces.rear.stiffness;
     state.scenario = scenario;
-    Reading { state, left_out }
+    let entries = fragment.split('&').filter(|e| !e.is_empty()).count();
+    // Each entry is applied or left out, once.
+    let applied = entries.saturating_sub(left_out.len());
+    Reading {
+        state,
+        left_out,
+        applied,
+    }
 }
 
 /// Whether a fragment names any presentation setting (theme, scale, full scene): opening a

@@ -266,7 +266,13 @@ impl BeamrideApp {
     /// left out (the defaults stand for them) with a message naming each.
     pub fn from_fragment(fragment: &str) -> Self {
         let reading = fragment::read_fragment(fragment);
-        let message = reading.message();
+        let message = reading.message().map(|m| {
+            if reading.applied == 0 {
+                format!("{m} Showing the paper's defaults instead.")
+            } else {
+                m
+            }
+        });
         let mut app = Self::new(reading.state);
         app.message = message;
         #[cfg(target_arch = "wasm32")]
@@ -393,12 +399,10 @@ impl BeamrideApp {
     pub fn open_fragment(&mut self, frag: &str) {
         let reading = fragment::read_fragment(frag);
         self.message = reading.message();
-        let entries = frag
-            .trim_start_matches('#')
-            .split('&')
-            .filter(|e| !e.is_empty())
-            .count();
-        if entries > 0 && reading.left_out.len() == entries {
+        if reading.applied == 0 && !reading.left_out.is_empty() {
+            if let Some(m) = &mut self.message {
+                m.push_str(" The view stays as it was.");
+            }
             return;
         }
         let state = reading.state;
