@@ -82,11 +82,6 @@ impl SweepChart {
         &self.sweep
     }
 
-    /// The quantity shown.
-    pub fn quantity(&self) -> Quantity {
-        self.quantity
-    }
-
     /// x of a swept value on the chart (`log10` of it on a log axis).
     fn x(&self, value: f64) -> f64 {
         if self.sweep.study().log_axis() {
@@ -147,16 +142,11 @@ impl SweepChart {
     }
 
     /// Pins the curves shown (all quantities of every row) for `scenario`.
-    pub fn pin(&mut self, scenario: &Scenario) {
+    fn pin(&mut self, scenario: &Scenario) {
         self.pinned = Some(Pinned {
             what: scenario_summary(scenario),
             rows: self.sweep.rows().map(|(x, r)| (x, r.cloned())).collect(),
         });
-    }
-
-    /// Whether curves are pinned.
-    pub fn is_pinned(&self) -> bool {
-        self.pinned.is_some()
     }
 }
 
