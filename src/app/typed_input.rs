@@ -34,6 +34,13 @@ impl Typing {
         *self.0.borrow_mut() = Some(message);
     }
 
+    fn not_a_number(&self, text: &str, name: &str) {
+        self.note(format!(
+            "'{}' typed for {name} is not a number; the value stays as it was",
+            text.trim()
+        ));
+    }
+
     /// A slider labelled `name` of a scenario field: a typed value is taken as typed (the
     /// scenario's check refuses it, naming the allowed range, when it is not allowed).
     /// Dragging stays within the slider's range.
@@ -45,10 +52,7 @@ impl Typing {
             .custom_parser(move |text| {
                 let value = parse_typed(text);
                 if value.is_none() {
-                    self.note(format!(
-                        "'{}' typed for {name} is not a number; the value stays as it was",
-                        text.trim()
-                    ));
+                    self.not_a_number(text, name);
                 }
                 value
             })
@@ -95,10 +99,7 @@ impl Typing {
         move |text| {
             let value = parse_typed(text);
             match value {
-                None => self.note(format!(
-                    "'{}' typed for {name} is not a number; the value stays as it was",
-                    text.trim()
-                )),
+                None => self.not_a_number(text, name),
                 Some(v) if !(lo..=hi).contains(&v) => self.note(format!(
                     "{name}: {v} is outside {lo} to {hi}, so {} is used",
                     v.clamp(lo, hi)
