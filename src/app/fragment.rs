@@ -626,13 +626,15 @@ fn scenario_of(
 
 /// A link's playback settings and scenario entries, read entry by entry; the entries that
 /// cannot be read at all are in the error list.
-fn read_entries(fragment: &str) -> (State, Vec<ScenarioEntry>, Vec<FragmentError>) {
+fn read_entries(
+    fragment: &str,
+    defaults: &toml::Table,
+) -> (State, Vec<ScenarioEntry>, Vec<FragmentError>) {
     let mut state = State::default();
-    let defaults = toml::Table::try_from(Scenario::default()).unwrap_or_default();
     let mut entries = Vec::new();
     let mut bad = Vec::new();
     for entry in fragment.split('&').filter(|e| !e.is_empty()) {
-        match read_entry(&mut state, entry, &defaults) {
+        match read_entry(&mut state, entry, defaults) {
             Ok(fields) if fields.is_empty() => {}
             Ok(fields) => entries.push(ScenarioEntry {
                 entry: entry.to_owned(),
@@ -649,11 +651,11 @@ fn read_entries(fragment: &str) -> (State, Vec<ScenarioEntry>, Vec<FragmentError
 /// [`read_fragment`] for the reading that keeps the good entries).
 pub fn from_fragment(fragment: &str) -> Result<State, FragmentError> {
     let fragment = fragment.strip_prefix('#').unwrap_or(fragment);
-    let (mut state, entries, bad) = read_entries(fragment);
+    let defaults = toml::Table::try_from(Scenario::default()).unwrap_or_default();
+    let (mut state, entries, bad) = read_entries(fragment, &defaults);
     if let Some(first) = bad.into_iter().next() {
         return Err(first);
     }
-    let defaults = toml::Table::try_from(Scenario::default()).unwrap_or_default();
     let scenario = scenario_of(&entries.iter().collect::<Vec<_>>(), &defaults, fragment)?;
     state.separate_braces = scenario.braces.front.stiffness != scenario.braces.rear.stiffness;
     state.scenario = scenario;
@@ -711,38 +713,46 @@ impl FragmentError {
 /// several entries, each incomplete alone).
 pub fn read_fragment(fragment: &str) -> Reading {
     let fragment = fragment.strip_prefix('#').unwrap_or(fragment);
-    let (mut state, entries, mut left_out) = read_entries(fragment);
     let defaults = toml::Table::try_from(Scenario::default()).unwrap_or_default();
+    let (mut state, entries, mut left_out) = read_entries(fragment, &defaults);
     let all: Vec<&ScenarioEntry> = entries.iter().collect();
     let scenario = match scenario_of(&all, &defaults, fragment) {
         Ok(s) => s,
         Err(_) => {
+            // The scenario of the entries kept so far (none: the defaults).
+            let mut scenario = Scenario::default();
             let mut kept: Vec<&ScenarioEntry> = Vec::new();
             let mut deferred = Vec::new();
             for e in &entries {
                 kept.push(e);
-                if scenario_of(&kept, &defaults, &e.entry).is_err() {
-                    kept.pop();
-                    deferred.push(e);
-                }
-            }
-            let together: Vec<&ScenarioEntry> = kept.iter().chain(&deferred).copied().collect();
-            if scenario_of(&together, &defaults, fragment).is_ok() {
-                kept = together;
-            } else {
-                // One by one: an entry may need a later one (a band's lower edge raised
-                // above the default upper edge, then the upper edge).
-                for e in deferred {
-                    let mut with = kept.clone();
-                    with.push(e);
-                    match scenario_of(&with, &defaults, &e.entry) {
-                        Ok(_) => kept = with,
-                        Err(why) => left_out.push(why),
+                match scenario_of(&kept, &defaults, &e.entry) {
+                    Ok(s) => scenario = s,
+                    Err(_) => {
+                        kept.pop();
+                        deferred.push(e);
                     }
                 }
             }
-            // The kept entries made a valid scenario one by one.
-            scenario_of(&kept, &defaults, fragment).unwrap_or_default()
+            let together: Vec<&ScenarioEntry> = kept.iter().chain(&deferred).copied().collect();
+            match scenario_of(&together, &defaults, fragment) {
+                Ok(s) => scenario = s,
+                // One by one: an entry may need a later one (a band's lower edge raised
+                // above the default upper edge, then the upper edge).
+                Err(_) => {
+                    for e in deferred {
+                        let mut with = kept.clone();
+                        with.push(e);
+                        match scenario_of(&with, &defaults, &e.entry) {
+                            Ok(s) => {
+                                kept = with;
+                                scenario = s;
+                            }
+                            Err(why) => left_out.push(why),
+                        }
+                    }
+                }
+            }
+            scenario
         }
     };
     state.separate_braces = scenario.braces.front.stiffness != scenario.braces.rear.stiffness;
