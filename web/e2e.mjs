@@ -182,6 +182,22 @@ async function sweepCase(browser, base) {
   await page.goto(base + fragment);
   await appStarted(page);
   const frameTime = async () => JSON.parse(await page.evaluate(() => window.beamride.beamride_frame_time()));
+  // The yardstick: a fixed piece of JS (no allocation, about 0.5 ms here) run once per animation
+  // frame on the same thread as the app. Its work never varies, so whatever its wall time shows
+  // beyond its median is the machine taking the thread away (other processes, SwiftShader's GPU
+  // process running at nice -8, the worker), not anything the app does.
+  await page.evaluate(() => {
+    window.yardstick = [];
+    const work = () => { let x = 0; for (let i = 0; i < 300000; i++) x += Math.sqrt(i); return x; };
+    const frame = () => {
+      const t = performance.now();
+      window.yardstickSink = work();
+      window.yardstick.push(performance.now() - t);
+      requestAnimationFrame(frame);
+    };
+    requestAnimationFrame(frame);
+  });
+  const yardstick = async () => percentiles(await page.evaluate(() => window.yardstick.splice(0)));
   const grades = ["C", "D", "B"];
   const started = Date.now();
   let f = await frameTime();
@@ -190,25 +206,39 @@ async function sweepCase(browser, base) {
     await page.waitForTimeout(2000);
     f = await frameTime();
   }
-  const frames = f.sweep_frames_ms.slice(-SWEEP_FRAMES).sort((a, b) => a - b);
-  const at = (q) => frames[Math.min(frames.length - 1, Math.floor(q * frames.length))] ?? NaN;
-  sweepStats = { frames: f.sweep_frames, worst: at(1), median: at(0.5), p95: at(0.95),
-    rowMs: f.sweep_row_ms, worker: f.sweep_worker };
+  const frames = f.sweep_frames_ms.slice(-SWEEP_FRAMES);
+  const app = percentiles(frames);
+  const control = await yardstick();
+  sweepStats = { frames: f.sweep_frames, worst: app.worst, median: app.median, p95: app.p95,
+    rowMs: f.sweep_row_ms, worker: f.sweep_worker, control };
   console.log(`     ${f.sweep_frames} frames drawn while the sweep computed in ` +
     `${((Date.now() - started) / 1000).toFixed(0)} s; app frame time over the last ${frames.length}: ` +
-    `median ${at(0.5).toFixed(1)} ms, 95 % ${at(0.95).toFixed(1)} ms, worst ${at(1).toFixed(1)} ms; ` +
-    `a 32-element row took ${f.sweep_row_ms.toFixed(1)} ms in the worker`);
+    `${app.text}; a 32-element row took ${f.sweep_row_ms.toFixed(1)} ms in the worker`);
+  console.log(`     the fixed yardstick over the same time (${control.count} frames, edits included): ` +
+    control.text);
   // The same page once the sweep is done, for comparison: the last 120 frames without one.
   await page.waitForTimeout(15000);
   const idle = await frameTime();
+  const idleControl = await yardstick();
   sweepStats.idleWorst = idle.worst_frame_ms;
   sweepStats.idleMedian = idle.median_frame_ms;
+  sweepStats.idleControl = idleControl;
   console.log(`     then, no sweep computing: median ${idle.median_frame_ms.toFixed(1)} ms, ` +
-    `worst ${idle.worst_frame_ms.toFixed(1)} ms over the last ${idle.frames} frames`);
+    `worst ${idle.worst_frame_ms.toFixed(1)} ms over the last ${idle.frames} frames; ` +
+    `the yardstick: ${idleControl.text}`);
   check(f.sweep_worker, "the sweeps run in the Web Worker");
   check(frames.length >= SWEEP_FRAMES, `${SWEEP_FRAMES} frames drawn while a sweep computed`);
   check(errors.length === 0, `no console errors${errors.length ? ": " + errors.join(" | ") : ""}`);
   await page.close();
+}
+
+/** Median, 95th percentile and worst of `values` (ms), and those as words. */
+function percentiles(values) {
+  const sorted = [...values].sort((a, b) => a - b);
+  const at = (q) => sorted[Math.min(sorted.length - 1, Math.floor(q * sorted.length))] ?? NaN;
+  const [median, p95, worst] = [at(0.5), at(0.95), at(1)];
+  return { count: sorted.length, median, p95, worst,
+    text: `median ${median.toFixed(1)} ms, 95 % ${p95.toFixed(1)} ms, worst ${worst.toFixed(1)} ms` };
 }
 
 /** A panic inside the wasm module (on purpose, `beamride_test_panic`) leaves a readable message
@@ -436,6 +466,16 @@ try {
       `${sweepStats.worst.toFixed(1)} ms of ${Math.min(sweepStats.frames, SWEEP_FRAMES)} frames ` +
       `(median ${sweepStats.median.toFixed(1)}, 95 % ${sweepStats.p95.toFixed(1)}; target 4 ms; ` +
       `the same page without a sweep: worst ${sweepStats.idleWorst.toFixed(1)} of 120)`);
+    // What the machine allows: the yardstick's work is fixed, so its worst over its median is
+    // time the thread was taken away. When that alone exceeds the target, no app can meet it
+    // here, and the app's worst frame says nothing about its own work.
+    const c = sweepStats.control;
+    console.log(`${c.worst <= 4 ? "ok  " : "NOTE"} a fixed ${c.median.toFixed(1)} ms of JS per frame ` +
+      `over the same time took up to ${c.worst.toFixed(1)} ms (95 % ${c.p95.toFixed(1)}; without a sweep ` +
+      `up to ${sweepStats.idleControl.worst.toFixed(1)}): ` +
+      (c.worst <= 4 ? "the machine leaves the thread alone, so the app's worst frame is its own"
+        : "the machine takes the page's thread away for longer than the target, so the 4 ms target " +
+          "cannot be judged here"));
   }
   console.log("\napp frame time in the browser (ms; wasm work per frame, excl. GPU/WebGL):");
   for (const f of frameTimes) {
