@@ -123,3 +123,32 @@ fn brace_forces_and_pins() {
         "{shown:?}"
     );
 }
+
+/// The time plots' axis labels are the numbers at their grid lines, paused at the start (one
+/// sample: egui_plot's default bounds, ±1 mm on a 0.5 mm grid) and after driving: egui_plot's
+/// default label had no decimals on a 0.5 step, so the empty plot read "-0" and "0" at -0.5 and
+/// 0.5.
+#[test]
+fn time_plot_labels_read_their_grid_values() {
+    let mut state = State::default();
+    state.playback.playing = false;
+    let mut h = common::harness_of_size(BeamrideApp::new(state), 1280.0, 720.0);
+    let negative_zero = |texts: &[String]| -> Vec<String> {
+        texts
+            .iter()
+            .filter(|t| t.starts_with('-') && t.parse::<f64>().is_ok_and(|v| v == 0.0))
+            .cloned()
+            .collect()
+    };
+    let at_start = texts(&mut h);
+    assert_eq!(negative_zero(&at_start), Vec::<String>::new());
+    assert!(
+        at_start.iter().any(|t| t == "-0.5"),
+        "the empty deflection plot labels its -0.5 mm line: {at_start:?}"
+    );
+    h.state_mut().state.playback.playing = true;
+    for _ in 0..120 {
+        h.run_steps(1);
+    }
+    assert_eq!(negative_zero(&texts(&mut h)), Vec::<String>::new());
+}

@@ -2,7 +2,7 @@
 //! less a margin on the right, so the last tick label, centred on the plot's right edge, is not
 //! cut by the panel) and the grid of their linear value axes.
 
-use egui_plot::{GridInput, GridMark, uniform_grid_spacer};
+use egui_plot::{GridInput, GridMark, Plot, uniform_grid_spacer};
 
 use super::bending::nice_at_least;
 
@@ -52,8 +52,28 @@ pub fn one_two_five_steps(base: f64) -> [f64; 3] {
 /// A grid of 1-2-5 steps (1, 2, 5, 10, 20, …) whose labels are 30–80 points apart:
 /// egui_plot's default grid steps by tens only, so a plot 130 points high showing ±45 mm had
 /// its 10 mm labels too close to draw and its next ones, every 100 mm, outside but for the 0.
-pub fn one_two_five_grid() -> impl Fn(GridInput) -> Vec<GridMark> {
+fn one_two_five_grid() -> impl Fn(GridInput) -> Vec<GridMark> {
     uniform_grid_spacer(|input| one_two_five_steps(input.base_step_size))
+}
+
+/// `plot` with the 1-2-5 grid on its y axis and labels that print its steps exactly.
+pub fn one_two_five_y(plot: Plot<'_>) -> Plot<'_> {
+    plot.y_grid_spacer(one_two_five_grid())
+        .y_axis_formatter(|mark, _| axis_number(mark.value, mark.step_size))
+}
+
+/// The label of a grid mark at `value` on a grid of `step` (1, 2 or 5 times a power of ten):
+/// the decimals the step needs. egui_plot's default rounds the decimals of
+/// log10(step), which gives 0.5 none: a ±1 mm plot read "-1, -0, 0, 0, 1". A mark a rounding
+/// error off zero prints as zero, not "-0.0".
+pub fn axis_number(value: f64, step: f64) -> String {
+    let decimals = (-step.log10() - 1e-9).ceil().max(0.0) as usize;
+    let value = if value.abs() < 1e-6 * step {
+        0.0
+    } else {
+        value
+    };
+    format!("{value:.decimals$}")
 }
 
 /// A hover label for a plot's curves: the curve's name and the nearest point's coordinates as
@@ -91,6 +111,39 @@ mod tests {
             position: egui_plot::PlotPoint::new(0.0, 0.0),
         };
         assert_eq!(label(&elsewhere), None);
+    }
+
+    #[test]
+    fn axis_labels_print_every_step_exactly() {
+        let labels = |step: f64| -> Vec<String> {
+            (-2..=2)
+                .map(|k| axis_number(f64::from(k) * step, step))
+                .collect()
+        };
+        assert_eq!(labels(0.5), ["-1.0", "-0.5", "0.0", "0.5", "1.0"]);
+        assert_eq!(labels(0.05), ["-0.10", "-0.05", "0.00", "0.05", "0.10"]);
+        assert_eq!(labels(0.2), ["-0.4", "-0.2", "0.0", "0.2", "0.4"]);
+        assert_eq!(labels(0.1), ["-0.2", "-0.1", "0.0", "0.1", "0.2"]);
+        assert_eq!(labels(5.0), ["-10", "-5", "0", "5", "10"]);
+        assert_eq!(
+            labels(1e-3),
+            ["-0.002", "-0.001", "0.000", "0.001", "0.002"]
+        );
+        // Marks a rounding error off zero, either side.
+        assert_eq!(axis_number(-3.0 * 0.1 + 0.3, 0.1), "0.0");
+        assert_eq!(axis_number(-1e-18, 2.0), "0");
+        // Every 1-2-5 step of the grid labels each multiple of itself distinctly.
+        for k in -6..=6 {
+            for m in [1.0, 2.0, 5.0] {
+                let step = m * 10f64.powi(k);
+                let texts = labels(step);
+                for (i, t) in texts.iter().enumerate() {
+                    let read: f64 = t.parse().expect("a number");
+                    let want = (i as f64 - 2.0) * step;
+                    assert!((read - want).abs() <= 1e-9 * step.max(1.0), "{step}: {t}");
+                }
+            }
+        }
     }
 
     #[test]

@@ -211,14 +211,13 @@ impl View for SweepChart {
             move |x| (this.spec.value_text)(this.value_at(x)),
             move |y| format!("RMS {y:.4} {unit}"),
         );
-        let mut plot = Plot::new(self.spec.id)
+        let mut plot = plot_size::one_two_five_y(Plot::new(self.spec.id))
             .width(plot_size::width(ui))
             .height(plot_size::remaining_height(ui, 80.0))
             // See-through: in a small chart the legend sits over the curves.
             .legend(Legend::default().background_alpha(0.55))
             .x_axis_label((self.spec.axis)(scenario))
             .y_axis_label(rms_label(q))
-            .y_grid_spacer(plot_size::one_two_five_grid())
             .include_y(0.0)
             .allow_scroll(false)
             .label_formatter(hover);

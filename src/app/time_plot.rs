@@ -31,13 +31,12 @@ impl View for TimePlot {
         let points = &live.model().points;
         let link = egui::Id::unique("time_axes");
         let each = (0.5 * frame.height - 6.0).max(60.0);
-        Plot::new("road_history")
+        plot_size::one_two_five_y(Plot::new("road_history"))
             .width(plot_size::width(ui))
             .height(each)
             .legend(Legend::default())
             .link_axis(link, [true, false])
             .y_axis_label("road [mm]")
-            .y_grid_spacer(plot_size::one_two_five_grid())
             .label_formatter(plot_size::hover_label(
                 |t| format!("t = {t:.2} s"),
                 |mm| format!("{mm:.2} mm"),
@@ -49,14 +48,13 @@ impl View for TimePlot {
                     plot.line(Line::new(name, mm(h.road(i))));
                 }
             });
-        Plot::new("beam_history")
+        plot_size::one_two_five_y(Plot::new("beam_history"))
             .width(plot_size::width(ui))
             .height(each)
             .legend(Legend::default())
             .link_axis(link, [true, false])
             .x_axis_label("t [s]")
             .y_axis_label("beam deflection [mm]")
-            .y_grid_spacer(plot_size::one_two_five_grid())
             .label_formatter(plot_size::hover_label(
                 |t| format!("t = {t:.2} s"),
                 |mm| format!("{mm:.3} mm"),
