@@ -1,5 +1,5 @@
 //! No text is drawn over another, at the window sizes a class and an engineer use: the app is
-//! run at 1280 × 720, 1600 × 1000 and 1920 × 1080, on every tab, with the default scenario and
+//! run at 1024 × 576, 1280 × 720, 1600 × 1000 and 1920 × 1080, on every tab, with the default scenario and
 //! with the brace-slack warning showing; every text shape the frame paints is collected (egui's
 //! output, walked down to the `Shape::Text` galleys and their clip rectangles) and
 //!
@@ -19,8 +19,14 @@ use egui_kittest::kittest::Queryable;
 mod common;
 use common::{PaintedText, harness_of_size, painted_texts};
 
-/// The window sizes, points.
-const SIZES: [(f32, f32); 3] = [(1280.0, 720.0), (1600.0, 1000.0), (1920.0, 1080.0)];
+/// The window sizes, points: a class's projector or a 1280-pixel screen at 125 % zoom, a
+/// laptop, an engineer's screens.
+const SIZES: [(f32, f32); 4] = [
+    (1024.0, 576.0),
+    (1280.0, 720.0),
+    (1600.0, 1000.0),
+    (1920.0, 1080.0),
+];
 /// How far two texts may overlap, or a text cross its clip edge, points.
 const TOLERANCE: f32 = 1.0;
 /// Frames checked on each tab.
@@ -238,17 +244,78 @@ fn the_time_histories_label_several_values() {
 }
 
 /// At 125 % and 150 % browser zoom on a 1280 × 720 screen (1024 × 576 and 853 × 480 points) the
-/// side panels leave the scene at least 40 % of the window's width (it was 13 % at 150 %).
+/// side panels leave the scene at least 40 % of the window's width (it was 13 % at 150 %); from
+/// 1000 points down they float over it.
 #[test]
 fn the_scene_keeps_its_room_when_zoomed() {
-    for (w, h) in [(1024.0, 576.0), (853.0, 480.0), (1280.0, 720.0)] {
+    // The scene's height, points, at least: at the narrowest width with the panels beside it
+    // its legend takes three rows.
+    for (w, h, high) in [
+        (1001.0, 600.0, 70.0),
+        (1024.0, 576.0, 100.0),
+        (853.0, 480.0, 100.0),
+        (1280.0, 720.0, 100.0),
+    ] {
         let harness = harness_of_size(BeamrideApp::new(State::default()), w, h);
         let world = harness.state().scene().world_rect().unwrap();
         assert!(
-            world.width() >= 0.4 * w && world.height() >= 100.0,
+            world.width() >= 0.4 * w && world.height() >= high,
             "{w}×{h}: the scene is {:.0} × {:.0}",
             world.width(),
             world.height()
         );
     }
+}
+
+/// Every row of the side panels shows whole, from the narrowest window that has them beside
+/// the scene up, in windows tall enough to show all of both (with the brace-slack warnings,
+/// the readouts' longest texts): at 125 % zoom the readouts' table ran under the scene, its
+/// names and the time-run column hidden, and the controls' labels were cut.
+#[test]
+fn the_side_panels_show_every_row_whole() {
+    let mut out = Vec::new();
+    for w in [1001.0, 1024.0, 1280.0] {
+        let mut h = harness_of_size(BeamrideApp::from_fragment(SLACK), w, 2400.0);
+        h.run_steps(10);
+        let texts = painted_texts(&h.output().shapes);
+        assert!(
+            texts.iter().any(|t| t.text == "P(sign change)"),
+            "the static loads show"
+        );
+        out.extend(
+            problems(&texts, &text_fields(&h))
+                .into_iter()
+                .map(|p| format!("{w}: {p}")),
+        );
+    }
+    assert_none(&out);
+}
+
+/// Below 1000 points the panels are windows over the scene, opened from the top bar; each
+/// shows its rows whole (150 % zoom on a 1280 × 720 screen, a phone).
+#[test]
+fn the_narrow_windows_show_every_row_whole() {
+    let mut out = Vec::new();
+    for (w, height) in [(853.0, 480.0), (390.0, 844.0)] {
+        for controls in [true, false] {
+            let mut h = harness_of_size(BeamrideApp::from_fragment(SLACK), w, height);
+            h.state_mut().show_controls = controls;
+            h.state_mut().show_readouts = !controls;
+            h.run_steps(10);
+            let texts = painted_texts(&h.output().shapes);
+            let shown = if controls { "speed [m/s]" } else { "time run" };
+            assert!(
+                texts.iter().any(|t| t.text == shown && t.shows()),
+                "{w}: the window shows {shown:?}"
+            );
+            // Over the scene, a window's texts cover the scene's: only cut texts count.
+            out.extend(
+                problems(&texts, &text_fields(&h))
+                    .into_iter()
+                    .filter(|p| p.contains("is cut"))
+                    .map(|p| format!("{w}×{height}: {p}")),
+            );
+        }
+    }
+    assert_none(&out);
 }

@@ -180,7 +180,7 @@ fn playback_ui(
     {
         p.bending_exaggeration = (!automatic).then_some(auto);
     }
-    ui.horizontal(|ui| {
+    ui.horizontal_wrapped(|ui| {
         ui.label("view")
             .on_hover_text("Where the scene is seen from");
         ui.radio_value(&mut p.viewpoint, Viewpoint::Roadside, "from the roadside")

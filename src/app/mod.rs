@@ -65,9 +65,16 @@ pub use view::{View, ViewFrame};
 /// Largest wall-clock step fed to the simulation per frame, s (a stalled tab does not make the
 /// truck jump).
 const MAX_FRAME_DT: f64 = 1.0 / 15.0;
-/// The most of the window's width the two side panels take together (at 1280 points the
-/// controls' widest row, 330 points, still fits).
-const SIDE_PANELS_SHARE: f32 = 0.6;
+/// The most of the window's width the two side panels take together, their frames included:
+/// the scene's panel keeps 40 % inside its margins (at 1280 points the controls' widest row,
+/// 320 points, still fits).
+const SIDE_PANELS_SHARE: f32 = 0.58;
+/// Points a side panel takes beyond its content's width (its margins and separator).
+const PANEL_FRAME: f32 = 7.0;
+/// The narrowest the controls panel gets, points: its rows with 50-point sliders.
+const CONTROLS_MIN_WIDTH: f32 = 270.0;
+/// The narrowest the readouts panel gets, points.
+const READOUTS_MIN_WIDTH: f32 = 280.0;
 /// Wall-clock seconds over which the status line's achieved playback rate is averaged.
 const ACHIEVED_RATE_WINDOW: f64 = 1.0;
 /// Most simulation steps per frame.
@@ -473,9 +480,12 @@ impl BeamrideApp {
         } else {
             // The side panels leave the scene at least 40 % of the window: at 125–150 % zoom
             // on a 1280-pixel screen (1024–853 points) their 300 + 400 points left it a strip.
+            // The controls keep the 270 points their rows need with the shortest sliders; the
+            // readouts take the rest of the share (their tables wrap their names to fit).
             let width = ui.ctx().content_rect().width();
-            let side = |share: f32, floor: f32| (share * SIDE_PANELS_SHARE * width).max(floor);
-            let controls = side(3.0 / 7.0, 200.0);
+            let share = SIDE_PANELS_SHARE * width;
+            let controls = (3.0 / 7.0 * share).max(CONTROLS_MIN_WIDTH);
+            let readouts = (share - controls - 2.0 * PANEL_FRAME).max(READOUTS_MIN_WIDTH);
             // Shorter sliders in a panel squeezed by a small or zoomed window, so their labels
             // fit (the panel's widest row is 230 points besides its slider).
             self.slider_width = (controls - 230.0).clamp(50.0, 100.0);
@@ -487,9 +497,12 @@ impl BeamrideApp {
                 });
             egui::Panel::right("readouts")
                 .default_size(400.0)
-                .max_size(side(4.0 / 7.0, 240.0))
+                .max_size(readouts)
                 .show(ui, |ui| {
-                    egui::ScrollArea::vertical().show(ui, |ui| self.readouts_panel_ui(ui));
+                    // Both ways: a table still too wide for the narrowest panel (the static
+                    // loads' five columns at 150 % zoom) scrolls rather than slide under the
+                    // scene.
+                    egui::ScrollArea::both().show(ui, |ui| self.readouts_panel_ui(ui));
                 });
         }
         egui::CentralPanel::default().show(ui, |ui| self.central_ui(ui));

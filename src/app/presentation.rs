@@ -6,9 +6,12 @@ use egui::{Context, Key, Ui};
 
 use super::state::{Presentation, SCALE_RANGE, Theme};
 
-/// Below this window width, points, the side panels start hidden and open from the top bar
-/// (a phone held upright is about 390 points wide).
-pub const NARROW_WIDTH: f32 = 600.0;
+/// Below this window width, points, the side panels start hidden and open from the top bar as
+/// windows over the scene (a phone held upright is about 390 points wide; a 1280-pixel screen
+/// at 150 % zoom, 853). Beside the scene, the panels at their narrowest (270 and 280 points,
+/// where their rows and tables still fit) and the scene's 40 % need about 1000 points, which a
+/// 1024-pixel projector or a 1280-pixel screen at 125 % zoom has.
+pub const NARROW_WIDTH: f32 = 1000.0;
 
 /// Whether the window is too narrow for the side panels beside the scene.
 pub fn is_narrow(ctx: &Context) -> bool {

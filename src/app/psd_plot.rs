@@ -72,10 +72,12 @@ impl View for PsdPlot {
                         .collect();
                     plot.line(Line::new(&p.name, pts).color(point_colour(i)));
                 }
+                // One name for all: the legend shows one entry for them (one a mode, it ran
+                // off a short plot), and hovering a line gives its frequency.
                 for (f, _) in live.damped() {
                     if (f0..=f1).contains(f) {
                         plot.vline(
-                            VLine::new(format!("mode {f:.2} Hz"), f.log10())
+                            VLine::new("natural frequencies", f.log10())
                                 .style(LineStyle::dashed_loose())
                                 .color(egui::Color32::from_gray(140))
                                 .allow_hover(true),

@@ -73,10 +73,11 @@ impl Readouts {
             }
         });
         let pinned = self.pinned.as_ref().map(|(_, row)| row);
-        egui::Grid::new("rms_table")
-            .striped(true)
-            .num_columns(if pinned.is_some() { 4 } else { 3 })
-            .show(ui, |ui| {
+        table_ui(
+            ui,
+            "rms_table",
+            if pinned.is_some() { 3 } else { 2 },
+            |ui| {
                 ui.label("");
                 ui.label(RichText::new("time run").italics());
                 ui.label(RichText::new("exact").italics());
@@ -121,7 +122,8 @@ impl Readouts {
                         ui.end_row();
                     }
                 }
-            });
+            },
+        );
         if let Some(e) = report.relative_error() {
             ui.small(format!(
                 "spectral integration: estimated relative error {e:.1e}"
@@ -130,53 +132,50 @@ impl Readouts {
         ui.add_space(6.0);
 
         ui.heading("Static loads");
-        egui::Grid::new("static_loads")
-            .striped(true)
-            .num_columns(5)
-            .show(ui, |ui| {
-                ui.label("");
-                ui.label(RichText::new("static [N]").strong());
-                ui.label(RichText::new("time run [N]").italics());
-                ui.label(RichText::new("RMS [N]").strong());
-                ui.label(RichText::new("P(sign change)").strong())
-                    .on_hover_text(
-                        "How often the force turns the other way: the chance, at any moment, \
+        table_ui(ui, "static_loads", 4, |ui| {
+            ui.label("");
+            ui.label(RichText::new("static [N]").strong());
+            ui.label(RichText::new("time run [N]").italics());
+            ui.label(RichText::new("RMS [N]").strong());
+            ui.label(RichText::new("P(sign change)").strong())
+                .on_hover_text(
+                    "How often the force turns the other way: the chance, at any moment, \
                          that the static and the vibrating force together pull where at rest \
                          they push (a tyre leaving the road, the beam lifting off a brace), \
                          for a Gaussian response. Red above 1 in 1000: the linear model, whose \
                          contacts also pull, is then in doubt; tick \"tyres and braces may \
                          separate\" to see what happens",
-                    );
-                ui.end_row();
-                let forces = report
-                    .channels
-                    .iter()
-                    .zip(running)
-                    .filter(|(c, _)| !c.quantity.at_point());
-                for (c, run) in forces {
-                    ui.label(&c.label);
-                    ui.label(
-                        c.static_value
-                            .map_or_else(String::new, |s| format!("{s:.0}")),
-                    );
-                    ui.label(value_text(c.quantity, run.rms()));
-                    ui.label(value_text(c.quantity, c.rms));
-                    match c.sign_change_probability() {
-                        Some(p) => {
-                            let colour = if p > 1e-3 {
-                                Color32::from_rgb(200, 30, 30)
-                            } else {
-                                ui.visuals().text_color()
-                            };
-                            ui.label(RichText::new(format!("{p:.1e}")).color(colour));
-                        }
-                        None => {
-                            ui.label("");
-                        }
+                );
+            ui.end_row();
+            let forces = report
+                .channels
+                .iter()
+                .zip(running)
+                .filter(|(c, _)| !c.quantity.at_point());
+            for (c, run) in forces {
+                ui.label(&c.label);
+                ui.label(
+                    c.static_value
+                        .map_or_else(String::new, |s| format!("{s:.0}")),
+                );
+                ui.label(value_text(c.quantity, run.rms()));
+                ui.label(value_text(c.quantity, c.rms));
+                match c.sign_change_probability() {
+                    Some(p) => {
+                        let colour = if p > 1e-3 {
+                            Color32::from_rgb(200, 30, 30)
+                        } else {
+                            ui.visuals().text_color()
+                        };
+                        ui.label(RichText::new(format!("{p:.1e}")).color(colour));
                     }
-                    ui.end_row();
+                    None => {
+                        ui.label("");
+                    }
                 }
-            });
+                ui.end_row();
+            }
+        });
         ui.label(format!(
             "footprint length used: {:.3} m; time step {:.2} ms",
             report.contact_length,
@@ -198,6 +197,28 @@ impl Readouts {
     }
 }
 
+/// Points a column of numbers takes in the tables (the widest, "time run" in italics, is 52).
+const VALUE_WIDTH: f32 = 52.0;
+/// Points the name column of a table keeps however narrow the panel.
+const MIN_NAME_WIDTH: f32 = 60.0;
+
+/// A striped table of a name column and `values` columns of numbers that fits the panel's
+/// width: its texts wrap within the room the numbers leave, so in a narrow panel (a zoomed
+/// browser, a 1024-pixel projector) the names take two lines rather than pushing the numbers
+/// out of sight.
+fn table_ui(ui: &mut Ui, id: &str, values: usize, add_contents: impl FnOnce(&mut Ui)) {
+    let per_value = VALUE_WIDTH + ui.spacing().item_spacing.x;
+    let names = (ui.available_width() - values as f32 * per_value).max(MIN_NAME_WIDTH);
+    egui::Grid::new(id)
+        .striped(true)
+        .num_columns(values + 1)
+        .max_col_width(names)
+        .show(ui, |ui| {
+            ui.style_mut().wrap_mode = Some(egui::TextWrapMode::Wrap);
+            add_contents(ui);
+        });
+}
+
 /// With separating contacts: what each tyre, brace and strap did since the last change.
 fn separations_ui(ui: &mut Ui, live: &Live) {
     let sim = live.sim();
@@ -210,30 +231,27 @@ fn separations_ui(ui: &mut Ui, live: &Live) {
         "since the last change ({:.1} s): contacts that push but never pull",
         live.running_seconds()
     ));
-    egui::Grid::new("separations")
-        .striped(true)
-        .num_columns(5)
-        .show(ui, |ui| {
-            for text in ["", "lift-offs", "longest [s]", "gap [mm]", "impact [kN]"] {
-                ui.label(RichText::new(text).strong());
-            }
+    table_ui(ui, "separations", 4, |ui| {
+        for text in ["", "lift-offs", "longest [s]", "gap [mm]", "impact [kN]"] {
+            ui.label(RichText::new(text).strong());
+        }
+        ui.end_row();
+        for (i, e) in events.iter().enumerate() {
+            let name = sim.contact_name(i);
+            let open = sim.contact_open(i);
+            let text = RichText::new(name);
+            ui.label(if open {
+                text.color(Color32::from_rgb(200, 30, 30)).strong()
+            } else {
+                text
+            });
+            ui.label(format!("{}", e.lift_offs));
+            ui.label(format!("{:.3}", e.longest_open));
+            ui.label(format!("{:.1}", 1e3 * e.largest_gap));
+            ui.label(format!("{:.1}", 1e-3 * e.peak_impact));
             ui.end_row();
-            for (i, e) in events.iter().enumerate() {
-                let name = sim.contact_name(i);
-                let open = sim.contact_open(i);
-                let text = RichText::new(name);
-                ui.label(if open {
-                    text.color(Color32::from_rgb(200, 30, 30)).strong()
-                } else {
-                    text
-                });
-                ui.label(format!("{}", e.lift_offs));
-                ui.label(format!("{:.3}", e.longest_open));
-                ui.label(format!("{:.1}", 1e3 * e.largest_gap));
-                ui.label(format!("{:.1}", 1e-3 * e.peak_impact));
-                ui.end_row();
-            }
-        });
+        }
+    });
 }
 
 #[cfg(test)]

@@ -54,7 +54,13 @@ impl View for TimePlot {
             .legend(Legend::default())
             .link_axis(link, [true, false])
             .x_axis_label("t [s]")
-            .y_axis_label("beam deflection [mm]")
+            // Turned along the axis, the full label is longer than a short plot (a small
+            // window's) is high, and it ran into the road plot's above.
+            .y_axis_label(if each < 140.0 {
+                "beam [mm]"
+            } else {
+                "beam deflection [mm]"
+            })
             .label_formatter(plot_size::hover_label(
                 |t| format!("t = {t:.2} s"),
                 |mm| format!("{mm:.3} mm"),
