@@ -297,10 +297,11 @@ async function dragCase(browser, base) {
   await page.goto(base);
   await appStarted(page);
   await page.waitForTimeout(500);
-  const r = await widget(page, "speed slider", { x: 150, y: 400 });
-  // egui's slider rail is the widget's left `slider_width` (100 points) of the response.
+  // egui's slider rail: the left `slider_width` of the slider's response, which the app
+  // shortens in a narrow panel.
+  const r = await widget(page, "speed slider rail", { x: 150, y: 400 });
   const y = (r[1] + r[3]) / 2;
-  const at = (fraction) => r[0] + 100 * fraction;
+  const at = (fraction) => r[0] + (r[2] - r[0]) * fraction;
   await page.mouse.move(at(0.3), y);
   await page.mouse.down();
   await page.mouse.move(at(0.85), y, { steps: 12 });

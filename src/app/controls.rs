@@ -204,7 +204,13 @@ fn drive_ui(ui: &mut Ui, s: &mut Scenario, typing: &Typing) {
                 .fixed_decimals(1),
         )
         .on_hover_text("Vehicle speed v. The road's frequencies in time are v·n");
-    super::widget_rects::note(ui, "speed slider", &speed);
+    // For the browser test's drag: the rail, the slider's left `slider_width`, which a narrow
+    // panel shortens.
+    let rail = egui::Rect::from_min_size(
+        speed.rect.min,
+        egui::vec2(ui.spacing().slider_width, speed.rect.height()),
+    );
+    super::widget_rects::note_rect(ui, "speed slider rail", rail);
     ui.checkbox(&mut s.run.nonlinear, "tyres and braces may separate")
         .on_hover_text(
             "The animation's time run lets a tyre leave the road and the beam lift off its \

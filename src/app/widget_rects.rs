@@ -12,8 +12,12 @@ thread_local! {
 /// Notes where the widget `name` was drawn this frame, in CSS pixels of the page (egui's points
 /// times the UI scale, which is the zoom factor on top of the device's pixel ratio).
 pub fn note(ui: &egui::Ui, name: &'static str, response: &egui::Response) {
+    note_rect(ui, name, response.rect);
+}
+
+/// Notes the rectangle `r` of the screen, points, as where `name` was drawn this frame.
+pub fn note_rect(ui: &egui::Ui, name: &'static str, r: egui::Rect) {
     let zoom = ui.ctx().zoom_factor();
-    let r = response.rect;
     RECTS.with(|m| {
         m.borrow_mut().insert(
             name,
