@@ -1,5 +1,5 @@
 //! No text is drawn over another, at the window sizes a class and an engineer use: the app is
-//! run at 1024 × 576, 1280 × 720, 1600 × 1000 and 1920 × 1080, on every tab, with the default scenario and
+//! run at 390 × 844, 853 × 480, 1024 × 576, 1280 × 720, 1600 × 1000 and 1920 × 1080, on every tab, with the default scenario and
 //! with the brace-slack warning showing; every text shape the frame paints is collected (egui's
 //! output, walked down to the `Shape::Text` galleys and their clip rectangles) and
 //!
@@ -19,9 +19,12 @@ use egui_kittest::kittest::Queryable;
 mod common;
 use common::{PaintedText, harness_of_size, painted_texts};
 
-/// The window sizes, points: a class's projector or a 1280-pixel screen at 125 % zoom, a
-/// laptop, an engineer's screens.
-const SIZES: [(f32, f32); 4] = [
+/// The window sizes, points: a phone, a 1280-pixel screen at 150 % zoom (both with the panels
+/// as windows, closed), a class's projector or that screen at 125 % zoom, a laptop, an
+/// engineer's screens.
+const SIZES: [(f32, f32); 6] = [
+    (390.0, 844.0),
+    (853.0, 480.0),
     (1024.0, 576.0),
     (1280.0, 720.0),
     (1600.0, 1000.0),
@@ -81,7 +84,8 @@ fn problems(texts: &[PaintedText], fields: &[Rect]) -> Vec<String> {
 /// What is wrong with the last frame of `harness`, whose tabs are named `tabs`.
 fn frame_problems(harness: &Harness<'static, BeamrideApp>, tabs: &[&str]) -> Vec<String> {
     let texts = painted_texts(&harness.output().shapes);
-    assert!(texts.len() > 50, "only {} texts", texts.len());
+    // The scene and a plot alone paint a few dozen (the panels of a narrow window are closed).
+    assert!(texts.len() > 20, "only {} texts", texts.len());
     for t in &texts {
         // The rows' boxes make up the text's box.
         let rows = t.pieces.iter().fold(Rect::NOTHING, |a, p| a.union(*p));

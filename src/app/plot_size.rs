@@ -19,6 +19,45 @@ pub fn remaining_height(ui: &egui::Ui, min: f32) -> f32 {
     (ui.available_height() - 4.0).max(min)
 }
 
+/// Points a row of egui_plot's legend takes, and its frame around the rows.
+const LEGEND_ROW: f32 = 18.0;
+const LEGEND_FRAME: f32 = 12.0;
+/// Points of a plot's height outside its frame: the time axis's tick labels and its label.
+const X_AXIS_HEIGHT: f32 = 40.0;
+/// Points a character of an axis label takes, about ("RMS displacement [mm]" is 138).
+const LABEL_CHARACTER: f32 = 6.6;
+/// Points of a plot's height a y-axis label may not take: it may reach into the time axis's
+/// room, not past the plot.
+const LABEL_MARGIN: f32 = 20.0;
+
+/// `plot` with `legend` if its `entries` rows fit in the frame of a plot `height` points high.
+/// In a short plot (a small window's) the legend ran past the frame over the tick labels;
+/// without it the curves keep the colours of the scene's points and axles, and hovering one
+/// names it.
+pub fn legend_if_it_fits<'a>(
+    plot: Plot<'a>,
+    legend: egui_plot::Legend,
+    height: f32,
+    entries: usize,
+) -> Plot<'a> {
+    if entries as f32 * LEGEND_ROW + LEGEND_FRAME <= height - X_AXIS_HEIGHT {
+        plot.legend(legend)
+    } else {
+        plot
+    }
+}
+
+/// The y-axis label `full` if it fits along a plot `height` points high, else
+/// `short` (its unit): turned along the axis, a longer label ran past the frame into the texts
+/// above and below the plot.
+pub fn y_label(full: String, short: &str, height: f32) -> String {
+    if full.chars().count() as f32 * LABEL_CHARACTER <= height - LABEL_MARGIN {
+        full
+    } else {
+        short.to_owned()
+    }
+}
+
 /// Points between two labels at which egui_plot draws them fully (it hides labels closer than
 /// 20 points and fades them up to 30).
 const LABEL_SPACING: f64 = 30.0;

@@ -45,45 +45,54 @@ impl View for PsdPlot {
             psd.frequencies.first().copied().unwrap_or(0.1),
             psd.frequencies.last().copied().unwrap_or(100.0),
         );
-        Plot::new("psd")
-            .width(plot_size::width(ui))
-            .height(plot_size::remaining_height(ui, 80.0))
-            .legend(Legend::default())
-            .x_axis_label("frequency [Hz]")
-            .y_axis_label(format!("log10 PSD [{}]", psd_unit(q)))
-            .x_axis_formatter(|m, _| power_of_ten(m.value))
-            .label_formatter(plot_size::hover_label(
-                |log_f| format!("f = {:.3} Hz", 10f64.powf(log_f)),
-                move |log_s| format!("{:.3e} {}", 10f64.powf(log_s), psd_unit(q)),
-            ))
-            .allow_scroll(false)
-            .show(ui, |plot| {
-                for (i, (curve, p)) in psd.deflection.iter().zip(points).enumerate() {
-                    let pts: Vec<[f64; 2]> = psd
-                        .frequencies
-                        .iter()
-                        .zip(curve)
-                        .filter(|(_, s)| **s > 0.0)
-                        .map(|(f, s)| {
-                            let w2 = (2.0 * std::f64::consts::PI * f).powi(2);
-                            let v = s * w2.powi(derivative_order(q));
-                            [f.log10(), v.log10()]
-                        })
-                        .collect();
-                    plot.line(Line::new(&p.name, pts).color(point_colour(i)));
+        let height = plot_size::remaining_height(ui, 80.0);
+        let modes = live.damped().iter().any(|(f, _)| (f0..=f1).contains(f));
+        let plot = Plot::new("psd").width(plot_size::width(ui)).height(height);
+        plot_size::legend_if_it_fits(
+            plot,
+            Legend::default(),
+            height,
+            points.len() + usize::from(modes),
+        )
+        .x_axis_label("frequency [Hz]")
+        .y_axis_label(plot_size::y_label(
+            format!("log10 PSD [{}]", psd_unit(q)),
+            &format!("log10 [{}]", psd_unit(q)),
+            height,
+        ))
+        .x_axis_formatter(|m, _| power_of_ten(m.value))
+        .label_formatter(plot_size::hover_label(
+            |log_f| format!("f = {:.3} Hz", 10f64.powf(log_f)),
+            move |log_s| format!("{:.3e} {}", 10f64.powf(log_s), psd_unit(q)),
+        ))
+        .allow_scroll(false)
+        .show(ui, |plot| {
+            for (i, (curve, p)) in psd.deflection.iter().zip(points).enumerate() {
+                let pts: Vec<[f64; 2]> = psd
+                    .frequencies
+                    .iter()
+                    .zip(curve)
+                    .filter(|(_, s)| **s > 0.0)
+                    .map(|(f, s)| {
+                        let w2 = (2.0 * std::f64::consts::PI * f).powi(2);
+                        let v = s * w2.powi(derivative_order(q));
+                        [f.log10(), v.log10()]
+                    })
+                    .collect();
+                plot.line(Line::new(&p.name, pts).color(point_colour(i)));
+            }
+            // One name for all: the legend shows one entry for them (one a mode, it ran
+            // off a short plot), and hovering a line gives its frequency.
+            for (f, _) in live.damped() {
+                if (f0..=f1).contains(f) {
+                    plot.vline(
+                        VLine::new("natural frequencies", f.log10())
+                            .style(LineStyle::dashed_loose())
+                            .color(egui::Color32::from_gray(140))
+                            .allow_hover(true),
+                    );
                 }
-                // One name for all: the legend shows one entry for them (one a mode, it ran
-                // off a short plot), and hovering a line gives its frequency.
-                for (f, _) in live.damped() {
-                    if (f0..=f1).contains(f) {
-                        plot.vline(
-                            VLine::new("natural frequencies", f.log10())
-                                .style(LineStyle::dashed_loose())
-                                .color(egui::Color32::from_gray(140))
-                                .allow_hover(true),
-                        );
-                    }
-                }
-            });
+            }
+        });
     }
 }

@@ -211,13 +211,21 @@ impl View for SweepChart {
             move |x| (this.spec.value_text)(this.value_at(x)),
             move |y| format!("RMS {y:.4} {unit}"),
         );
-        let mut plot = plot_size::one_two_five_y(Plot::new(self.spec.id))
+        let height = plot_size::remaining_height(ui, 80.0);
+        let plot = plot_size::one_two_five_y(Plot::new(self.spec.id))
             .width(plot_size::width(ui))
-            .height(plot_size::remaining_height(ui, 80.0))
-            // See-through: in a small chart the legend sits over the curves.
-            .legend(Legend::default().background_alpha(0.55))
+            .height(height);
+        // The curves, the pinned ones, the line and the dots as set.
+        let entries = series.len() * (1 + usize::from(self.pinned.is_some())) + 2;
+        // See-through: in a small chart the legend sits over the curves.
+        let legend = Legend::default().background_alpha(0.55);
+        let mut plot = plot_size::legend_if_it_fits(plot, legend, height, entries)
             .x_axis_label((self.spec.axis)(scenario))
-            .y_axis_label(rms_label(q))
+            .y_axis_label(plot_size::y_label(
+                rms_label(q),
+                &format!("[{}]", display_unit(q)),
+                height,
+            ))
             .include_y(0.0)
             .allow_scroll(false)
             .label_formatter(hover);

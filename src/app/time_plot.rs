@@ -31,12 +31,12 @@ impl View for TimePlot {
         let points = &live.model().points;
         let link = egui::Id::unique("time_axes");
         let each = (0.5 * frame.height - 6.0).max(60.0);
-        plot_size::one_two_five_y(Plot::new("road_history"))
+        let road = plot_size::one_two_five_y(Plot::new("road_history"))
             .width(plot_size::width(ui))
-            .height(each)
-            .legend(Legend::default())
+            .height(each);
+        plot_size::legend_if_it_fits(road, Legend::default(), each, h.axles())
             .link_axis(link, [true, false])
-            .y_axis_label("road [mm]")
+            .y_axis_label(plot_size::y_label("road [mm]".into(), "[mm]", each))
             .label_formatter(plot_size::hover_label(
                 |t| format!("t = {t:.2} s"),
                 |mm| format!("{mm:.2} mm"),
@@ -48,19 +48,17 @@ impl View for TimePlot {
                     plot.line(Line::new(name, mm(h.road(i))));
                 }
             });
-        plot_size::one_two_five_y(Plot::new("beam_history"))
+        let beam = plot_size::one_two_five_y(Plot::new("beam_history"))
             .width(plot_size::width(ui))
-            .height(each)
-            .legend(Legend::default())
+            .height(each);
+        plot_size::legend_if_it_fits(beam, Legend::default(), each, h.points())
             .link_axis(link, [true, false])
             .x_axis_label("t [s]")
-            // Turned along the axis, the full label is longer than a short plot (a small
-            // window's) is high, and it ran into the road plot's above.
-            .y_axis_label(if each < 140.0 {
-                "beam [mm]"
-            } else {
-                "beam deflection [mm]"
-            })
+            .y_axis_label(plot_size::y_label(
+                "beam deflection [mm]".into(),
+                "[mm]",
+                each,
+            ))
             .label_formatter(plot_size::hover_label(
                 |t| format!("t = {t:.2} s"),
                 |mm| format!("{mm:.3} mm"),
