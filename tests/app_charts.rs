@@ -152,3 +152,31 @@ fn time_plot_labels_read_their_grid_values() {
     }
     assert_eq!(negative_zero(&texts(&mut h)), Vec::<String>::new());
 }
+
+/// The brace chart's log axis labels every decade, or every other one, on a phone as on a
+/// laptop: egui_plot's default grid, stepping from one decade to ten, labelled only "1e10"
+/// at 390 points.
+#[test]
+fn the_brace_chart_labels_its_decades_on_a_phone() {
+    for w in [390.0, 1280.0] {
+        let state = State {
+            tab: beamride::app::PlotTab::of_key("design").unwrap(),
+            ..State::default()
+        };
+        let mut h = common::harness_of_size(BeamrideApp::new(state), w, 844.0);
+        until_swept(&mut h);
+        let decades: Vec<i32> = texts(&mut h)
+            .iter()
+            .filter_map(|t| t.strip_prefix("1e")?.parse().ok())
+            .filter(|d| (5..=10).contains(d))
+            .collect();
+        assert!(decades.len() >= 3, "{w}: decades {decades:?}");
+        let steps: Vec<i32> = decades.windows(2).map(|p| p[1] - p[0]).collect();
+        assert!(
+            steps
+                .iter()
+                .all(|s| *s == steps[0] && [1, 2, 5].contains(s)),
+            "{w}: decades {decades:?}"
+        );
+    }
+}

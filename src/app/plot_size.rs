@@ -101,6 +101,16 @@ pub fn one_two_five_y(plot: Plot<'_>) -> Plot<'_> {
         .y_axis_formatter(|mark, _| axis_number(mark.value, mark.step_size))
 }
 
+/// `plot` with a grid of whole decades on its x axis, a log10 scale: its 1-2-5 grid in whole
+/// decades (1, 2, 5 … decades between labels, 30 points apart or more). egui_plot's default
+/// steps from one decade to ten, so a phone's brace chart of five decades, 55 points each,
+/// labelled only 1e10.
+pub fn decades_x(plot: Plot<'_>) -> Plot<'_> {
+    plot.x_grid_spacer(uniform_grid_spacer(|input| {
+        one_two_five_steps(input.base_step_size).map(|step| step.max(1.0))
+    }))
+}
+
 /// The label of a grid mark at `value` on a grid of `step` (1, 2 or 5 times a power of ten):
 /// the decimals the step needs. egui_plot's default rounds the decimals of
 /// log10(step), which gives 0.5 none: a ±1 mm plot read "-1, -0, 0, 0, 1". A mark a rounding

@@ -47,7 +47,9 @@ impl View for PsdPlot {
         );
         let height = plot_size::remaining_height(ui, 80.0);
         let modes = live.damped().iter().any(|(f, _)| (f0..=f1).contains(f));
-        let plot = Plot::new("psd").width(plot_size::width(ui)).height(height);
+        let plot = plot_size::decades_x(Plot::new("psd"))
+            .width(plot_size::width(ui))
+            .height(height);
         plot_size::legend_if_it_fits(
             plot,
             Legend::default(),

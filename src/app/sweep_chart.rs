@@ -230,7 +230,7 @@ impl View for SweepChart {
             .allow_scroll(false)
             .label_formatter(hover);
         if self.sweep.study().log_axis() {
-            plot = plot.x_axis_formatter(|m, _| power_of_ten(m.value));
+            plot = plot_size::decades_x(plot).x_axis_formatter(|m, _| power_of_ten(m.value));
         }
         plot.show(ui, |plot| {
             for s in &series {
