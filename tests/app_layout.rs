@@ -323,3 +323,30 @@ fn the_narrow_windows_show_every_row_whole() {
     }
     assert_none(&out);
 }
+
+/// At 150 % zoom on a 1280 × 720 screen both windows fit side by side: the controls open at
+/// the left, the readouts at the right (they opened one over the other). A window is at most
+/// 360 points wide, its title centred on it.
+#[test]
+fn the_narrow_windows_open_side_by_side_where_they_fit() {
+    let mut h = harness_of_size(BeamrideApp::from_fragment(""), 853.0, 480.0);
+    h.state_mut().show_controls = true;
+    h.state_mut().show_readouts = true;
+    h.run_steps(3);
+    let texts = painted_texts(&h.output().shapes);
+    let title = |name: &str| {
+        texts
+            .iter()
+            .find(|t| t.text == name && t.shows())
+            .unwrap_or_else(|| panic!("no window {name:?}"))
+            .rect
+            .center()
+            .x
+    };
+    let (controls, readouts) = (title("Scenario"), title("Results"));
+    assert!(
+        readouts - controls >= 360.0,
+        "centred at {controls} and {readouts}"
+    );
+    assert!(readouts + 180.0 <= 853.0, "centred at {readouts}");
+}

@@ -545,9 +545,13 @@ impl BeamrideApp {
         let width = (screen.width() - 16.0).clamp(200.0, 360.0);
         let height = (screen.height() - 80.0).max(200.0);
         self.slider_width = (width - 230.0).clamp(50.0, 100.0);
-        let window = |title: &'static str| {
+        // The controls open at the left, the readouts at the right: side by side where the
+        // window is wide enough for both (150 % zoom), one over the other on a phone.
+        let left = screen.left_top() + egui::vec2(8.0, 48.0);
+        let right = egui::pos2((screen.right() - width - 8.0).max(left.x), left.y);
+        let window = |title: &'static str, at: egui::Pos2| {
             egui::Window::new(title)
-                .default_pos(screen.left_top() + egui::vec2(8.0, 48.0))
+                .default_pos(at)
                 .default_width(width)
                 .max_width(width)
                 .max_height(height)
@@ -555,12 +559,12 @@ impl BeamrideApp {
                 .vscroll(true)
         };
         let mut open = self.show_controls;
-        window("Scenario")
+        window("Scenario", left)
             .open(&mut open)
             .show(ctx, |ui| self.controls_panel_ui(ui));
         self.show_controls = open;
         let mut open = self.show_readouts;
-        window("Results")
+        window("Results", right)
             .open(&mut open)
             .show(ctx, |ui| self.readouts_panel_ui(ui));
         self.show_readouts = open;
