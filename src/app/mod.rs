@@ -66,8 +66,8 @@ pub use view::{View, ViewFrame};
 /// truck jump).
 const MAX_FRAME_DT: f64 = 1.0 / 15.0;
 /// The most of the window's width the two side panels take together, their frames included:
-/// the scene's panel keeps 40 % inside its margins (at 1280 points the controls' widest row,
-/// 320 points, still fits).
+/// the scene's panel keeps 40 % inside its margins (at 1280 points the controls get 318 and
+/// their sliders 88).
 const SIDE_PANELS_SHARE: f32 = 0.58;
 /// Points a side panel takes beyond its content's width (its margins and separator).
 const PANEL_FRAME: f32 = 7.0;
@@ -499,9 +499,9 @@ impl BeamrideApp {
                 .default_size(400.0)
                 .max_size(readouts)
                 .show(ui, |ui| {
-                    // Both ways: a table still too wide for the narrowest panel (the static
-                    // loads' five columns at 150 % zoom) scrolls rather than slide under the
-                    // scene.
+                    // Both ways: should a row still not fit (a longer name, a larger font),
+                    // it scrolls instead of sliding under the scene, as the tables did at
+                    // 125 % zoom before they wrapped.
                     egui::ScrollArea::both().show(ui, |ui| self.readouts_panel_ui(ui));
                 });
         }

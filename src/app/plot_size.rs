@@ -1,6 +1,8 @@
 //! What the plot tabs share in how they draw their plots: their size (the width of the panel
 //! less a margin on the right, so the last tick label, centred on the plot's right edge, is not
-//! cut by the panel) and the grid of their linear value axes.
+//! cut by the panel); the grids and labels of their linear value axes and their log10 axes; and
+//! what a short plot leaves out (a legend that does not fit, a y-axis label longer than the
+//! plot is high) so that its texts stay apart.
 
 use egui_plot::{GridInput, GridMark, Plot, uniform_grid_spacer};
 

@@ -83,8 +83,8 @@ impl View for PsdPlot {
                     .collect();
                 plot.line(Line::new(&p.name, pts).color(point_colour(i)));
             }
-            // One name for all: the legend shows one entry for them (one a mode, it ran
-            // off a short plot), and hovering a line gives its frequency.
+            // One name for all, so the legend has one entry for them (with an entry a mode
+            // its list ran off a short plot); hovering a line gives its frequency.
             for (f, _) in live.damped() {
                 if (f0..=f1).contains(f) {
                     plot.vline(
