@@ -350,3 +350,20 @@ fn the_narrow_windows_open_side_by_side_where_they_fit() {
     );
     assert!(readouts + 180.0 <= 853.0, "centred at {readouts}");
 }
+
+/// On a phone the two windows would lie one over the other: opening one from the top bar
+/// closes the other. At 150 % zoom, where they sit side by side, both stay open.
+#[test]
+fn on_a_phone_the_top_bar_opens_one_window_at_a_time() {
+    for (w, h, both) in [(390.0, 844.0, false), (853.0, 480.0, true)] {
+        let mut harness = harness_of_size(BeamrideApp::from_fragment(""), w, h);
+        harness.get_by_label("Controls").click();
+        harness.run_steps(2);
+        assert!(harness.state().show_controls, "{w}: the controls open");
+        harness.get_by_label("Readouts").click();
+        harness.run_steps(2);
+        let app = harness.state();
+        assert!(app.show_readouts, "{w}: the readouts open");
+        assert_eq!(app.show_controls, both, "{w}: the controls stay open");
+    }
+}

@@ -542,11 +542,12 @@ impl BeamrideApp {
     /// beside it they would leave the scene a sliver.
     fn narrow_windows(&mut self, ctx: &egui::Context) {
         let screen = ctx.content_rect();
-        let width = (screen.width() - 16.0).clamp(200.0, 360.0);
+        let width = narrow_window_width(screen.width());
         let height = (screen.height() - 80.0).max(200.0);
         self.slider_width = (width - 230.0).clamp(50.0, 100.0);
         // The controls open at the left, the readouts at the right: side by side where the
-        // window is wide enough for both (150 % zoom), one over the other on a phone.
+        // window is wide enough for both (150 % zoom); on a phone the top bar opens one at a
+        // time.
         let left = screen.left_top() + egui::vec2(8.0, 48.0);
         let right = egui::pos2((screen.right() - width - 8.0).max(left.x), left.y);
         let window = |title: &'static str, at: egui::Pos2| {
@@ -623,8 +624,25 @@ impl BeamrideApp {
                 ui.menu_button("Present", |ui| {
                     presentation::menu_ui(ui, &mut self.state.presentation);
                 });
-                ui.toggle_value(&mut self.show_controls, "Controls");
-                ui.toggle_value(&mut self.show_readouts, "Readouts");
+                // Where the two windows would lie one over the other, opening one closes the
+                // other.
+                let one_at_a_time = !narrow_windows_side_by_side(ui.ctx().content_rect().width());
+                if ui
+                    .toggle_value(&mut self.show_controls, "Controls")
+                    .clicked()
+                    && self.show_controls
+                    && one_at_a_time
+                {
+                    self.show_readouts = false;
+                }
+                if ui
+                    .toggle_value(&mut self.show_readouts, "Readouts")
+                    .clicked()
+                    && self.show_readouts
+                    && one_at_a_time
+                {
+                    self.show_controls = false;
+                }
             });
         } else {
             let t = &self.timer;
@@ -772,6 +790,16 @@ impl BeamrideApp {
             self.hash_seen = ours;
         }
     }
+}
+
+/// The width of the panels' windows in a narrow window `screen` points wide, points.
+fn narrow_window_width(screen: f32) -> f32 {
+    (screen - 16.0).clamp(200.0, 360.0)
+}
+
+/// Whether in a narrow window `screen` points wide the two panels' windows fit side by side.
+fn narrow_windows_side_by_side(screen: f32) -> bool {
+    screen >= 2.0 * narrow_window_width(screen) + 24.0
 }
 
 impl eframe::App for BeamrideApp {
