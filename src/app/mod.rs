@@ -486,9 +486,7 @@ impl BeamrideApp {
             let share = SIDE_PANELS_SHARE * width;
             let controls = (3.0 / 7.0 * share).max(CONTROLS_MIN_WIDTH);
             let readouts = (share - controls - 2.0 * PANEL_FRAME).max(READOUTS_MIN_WIDTH);
-            // Shorter sliders in a panel squeezed by a small or zoomed window, so their labels
-            // fit (the panel's widest row is 230 points besides its slider).
-            self.slider_width = (controls - 230.0).clamp(50.0, 100.0);
+            self.slider_width = slider_width_in(controls);
             egui::Panel::left("controls")
                 .default_size(300.0)
                 .max_size(controls)
@@ -544,7 +542,7 @@ impl BeamrideApp {
         let screen = ctx.content_rect();
         let width = narrow_window_width(screen.width());
         let height = (screen.height() - 80.0).max(200.0);
-        self.slider_width = (width - 230.0).clamp(50.0, 100.0);
+        self.slider_width = slider_width_in(width);
         // The controls open at the left, the readouts at the right: side by side where the
         // window is wide enough for both (150 % zoom); on a phone the top bar opens one at a
         // time.
@@ -627,22 +625,9 @@ impl BeamrideApp {
                 // Where the two windows would lie one over the other, opening one closes the
                 // other.
                 let one_at_a_time = !narrow_windows_side_by_side(ui.ctx().content_rect().width());
-                if ui
-                    .toggle_value(&mut self.show_controls, "Controls")
-                    .clicked()
-                    && self.show_controls
-                    && one_at_a_time
-                {
-                    self.show_readouts = false;
-                }
-                if ui
-                    .toggle_value(&mut self.show_readouts, "Readouts")
-                    .clicked()
-                    && self.show_readouts
-                    && one_at_a_time
-                {
-                    self.show_controls = false;
-                }
+                let (controls, readouts) = (&mut self.show_controls, &mut self.show_readouts);
+                window_switch_ui(ui, "Controls", controls, readouts, one_at_a_time);
+                window_switch_ui(ui, "Readouts", readouts, controls, one_at_a_time);
             });
         } else {
             let t = &self.timer;
@@ -790,6 +775,27 @@ impl BeamrideApp {
             self.hash_seen = ours;
         }
     }
+}
+
+/// The top bar's switch `label` of a panel's window, `open`; with `one_at_a_time`, opening it
+/// closes the `other`.
+fn window_switch_ui(
+    ui: &mut egui::Ui,
+    label: &str,
+    open: &mut bool,
+    other: &mut bool,
+    one_at_a_time: bool,
+) {
+    if ui.toggle_value(open, label).clicked() && *open && one_at_a_time {
+        *other = false;
+    }
+}
+
+/// The controls' slider length in a panel or window `panel` points wide, points: shorter in a
+/// panel squeezed by a small or zoomed window, so their labels fit (the panel's widest row is
+/// 230 points besides its slider).
+fn slider_width_in(panel: f32) -> f32 {
+    (panel - 230.0).clamp(50.0, 100.0)
 }
 
 /// The width of the panels' windows in a narrow window `screen` points wide, points.
