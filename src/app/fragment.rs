@@ -555,17 +555,8 @@ fn read_entry(
                     let short: Vec<&str> = ALIASES
                         .iter()
                         .map(|(short, _)| *short)
-                        .chain([
-                            BOTH_BRACES,
-                            RATE,
-                            EXAGGERATION,
-                            BENDING,
-                            VIEWPOINT,
-                            TAB,
-                            THEME,
-                            SCALE,
-                            FULL,
-                        ])
+                        .chain([BOTH_BRACES, RATE, EXAGGERATION, BENDING, VIEWPOINT, TAB])
+                        .chain(PRESENTATION_KEYS)
                         .collect();
                     return Err(bad(&format!(
                         "no such setting (the short ones are {}; any scenario field by its \
