@@ -46,6 +46,7 @@ impl View for PsdPlot {
             psd.frequencies.last().copied().unwrap_or(100.0),
         );
         let height = plot_size::remaining_height(ui, 80.0);
+        let unit = psd_unit(q);
         let modes = live.damped().iter().any(|(f, _)| (f0..=f1).contains(f));
         let plot = plot_size::decades_x(Plot::new("psd"))
             .width(plot_size::width(ui))
@@ -58,8 +59,8 @@ impl View for PsdPlot {
         )
         .x_axis_label("frequency [Hz]")
         .y_axis_label(plot_size::y_label(
-            format!("log10 PSD [{}]", psd_unit(q)),
-            &format!("log10 [{}]", psd_unit(q)),
+            format!("log10 PSD [{unit}]"),
+            &format!("log10 [{unit}]"),
             height,
         ))
         .x_axis_formatter(|m, _| power_of_ten(m.value))
