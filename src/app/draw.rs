@@ -7,7 +7,7 @@
 use egui::emath::RectTransform;
 use egui::{Color32, Painter, Pos2, Rect, Shape, Stroke, pos2, vec2};
 
-use crate::physics::Model;
+use crate::physics::{Contact, Model};
 
 use super::bending::{RigidLine, SAMPLES_PER_ELEMENT};
 
@@ -623,8 +623,7 @@ pub fn vehicle(
         let onto = to(xb + offset, beam_y(xb));
         drawn.braces.push(onto);
         // An open brace stands short of the beam by its gap.
-        let na = structure.axle_count();
-        let top = match pose.gaps.get(na + i) {
+        let top = match pose.gaps.get(structure.contacts.index(Contact::Brace(i))) {
             Some(&gap) if gap > 0.0 => to(xb + offset, beam_y(xb) - ex * gap),
             _ => onto,
         };
@@ -709,15 +708,12 @@ pub fn vehicle(
     }
 
     // Landings flash where the contact met: under the wheel, at the brace's top, over a strap.
-    let na = structure.axle_count();
-    let nb = structure.braces.len();
     for (i, &strength) in pose.flash.iter().enumerate() {
-        let at = if i < na {
-            drawn.wheels.get(i).map(|w| w.2)
-        } else if i < na + nb {
-            drawn.brace_tops.get(i - na).copied()
-        } else {
-            drawn.straps.get(i - na - nb).map(|s| s.1)
+        let at = match structure.contacts.contact(i) {
+            Some(Contact::Tyre(w)) => drawn.wheels.get(w).map(|w| w.2),
+            Some(Contact::Brace(b)) => drawn.brace_tops.get(b).copied(),
+            Some(Contact::Strap(s)) => drawn.straps.get(s).map(|s| s.1),
+            None => None,
         };
         if let Some(at) = at
             && strength > 0.0

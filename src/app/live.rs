@@ -16,8 +16,9 @@
 
 use super::bending::BeamSamples;
 use crate::physics::{
-    Channel, Location, Model, Modes, Quantity, Report, RoadProfile, RoadSample, RunningStats,
-    Scenario, ScenarioError, Simulation, SpectralSolver, spectral_report_with,
+    Channel, Contact, ContactLayout, Location, Model, Modes, Quantity, Report, RoadProfile,
+    RoadSample, RunningStats, Scenario, ScenarioError, Simulation, SpectralSolver,
+    spectral_report_with,
 };
 
 /// Samples kept in the time history.
@@ -174,6 +175,9 @@ fn what_changed(old: &Scenario, new: &Scenario) -> String {
     }
     if old.vehicle != new.vehicle {
         parts.push("the vehicle");
+    }
+    if old.straps != new.straps {
+        parts.push("the straps");
     }
     match parts.as_slice() {
         [] => "the structure".to_owned(),
@@ -607,22 +611,29 @@ impl Live {
     /// Whether each axle's tyre (front first) is off the road right now.
     pub fn tyre_off_road(&self) -> Vec<bool> {
         if self.sim.is_unilateral() {
-            return (0..self.sim.tyre_forces().len())
-                .map(|w| self.sim.contact_open(w))
+            let layout = self.sim.contacts();
+            return (0..layout.tyres)
+                .map(|w| self.sim.contact_open(layout.index(Contact::Tyre(w))))
                 .collect();
         }
         let (s, d) = (self.sim.static_tyre_loads(), self.sim.tyre_forces());
         s.iter().zip(d).map(|(s, d)| s + d < 0.0).collect()
     }
 
-    /// In a run whose contacts may open, each contact's gap now (tyres front first, then
-    /// braces), m; empty for the linear model.
+    /// In a run whose contacts may open, each contact's gap now (in the order of
+    /// [`Simulation::contacts`]), m; empty for the linear model.
     pub fn contact_gaps(&self) -> Vec<f64> {
         if !self.sim.is_unilateral() {
             return Vec::new();
         }
-        let n = self.sim.tyre_forces().len() + self.sim.brace_forces().len();
-        (0..n).map(|i| self.sim.contact_gap(i)).collect()
+        (0..self.sim.contacts().len())
+            .map(|i| self.sim.contact_gap(i))
+            .collect()
+    }
+
+    /// The contacts and the order of [`Live::contact_gaps`] and [`Live::landing_flash`].
+    pub fn contacts(&self) -> ContactLayout {
+        self.sim.contacts()
     }
 
     /// With separating contacts, how brightly each contact (tyres, braces, straps) flashes for
@@ -644,7 +655,7 @@ impl Live {
     /// Each strap's tension (static + dynamic, N) and whether it is slack (open in a run with
     /// separating contacts; pushing, in the linear model).
     pub fn strap_states(&self) -> Vec<(f64, bool)> {
-        let first = self.sim.tyre_forces().len() + self.sim.brace_forces().len();
+        let layout = self.sim.contacts();
         let unilateral = self.sim.is_unilateral();
         self.sim
             .static_strap_loads()
@@ -653,7 +664,7 @@ impl Live {
             .enumerate()
             .map(|(j, (s, d))| {
                 let slack = if unilateral {
-                    self.sim.contact_open(first + j)
+                    self.sim.contact_open(layout.index(Contact::Strap(j)))
                 } else {
                     s + d < 0.0
                 };
@@ -666,9 +677,9 @@ impl Live {
     /// right now.
     pub fn brace_slack(&self) -> Vec<bool> {
         if self.sim.is_unilateral() {
-            let na = self.sim.tyre_forces().len();
-            return (0..self.sim.brace_forces().len())
-                .map(|b| self.sim.contact_open(na + b))
+            let layout = self.sim.contacts();
+            return (0..layout.braces)
+                .map(|b| self.sim.contact_open(layout.index(Contact::Brace(b))))
                 .collect();
         }
         let (s, d) = (self.sim.static_brace_loads(), self.sim.brace_forces());
@@ -694,6 +705,22 @@ fn history_every(dt: f64) -> u64 {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// A restart names what changed: a strap edit used to read "the structure".
+    #[test]
+    fn a_restart_names_the_straps() {
+        let old = Scenario::default();
+        let mut new = old.clone();
+        new.straps.push(crate::physics::Strap {
+            beam_position: 1.0,
+            stiffness: 5e5,
+            damping: 0.0,
+            pretension: 1e4,
+        });
+        assert_eq!(what_changed(&old, &new), "the straps");
+        new.vehicle.body_mass *= 1.1;
+        assert_eq!(what_changed(&old, &new), "the vehicle and the straps");
+    }
 
     #[test]
     fn history_keeps_the_newest_samples_per_column() {

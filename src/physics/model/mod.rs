@@ -8,6 +8,7 @@
 
 pub(crate) mod beam;
 pub(crate) mod braces;
+pub(crate) mod contacts;
 pub(crate) mod dofs;
 pub(crate) mod observables;
 pub(crate) mod rayleigh;
@@ -22,6 +23,7 @@ use crate::physics::error::ScenarioError;
 use crate::physics::scenario::Scenario;
 use beam::Beam;
 use braces::PlacedBrace;
+use contacts::ContactLayout;
 use dofs::{Dofs, LinearForm};
 use rayleigh::Rayleigh;
 use straps::PlacedStrap;
@@ -66,6 +68,8 @@ pub struct Structure {
     pub straps: Vec<PlacedStrap>,
     /// DOF layout.
     pub dofs: Dofs,
+    /// The unilateral contacts (tyres, braces, straps) and the one order they are indexed in.
+    pub contacts: ContactLayout,
     /// Every spring-damper: the suspensions, then the tyres (axle order), then the braces,
     /// then the straps.
     pub connections: Vec<Connection>,
@@ -155,12 +159,14 @@ impl Structure {
             add_form(&mut stiffness, &c.elongation, c.stiffness);
             add_form(&mut damping, &c.elongation, c.damping);
         }
+        let contacts = ContactLayout::new(dofs.axles, braces.len(), straps.len());
         Ok(Self {
             beam,
             vehicle,
             braces,
             straps,
             dofs,
+            contacts,
             connections,
             mass,
             stiffness,

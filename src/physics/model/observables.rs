@@ -3,6 +3,7 @@
 //! the equilibrium of the beam beyond the section), a brace force and a tyre force.
 
 use super::Structure;
+use super::contacts::Contact;
 use super::dofs::{Functional, LinearForm};
 
 impl Structure {
@@ -120,7 +121,7 @@ impl Structure {
             } else {
                 Vec::new()
             },
-            contacts: vec![(self.dofs.axles + i, 1.0)],
+            contacts: vec![(self.contacts.index(Contact::Brace(i)), 1.0)],
             ..Functional::default()
         }
     }
@@ -137,7 +138,7 @@ impl Structure {
             } else {
                 Vec::new()
             },
-            contacts: vec![(self.dofs.axles + self.braces.len() + i, 1.0)],
+            contacts: vec![(self.contacts.index(Contact::Strap(i)), 1.0)],
             ..Functional::default()
         }
     }
@@ -154,7 +155,7 @@ impl Structure {
             displacement: vec![(dof, -kt)],
             velocity: vec![(dof, -ct)],
             road,
-            contacts: vec![(i, 1.0)],
+            contacts: vec![(self.contacts.index(Contact::Tyre(i)), 1.0)],
             ..Functional::default()
         }
     }

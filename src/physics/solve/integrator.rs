@@ -14,6 +14,7 @@ use crate::physics::input::road::{RoadProfile, RoadSample};
 use crate::physics::model::ConnectionKind;
 use crate::physics::model::Structure;
 use crate::physics::model::beam::ShapeFunctions;
+use crate::physics::model::contacts::{Contact, ContactLayout};
 use crate::physics::model::dofs::{Functional, LinearForm, apply};
 use crate::physics::model::statics::Statics;
 use crate::physics::scenario::{MAX_AXLES, Scenario};
@@ -303,8 +304,10 @@ pub struct Simulation {
     /// Each tyre's total force (N) and the road height under it (m) at the last (sub-)step's
     /// end, for the work of the next.
     tyre_contact: Vec<(f64, f64)>,
-    /// Each contact's (tyres, then braces, then straps) actual dynamic force minus its linear
-    /// one, N: 0 while closed, `−static − linear` while open.
+    /// The contacts and their order (`excess`, the unilateral laws and events).
+    contacts: ContactLayout,
+    /// Each contact's actual dynamic force minus its linear one, in the layout's order, N: 0
+    /// while closed, `−static − linear` while open.
     excess: Vec<f64>,
 }
 
@@ -336,7 +339,6 @@ impl Simulation {
                 (o.displacement, o.velocity)
             })
             .collect();
-        let straps = strap_forms.len();
         let mut sim = Self {
             stepper,
             time: 0.0,
@@ -361,10 +363,11 @@ impl Simulation {
             unilateral: None,
             road_work: 0.0,
             tyre_contact: vec![(0.0, 0.0); na],
-            excess: vec![0.0; na + braces + straps],
+            contacts: structure.contacts,
+            excess: vec![0.0; structure.contacts.len()],
             strap_forms,
             static_strap_loads: statics.strap_loads,
-            strap_forces: vec![0.0; straps],
+            strap_forces: vec![0.0; structure.straps.len()],
         };
         sim.start(structure, road)?;
         Ok(sim)
@@ -483,20 +486,27 @@ impl Simulation {
 
     /// Hands the step's contact forces to the unilateral contacts' event log.
     fn record_contacts(&mut self) {
-        let Some(uni) = &mut self.unilateral else {
+        let Some(uni) = &self.unilateral else {
             return;
         };
-        let nc = uni.laws().len();
-        let forces = self
-            .tyre_forces
-            .iter()
-            .chain(&self.brace_forces)
-            .chain(&self.strap_forces);
         let mut total = [0.0; MAX_CONTACTS];
-        for ((t, law), dynamic) in total.iter_mut().zip(uni.laws()).zip(forces) {
-            *t = law.static_force + dynamic;
+        for ((t, law), contact) in total.iter_mut().zip(uni.laws()).zip(self.contacts.iter()) {
+            *t = law.static_force + self.contact_force(contact);
         }
-        uni.record(self.time, self.stepper.dt, &total[..nc]);
+        let (nc, time, dt) = (self.contacts.len(), self.time, self.stepper.dt);
+        if let Some(uni) = &mut self.unilateral {
+            uni.record(time, dt, &total[..nc]);
+        }
+    }
+
+    /// The dynamic force of `contact` after the last step (a tyre's road load, a brace's
+    /// compression, a strap's tension), N.
+    pub fn contact_force(&self, contact: Contact) -> f64 {
+        match contact {
+            Contact::Tyre(i) => self.tyre_forces[i],
+            Contact::Brace(i) => self.brace_forces[i],
+            Contact::Strap(i) => self.strap_forces[i],
+        }
     }
 
     /// Tells the unilateral contacts the state they start the next step from (after it was
@@ -518,41 +528,53 @@ impl Simulation {
             self.update_forces();
             return;
         }
-        let mut laws = Vec::new();
-        for (w, &dof) in self.axles.iter().enumerate() {
-            let (kt, ct) = self.tyres[w];
-            laws.push(ContactLaw {
-                form: vec![(dof, 1.0)],
-                stiffness: kt,
-                damping: ct,
-                static_force: self.static_tyre_loads[w],
-                axle: Some(w),
-            });
-        }
-        for c in &structure.connections {
-            if let ConnectionKind::Brace(i) = c.kind {
-                laws.push(ContactLaw {
-                    form: c.elongation.clone(),
-                    stiffness: c.stiffness,
-                    damping: c.damping,
-                    static_force: self.static_brace_loads[i],
-                    axle: None,
-                });
-            }
-        }
-        // A strap is a contact whose "compression" is its tension: its form is minus its
-        // elongation, its static force the pretension.
-        for c in &structure.connections {
-            if let ConnectionKind::Strap(i) = c.kind {
-                laws.push(ContactLaw {
-                    form: c.elongation.iter().map(|&(j, a)| (j, -a)).collect(),
-                    stiffness: c.stiffness,
-                    damping: c.damping,
-                    static_force: self.static_strap_loads[i],
-                    axle: None,
-                });
-            }
-        }
+        // A brace's or strap's spring-damper as assembled into `K` and `C`.
+        let connection = |kind: ConnectionKind| {
+            structure
+                .connections
+                .iter()
+                .find(|c| c.kind == kind)
+                .map(|c| (c.elongation.clone(), c.stiffness, c.damping))
+                .unwrap_or_default()
+        };
+        let laws: Vec<ContactLaw> = self
+            .contacts
+            .iter()
+            .map(|contact| match contact {
+                Contact::Tyre(w) => {
+                    let (kt, ct) = self.tyres[w];
+                    ContactLaw {
+                        form: vec![(self.axles[w], 1.0)],
+                        stiffness: kt,
+                        damping: ct,
+                        static_force: self.static_tyre_loads[w],
+                        axle: Some(w),
+                    }
+                }
+                Contact::Brace(i) => {
+                    let (form, stiffness, damping) = connection(ConnectionKind::Brace(i));
+                    ContactLaw {
+                        form,
+                        stiffness,
+                        damping,
+                        static_force: self.static_brace_loads[i],
+                        axle: None,
+                    }
+                }
+                // A strap is a contact whose "compression" is its tension: its form is minus
+                // its elongation, its static force the pretension.
+                Contact::Strap(i) => {
+                    let (form, stiffness, damping) = connection(ConnectionKind::Strap(i));
+                    ContactLaw {
+                        form: form.iter().map(|&(j, a)| (j, -a)).collect(),
+                        stiffness,
+                        damping,
+                        static_force: self.static_strap_loads[i],
+                        axle: None,
+                    }
+                }
+            })
+            .collect();
         let n = self.stepper.n;
         let k_hat = &self.stepper.k_hat;
         let solve = |a: &[f64]| -> Vec<f64> {
@@ -586,20 +608,19 @@ impl Simulation {
         self.unilateral.is_some()
     }
 
-    /// The name of contact `i` for people: `tyre 1`, `brace 2`, `strap 1` (tyres in axle order,
-    /// then braces, then straps).
-    pub fn contact_name(&self, i: usize) -> String {
-        let (na, nb) = (self.tyre_forces.len(), self.brace_forces.len());
-        if i < na {
-            format!("tyre {}", i + 1)
-        } else if i < na + nb {
-            format!("brace {}", i - na + 1)
-        } else {
-            format!("strap {}", i - na - nb + 1)
-        }
+    /// The contacts and the order of their indices.
+    pub fn contacts(&self) -> ContactLayout {
+        self.contacts
     }
 
-    /// Whether contact `i` (tyres, then braces, then straps) is open now.
+    /// The name of contact `i` for people: `tyre 1`, `brace 2`, `strap 1`.
+    pub fn contact_name(&self, i: usize) -> String {
+        self.contacts
+            .contact(i)
+            .map_or_else(|| format!("contact {}", i + 1), Contact::name)
+    }
+
+    /// Whether contact `i` (in the layout's order) is open now.
     pub fn contact_open(&self, i: usize) -> bool {
         self.unilateral.as_ref().is_some_and(|u| u.is_open(i))
     }
@@ -614,6 +635,10 @@ impl Simulation {
         // Every per-axle slice cut to the axle count up front, so the loops index without bounds
         // checks (a two-axle loop is the step's hot path).
         let (u, v, time, speed) = (&self.u, &self.v, self.time, self.speed);
+        let layout = self.contacts;
+        let uni = self.unilateral.as_ref();
+        // Contact `i` carries nothing in this step: open, when the contacts may separate.
+        let open = |i: usize| uni.is_some_and(|u| u.is_open(i));
         let na = self.axles.len();
         let sep = &mut self.separation;
         let (tyres, axles, road_now) = (&self.tyres[..na], &self.axles[..na], &self.road_now[..na]);
@@ -621,23 +646,21 @@ impl Simulation {
         for w in 0..na {
             let (kt, ct) = tyres[w];
             let (dof, r) = (axles[w], road_now[w]);
-            let f = kt * (r.height - u[dof]) + ct * (speed * r.slope - v[dof]);
-            forces[w] = f;
-            if loads[w] + f < 0.0 {
+            let linear = kt * (r.height - u[dof]) + ct * (speed * r.slope - v[dof]);
+            // An open tyre carries nothing: its dynamic force is minus its static load. A held
+            // one (the linear model) is off the road when its total load would pull. Either
+            // way a step counts once.
+            let i = layout.index(Contact::Tyre(w));
+            let (actual, lost) = match uni {
+                Some(_) if open(i) => (-loads[w], true),
+                Some(_) => (linear, false),
+                None => (linear, loads[w] + linear < 0.0),
+            };
+            self.excess[i] = actual - linear;
+            forces[w] = actual;
+            if lost {
                 sep.tyre_loss_steps[w] += 1;
                 sep.first_tyre_loss[w].get_or_insert(time);
-            }
-        }
-        if let Some(uni) = &self.unilateral {
-            // An open tyre carries nothing: its dynamic force is minus its static load.
-            for w in 0..na {
-                let actual = if uni.is_open(w) { -loads[w] } else { forces[w] };
-                self.excess[w] = actual - forces[w];
-                if uni.is_open(w) {
-                    sep.tyre_loss_steps[w] += 1;
-                    sep.first_tyre_loss[w].get_or_insert(time);
-                }
-                forces[w] = actual;
             }
         }
         let nb = self.brace_forms.len();
@@ -645,35 +668,32 @@ impl Simulation {
         let loads = &self.static_brace_loads[..nb];
         for b in 0..nb {
             let (du, dv) = &forms[b];
-            let f = apply(du, u) + apply(dv, v);
-            forces[b] = f;
-            if loads[b] + f < 0.0 {
+            let linear = apply(du, u) + apply(dv, v);
+            let i = layout.index(Contact::Brace(b));
+            let (actual, slack) = match uni {
+                Some(_) if open(i) => (-loads[b], true),
+                Some(_) => (linear, false),
+                None => (linear, loads[b] + linear < 0.0),
+            };
+            self.excess[i] = actual - linear;
+            forces[b] = actual;
+            if slack {
                 sep.brace_tension_steps[b] += 1;
                 sep.first_brace_tension[b].get_or_insert(time);
-            }
-        }
-        if let Some(uni) = &self.unilateral {
-            for b in 0..nb {
-                let open = uni.is_open(na + b);
-                let actual = if open { -loads[b] } else { forces[b] };
-                self.excess[na + b] = actual - forces[b];
-                if open {
-                    sep.brace_tension_steps[b] += 1;
-                    sep.first_brace_tension[b].get_or_insert(time);
-                }
-                forces[b] = actual;
             }
         }
         let ns = self.strap_forms.len();
         for s in 0..ns {
             let (du, dv) = &self.strap_forms[s];
-            let f = apply(du, u) + apply(dv, v);
-            let actual = match &self.unilateral {
-                // A slack strap carries nothing: its dynamic tension is minus its pretension.
-                Some(uni) if uni.is_open(na + nb + s) => -self.static_strap_loads[s],
-                _ => f,
+            let linear = apply(du, u) + apply(dv, v);
+            let i = layout.index(Contact::Strap(s));
+            // A slack strap carries nothing: its dynamic tension is minus its pretension.
+            let actual = if open(i) {
+                -self.static_strap_loads[s]
+            } else {
+                linear
             };
-            self.excess[na + nb + s] = actual - f;
+            self.excess[i] = actual - linear;
             self.strap_forces[s] = actual;
         }
     }
