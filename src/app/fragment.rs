@@ -861,7 +861,7 @@ mod tests {
             ("#0.x=1", "must follow the name of a list"),
             (
                 "#vehicle.axles.0.tyre_stiffness=-1",
-                "vehicle.axles[0].tyre_stiffness",
+                "vehicle.axles.0.tyre_stiffness",
             ),
             ("#tab=nope", "time, psd, design, speed, modes"),
         ] {

@@ -3,7 +3,8 @@
 //! Knows nothing of any UI: the app and the CLI call into it. Layered, each layer using only
 //! those above it in this list (`tests/module_layers.rs` checks it):
 //!
-//! - parameters: `error` (the one error type and the range checks), `road_class` (ISO 8608
+//! - parameters: `error` (the one error type), `bound` (an allowed range as a value, and a
+//!   field's one name), `road_class` (ISO 8608
 //!   classes), `section` (the beam's cross-section, material and S–N curve), `scenario`
 //!   (every parameter, defaults from the paper's Table 1 with errata, validation), `eigen`
 //!   (generalised and state-space eigenproblems);
@@ -16,6 +17,7 @@
 //!
 //! The model as the code implements it is written down in `docs/model.md`.
 
+mod bound;
 mod eigen;
 mod error;
 mod input;
@@ -26,12 +28,14 @@ mod scenario;
 mod section;
 mod solve;
 
+pub use bound::{Bound, End, FieldPath};
 pub use eigen::{ComplexModes, Modes, undamped_modes};
 pub use error::ScenarioError;
 pub use input::contact::{Footprint, footprint, footprint_filter, structure_footprint};
 pub use input::excitation::RoadInput;
 pub use input::road::{Harmonic, RoadProfile, RoadSample, RoadSummary};
 pub use model::beam::{Beam, ShapeFunctions};
+pub use model::contacts::{Contact, ContactLayout};
 pub use model::dofs::{Dofs, Functional, LinearForm, Weighting};
 pub use model::rayleigh::{Rayleigh, beam_on_fixed_braces};
 pub use model::statics::Statics;
@@ -58,10 +62,10 @@ pub use output::warnings::{
 };
 pub use road_class::{REFERENCE_FREQUENCY, RoadClass};
 pub use scenario::{
-    Axle, BRACE_STIFFNESS_RANGE, BeamParams, Brace, BraceParams, ContactModel, ContactParams,
-    DEFAULT_TRIP_DURATION, GRAVITY, MAX_AXLES, MAX_ELEMENTS, MAX_POINTS, MAX_STRAPS,
-    MAX_THRESHOLDS, MAX_TRIP_DURATION, Obstacle, PointParams, RoadParams, RunParams, Scenario,
-    Strap, Threshold, TripParams, TyreData, VehicleParams,
+    Axle, BeamParams, Brace, BraceParams, ContactModel, ContactParams, DEFAULT_TRIP_DURATION,
+    GRAVITY, MAX_AXLES, MAX_ELEMENTS, MAX_POINTS, MAX_STRAPS, MAX_THRESHOLDS, MAX_TRIP_DURATION,
+    Obstacle, PointParams, RoadParams, RunParams, Scenario, Strap, Threshold, TripParams, TyreData,
+    VehicleParams,
 };
 pub use section::{
     CONCRETE_DENSITY, CONCRETE_YOUNGS_MODULUS, MASS_TOLERANCE, STIFFNESS_TOLERANCE, Section,

@@ -9,7 +9,8 @@
 
 use serde::{Deserialize, Serialize};
 
-use super::error::{ScenarioError, in_range, positive, range_error};
+use super::bound::{Bound, End, FieldPath};
+use super::error::ScenarioError;
 
 /// Young's modulus of the assumed concrete, Pa (a round value near EN 1992-1-1's `Ecm` of
 /// C25/30 to C35/45, 31–34 GPa).
@@ -148,15 +149,26 @@ pub fn tube(d: f64, t: f64) -> (f64, f64, f64) {
 }
 
 impl SectionParams {
+    /// Young's modulus `E`.
+    pub const YOUNGS_MODULUS: Bound = Bound::positive("Pa");
+    /// Density `ρ`.
+    pub const DENSITY: Bound = Bound::positive("kg/m³");
+    /// Tensile strength.
+    pub const TENSILE_STRENGTH: Bound = Bound::positive("Pa");
+    /// A width, height, diameter or wall.
+    pub const DIMENSION: Bound = Bound::closed(1e-4, 100.0, "m");
+    /// A given section modulus.
+    pub const SECTION_MODULUS: Bound = Bound::closed(1e-9, 100.0, "m³");
+
     /// The section of a beam of flexural rigidity `ei` (N·m²) and mass per length `rho_a`
     /// (kg/m), or a named error: a dimension missing, out of range or given for another shape,
     /// or a section whose `E·I` or `ρ·A` does not fit the beam.
     pub fn section(&self, ei: f64, rho_a: f64) -> Result<Section, ScenarioError> {
-        const P: &str = "beam.section";
-        positive(format!("{P}.youngs_modulus"), self.youngs_modulus)?;
-        positive(format!("{P}.density"), self.density)?;
+        let at = FieldPath::new("beam").key("section");
+        Self::YOUNGS_MODULUS.check(at.key("youngs_modulus"), self.youngs_modulus)?;
+        Self::DENSITY.check(at.key("density"), self.density)?;
         if let Some(f) = self.tensile_strength {
-            positive(format!("{P}.tensile_strength"), f)?;
+            Self::TENSILE_STRENGTH.check(at.key("tensile_strength"), f)?;
         }
         let dims = [
             ("width", self.width),
@@ -171,18 +183,18 @@ impl SectionParams {
             SectionShape::Tube => &["diameter", "wall"],
         };
         for (name, value) in dims {
-            let field = format!("{P}.{name}");
+            let field = at.key(name);
             match (needed.contains(&name), value) {
-                (true, Some(v)) => in_range(&field, v, 1e-4, 100.0, "1e-4 to 100 m")?,
+                (true, Some(v)) => Self::DIMENSION.check(&field, v)?,
                 (true, None) => {
                     return Err(ScenarioError::Inconsistent {
-                        field,
+                        field: field.into(),
                         message: format!("a {} section needs it", self.shape.key()),
                     });
                 }
                 (false, Some(_)) => {
                     return Err(ScenarioError::Inconsistent {
-                        field,
+                        field: field.into(),
                         message: format!(
                             "a {} section has no {name}; set beam.section.shape to the shape \
                              it belongs to",
@@ -194,16 +206,10 @@ impl SectionParams {
             }
         }
         if let Some(w) = self.section_modulus {
-            in_range(
-                format!("{P}.section_modulus"),
-                w,
-                1e-9,
-                100.0,
-                "1e-9 to 100 m³",
-            )?;
+            Self::SECTION_MODULUS.check(at.key("section_modulus"), w)?;
             if self.shape != SectionShape::Fitted {
                 return Err(ScenarioError::Inconsistent {
-                    field: format!("{P}.section_modulus"),
+                    field: at.key("section_modulus").into(),
                     message: format!(
                         "give either the section modulus or a {} section's dimensions, not both",
                         self.shape.key()
@@ -237,23 +243,19 @@ impl SectionParams {
             }
             SectionShape::Rectangle => rectangle(b, h),
             SectionShape::HollowRectangle => {
-                if 2.0 * t >= b.min(h) {
-                    return Err(range_error(
-                        format!("{P}.wall"),
-                        t,
-                        &format!("below half the smaller side, {} m", b.min(h) / 2.0),
-                    ));
+                Bound {
+                    min: End::Inclusive(0.0),
+                    max: End::Exclusive(b.min(h) / 2.0),
+                    unit: "m",
+                    why: "below half the smaller side",
                 }
+                .check(at.key("wall"), t)?;
                 hollow_rectangle(b, h, t)
             }
             SectionShape::Tube => {
-                if t > d / 2.0 {
-                    return Err(range_error(
-                        format!("{P}.wall"),
-                        t,
-                        &format!("at most half the diameter, {} m (a solid bar)", d / 2.0),
-                    ));
-                }
+                Bound::closed(0.0, d / 2.0, "m")
+                    .because("at most half the diameter: a solid bar")
+                    .check(at.key("wall"), t)?;
                 tube(d, t)
             }
         };
@@ -266,7 +268,7 @@ impl SectionParams {
             let ei_section = self.youngs_modulus * second_moment;
             if ((ei_section - ei) / ei).abs() > STIFFNESS_TOLERANCE {
                 return Err(ScenarioError::Inconsistent {
-                    field: format!("{P}.youngs_modulus"),
+                    field: at.key("youngs_modulus").into(),
                     message: format!(
                         "the {} section gives E·I = {ei_section:.4e} N·m², but \
                          beam.flexural_rigidity = {ei:.4e} N·m²; they must agree within {:.0} % \
@@ -279,7 +281,7 @@ impl SectionParams {
             let rho_a_section = self.density * area;
             if rho_a_section > rho_a * (1.0 + MASS_TOLERANCE) {
                 return Err(ScenarioError::Inconsistent {
-                    field: format!("{P}.density"),
+                    field: at.key("density").into(),
                     message: format!(
                         "the {} section weighs ρ·A = {rho_a_section:.4} kg/m, more than \
                          beam.mass_per_length = {rho_a} kg/m (by more than {:.0} %); a section \
@@ -329,23 +331,18 @@ impl Default for SnCurve {
 }
 
 impl SnCurve {
+    /// The curve's slope `m`.
+    pub const SLOPE: Bound = Bound::closed(1.0, 20.0, "");
+    /// The stress range at the reference cycles.
+    pub const REFERENCE_RANGE: Bound = Bound::closed(1.0, 1e10, "Pa");
+    /// The reference number of cycles.
+    pub const REFERENCE_CYCLES: Bound = Bound::closed(1.0, 1e12, "cycles");
+
     /// Checks the curve's fields, named under `fatigue.`.
     pub fn validate(&self) -> Result<(), ScenarioError> {
-        in_range("fatigue.slope", self.slope, 1.0, 20.0, "1 to 20")?;
-        in_range(
-            "fatigue.reference_range",
-            self.reference_range,
-            1.0,
-            1e10,
-            "1 Pa to 10 GPa",
-        )?;
-        in_range(
-            "fatigue.reference_cycles",
-            self.reference_cycles,
-            1.0,
-            1e12,
-            "1 to 1e12 cycles",
-        )
+        Self::SLOPE.check("fatigue.slope", self.slope)?;
+        Self::REFERENCE_RANGE.check("fatigue.reference_range", self.reference_range)?;
+        Self::REFERENCE_CYCLES.check("fatigue.reference_cycles", self.reference_cycles)
     }
 
     /// Cycles to failure at stress range `range` (Pa): `N_ref·(S_ref/S)^m`.

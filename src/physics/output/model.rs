@@ -81,7 +81,7 @@ impl Model {
         for (i, t) in thresholds.iter().enumerate() {
             if !ids.contains(&t.channel) {
                 return Err(ScenarioError::Inconsistent {
-                    field: format!("trip.thresholds[{i}].channel"),
+                    field: format!("trip.thresholds.{i}.channel"),
                     message: format!(
                         "there is no channel {:?}; the channels are {}",
                         t.channel,

@@ -1,0 +1,373 @@
+//! The scenario's checks, section by section. Each limit is a [`Bound`] written once, beside
+//! the section it belongs to, and makes both the check and its message; each error names its
+//! field by its [`FieldPath`] (`vehicle.axles.1.mass`, the key a link sets it by).
+//!
+//! The physical ranges are wide enough for any package a truck carries: beyond them the mass
+//! and stiffness matrices span so many decades that the eigensolvers fail, and that failure
+//! would name no field.
+
+use super::{
+    Axle, BeamParams, Brace, BraceParams, ContactParams, MAX_AXLES, MAX_ELEMENTS, MAX_POINTS,
+    MAX_STRAPS, MAX_THRESHOLDS, MAX_TRIP_DURATION, MIN_STEPS_PER_PERIOD, Obstacle, RoadParams,
+    RunParams, Scenario, Strap, TripParams, TyreData, VehicleParams,
+};
+use crate::physics::bound::{Bound, FieldPath};
+use crate::physics::error::ScenarioError;
+
+/// The time steps a run may take in all.
+const RUN_STEPS: Bound =
+    Bound::closed(0.0, 5.0e7, "time steps").because("in all: (duration + warm_up) / time_step");
+
+impl BeamParams {
+    /// Beam length `L`.
+    pub const LENGTH: Bound = Bound::closed(0.1, 200.0, "m");
+    /// Flexural rigidity `EI`.
+    pub const FLEXURAL_RIGIDITY: Bound = Bound::closed(1.0, 1e13, "N·m²");
+    /// Mass per length `ρA`.
+    pub const MASS_PER_LENGTH: Bound = Bound::closed(0.01, 1e6, "kg/m");
+    /// Number of elements.
+    pub const ELEMENTS: Bound = Bound::closed(1.0, MAX_ELEMENTS as f64, "");
+    /// Rayleigh damping ratio `ζ`.
+    pub const DAMPING_RATIO: Bound = Bound::between(0.0, 1.0, "");
+
+    fn validate(&self) -> Result<(), ScenarioError> {
+        let at = |f: &str| FieldPath::new("beam").key(f);
+        Self::LENGTH.check(at("length"), self.length)?;
+        Self::FLEXURAL_RIGIDITY.check(at("flexural_rigidity"), self.flexural_rigidity)?;
+        Self::MASS_PER_LENGTH.check(at("mass_per_length"), self.mass_per_length)?;
+        Self::ELEMENTS.check_count(at("elements"), self.elements)?;
+        self.section
+            .section(self.flexural_rigidity, self.mass_per_length)?;
+        Self::DAMPING_RATIO.check(at("damping_ratio"), self.damping_ratio)
+    }
+
+    /// A position on the beam, from its left end (`0` to `L`).
+    pub fn position_bound(&self) -> Bound {
+        Bound::closed(0.0, self.length, "m").because("on the beam, from its left end")
+    }
+}
+
+impl Brace {
+    /// Softest and stiffest brace accepted: below, the braces hardly hold the beam and its
+    /// rigid-body motion on them defeats the Rayleigh fit (a rear brace of 1e-10 N/m used to end
+    /// in "rigid-body mode"); above, the brace modes lie decades beyond anything the road
+    /// excites.
+    pub const STIFFNESS: Bound = Bound::closed(1.0, 1e14, "N/m").because(
+        "softer braces leave the beam a rigid-body mode on them, which the Rayleigh damping fit \
+         cannot take",
+    );
+    /// Brace damping.
+    pub const DAMPING: Bound = Bound::closed(0.0, 1e10, "N·s/m");
+    /// Distance from the body's centre of mass as a fraction of `L0`.
+    pub const BODY_RATIO: Bound = Bound::closed(0.0, 10.0, "");
+
+    fn validate(&self, at: &FieldPath, beam: &BeamParams) -> Result<(), ScenarioError> {
+        beam.position_bound()
+            .check(at.key("beam_position"), self.beam_position)?;
+        Self::STIFFNESS.check(at.key("stiffness"), self.stiffness)?;
+        Self::DAMPING.check(at.key("damping"), self.damping)?;
+        Self::BODY_RATIO.check(at.key("body_ratio"), self.body_ratio)
+    }
+}
+
+impl BraceParams {
+    /// Reference length `L0` on the body.
+    pub const BODY_LENGTH: Bound = Bound::positive("m");
+
+    fn validate(&self, beam: &BeamParams) -> Result<(), ScenarioError> {
+        let at = FieldPath::new("braces");
+        Self::BODY_LENGTH.check(at.key("body_length"), self.body_length)?;
+        self.front.validate(&at.key("front"), beam)?;
+        self.rear.validate(&at.key("rear"), beam)?;
+        if (self.front.beam_position - self.rear.beam_position).abs() < 1e-6 * beam.length {
+            return Err(ScenarioError::Inconsistent {
+                field: at.key("front").key("beam_position").into(),
+                message: format!(
+                    "the braces hold the beam at the same point ({} m); they must be apart so \
+                     the beam cannot pivot freely",
+                    self.front.beam_position
+                ),
+            });
+        }
+        Ok(())
+    }
+}
+
+impl Axle {
+    /// Distance ahead of the body's centre of mass.
+    pub const POSITION: Bound =
+        Bound::closed(-100.0, 100.0, "m").because("ahead of the body's centre of mass");
+    /// Unsprung mass.
+    pub const MASS: Bound = Bound::closed(0.1, 1e6, "kg");
+    /// Suspension or tyre stiffness.
+    pub const STIFFNESS: Bound = Bound::closed(1.0, 1e14, "N/m");
+    /// Suspension or tyre damping.
+    pub const DAMPING: Bound = Bound::closed(0.0, 1e10, "N·s/m");
+
+    fn validate(&self, at: &FieldPath) -> Result<(), ScenarioError> {
+        Self::POSITION.check(at.key("position"), self.position)?;
+        Self::MASS.check(at.key("mass"), self.mass)?;
+        Self::STIFFNESS.check(at.key("suspension_stiffness"), self.suspension_stiffness)?;
+        Self::DAMPING.check(at.key("suspension_damping"), self.suspension_damping)?;
+        Self::STIFFNESS.check(at.key("tyre_stiffness"), self.tyre_stiffness)?;
+        Self::DAMPING.check(at.key("tyre_damping"), self.tyre_damping)
+    }
+}
+
+impl VehicleParams {
+    /// Sprung mass.
+    pub const BODY_MASS: Bound = Bound::closed(1.0, 1e7, "kg");
+    /// Body pitch inertia.
+    pub const BODY_PITCH_INERTIA: Bound = Bound::closed(1.0, 1e10, "kg·m²");
+    /// Number of axles.
+    pub const AXLES: Bound = Bound::closed(2.0, MAX_AXLES as f64, "axles")
+        .because("one axle leaves the body free to pitch");
+
+    fn validate(&self) -> Result<(), ScenarioError> {
+        let at = FieldPath::new("vehicle");
+        Self::BODY_MASS.check(at.key("body_mass"), self.body_mass)?;
+        Self::BODY_PITCH_INERTIA.check(at.key("body_pitch_inertia"), self.body_pitch_inertia)?;
+        Self::AXLES.check_count(at.key("axles"), self.axles.len())?;
+        for (i, axle) in self.axles.iter().enumerate() {
+            let here = at.key("axles").index(i);
+            axle.validate(&here)?;
+            if i > 0 && axle.position >= self.axles[i - 1].position - 1e-3 {
+                return Err(ScenarioError::Inconsistent {
+                    field: here.key("position").into(),
+                    message: format!(
+                        "the axles are listed front to rear, at least 1 mm apart: axle {i} at \
+                         {} m is not behind axle {} at {} m",
+                        axle.position,
+                        i - 1,
+                        self.axles[i - 1].position
+                    ),
+                });
+            }
+        }
+        Ok(())
+    }
+}
+
+impl TyreData {
+    /// Tyre width.
+    pub const WIDTH: Bound = Bound::positive("m");
+    /// Inflation pressure.
+    pub const PRESSURE: Bound = Bound::positive("Pa");
+    /// Tyres per axle.
+    pub const COUNT: Bound = Bound::closed(1.0, 64.0, "tyres");
+
+    fn validate(&self, at: &FieldPath) -> Result<(), ScenarioError> {
+        Self::WIDTH.check(at.key("width"), self.width)?;
+        Self::PRESSURE.check(at.key("pressure"), self.pressure)?;
+        Self::COUNT.check_count(at.key("count"), self.count)
+    }
+}
+
+impl ContactParams {
+    /// Tyre radius `R`.
+    pub const TYRE_RADIUS: Bound = Bound::positive("m");
+    /// Ratio `γ` of the real to the rectangular contact area.
+    pub const AREA_RATIO: Bound = Bound::above(0.0, 1.0, "");
+
+    /// The footprint lengths a tyre of this radius allows: `0` to `2·γ·R`.
+    pub fn length_bound(&self) -> Bound {
+        Bound::closed(0.0, self.max_length(), "m")
+            .because("the footprint of the tyre flattened to its centre, 2·γ·R")
+    }
+
+    fn validate(&self) -> Result<(), ScenarioError> {
+        let at = FieldPath::new("contact");
+        Self::TYRE_RADIUS.check(at.key("tyre_radius"), self.tyre_radius)?;
+        Self::AREA_RATIO.check(at.key("area_ratio"), self.area_ratio)?;
+        self.length_bound().check(at.key("length"), self.length)?;
+        if let Some(t) = &self.tyre {
+            t.validate(&at.key("tyre"))?;
+        }
+        Ok(())
+    }
+}
+
+impl Obstacle {
+    /// Peak height (negative: a pothole).
+    pub const HEIGHT: Bound = Bound::closed(-1.0, 1.0, "m");
+    /// Length along the road.
+    pub const LENGTH: Bound = Bound::positive("m");
+    /// Road coordinate of its start.
+    pub const POSITION: Bound = Bound::finite("m");
+
+    fn validate(&self, at: &FieldPath) -> Result<(), ScenarioError> {
+        Self::HEIGHT.check(at.key("height"), self.height)?;
+        Self::LENGTH.check(at.key("length"), self.length)?;
+        Self::POSITION.check(at.key("position"), self.position)
+    }
+}
+
+impl RoadParams {
+    /// Either end of the road's band of spatial frequencies.
+    pub const BAND: Bound =
+        Bound::closed(1e-4, 100.0, "cycles/m").because("wavelengths from 10 km down to 1 cm");
+
+    fn validate(&self) -> Result<(), ScenarioError> {
+        let at = FieldPath::new("road");
+        Self::BAND.check(at.key("band_min"), self.band_min)?;
+        Self::BAND.check(at.key("band_max"), self.band_max)?;
+        if self.band_min >= self.band_max {
+            return Err(ScenarioError::Inconsistent {
+                field: at.key("band_min").into(),
+                message: format!(
+                    "band_min = {} cycles/m must be below band_max = {} cycles/m",
+                    self.band_min, self.band_max
+                ),
+            });
+        }
+        if let Some(o) = &self.obstacle {
+            o.validate(&at.key("obstacle"))?;
+        }
+        Ok(())
+    }
+}
+
+impl Strap {
+    /// Strap stiffness.
+    pub const STIFFNESS: Bound = Bound::closed(1.0, 1e12, "N/m");
+    /// Strap damping.
+    pub const DAMPING: Bound = Bound::closed(0.0, 1e10, "N·s/m");
+    /// Pretension.
+    pub const PRETENSION: Bound =
+        Bound::closed(0.0, 1e7, "N").because("a strap pulls: its pretension cannot be negative");
+
+    fn validate(&self, at: &FieldPath, beam: &BeamParams) -> Result<(), ScenarioError> {
+        beam.position_bound()
+            .check(at.key("beam_position"), self.beam_position)?;
+        Self::STIFFNESS.check(at.key("stiffness"), self.stiffness)?;
+        Self::DAMPING.check(at.key("damping"), self.damping)?;
+        Self::PRETENSION.check(at.key("pretension"), self.pretension)
+    }
+}
+
+impl RunParams {
+    /// Vehicle speed `v`.
+    pub const SPEED: Bound = Bound::above(0.0, 100.0, "m/s");
+    /// Measured duration of a time run.
+    pub const DURATION: Bound = Bound::positive("s");
+    /// Warm-up before the measurement.
+    pub const WARM_UP: Bound = Bound::non_negative("s");
+
+    /// The time steps a run at `top_frequency` (Hz, the road's `v·nmax`) may take: at least
+    /// [`MIN_STEPS_PER_PERIOD`] steps per period.
+    pub fn time_step_bound(top_frequency: f64) -> Bound {
+        Bound::above(0.0, 1.0 / (MIN_STEPS_PER_PERIOD * top_frequency), "s")
+    }
+
+    fn validate(&self, top_frequency: f64) -> Result<(), ScenarioError> {
+        let at = FieldPath::new("run");
+        Self::SPEED.check(at.key("speed"), self.speed)?;
+        Self::DURATION.check(at.key("duration"), self.duration)?;
+        Self::WARM_UP.check(at.key("warm_up"), self.warm_up)?;
+        if let Some(dt) = self.time_step {
+            let bound = Self::time_step_bound(top_frequency);
+            if !bound.contains(dt) {
+                return Err(ScenarioError::OutOfRange {
+                    field: at.key("time_step").into(),
+                    value: dt,
+                    allowed: format!(
+                        "{}: the road band reaches v·nmax = {top_frequency:.1} Hz at {} m/s, and \
+                         fewer than {MIN_STEPS_PER_PERIOD} steps per period would alias the \
+                         road input and the modes it excites; leave the step unset to have one \
+                         chosen",
+                        bound.allowed(),
+                        self.speed
+                    ),
+                });
+            }
+        }
+        Ok(())
+    }
+}
+
+impl TripParams {
+    /// Length of the trip in time.
+    pub const DURATION: Bound =
+        Bound::closed(1.0, MAX_TRIP_DURATION, "s").because("about 116 days");
+    /// Number of thresholds.
+    pub const THRESHOLDS: Bound = Bound::closed(0.0, MAX_THRESHOLDS as f64, "thresholds");
+    /// A threshold's level.
+    pub const LEVEL: Bound = Bound::positive("");
+
+    /// The trip lengths on the road that a trip at `speed` (m/s) may have: 1 s to
+    /// [`MAX_TRIP_DURATION`] of driving.
+    pub fn distance_bound(speed: f64) -> Bound {
+        Bound::closed(speed, MAX_TRIP_DURATION * speed, "m")
+            .because("1 s to 1e7 s of driving at run.speed")
+    }
+
+    fn validate(&self, speed: f64) -> Result<(), ScenarioError> {
+        let at = FieldPath::new("trip");
+        match (self.duration, self.distance) {
+            (Some(_), Some(_)) => {
+                return Err(ScenarioError::Inconsistent {
+                    field: at.key("distance").into(),
+                    message: "give the trip as trip.duration (s) or as trip.distance (m), not \
+                              both"
+                        .into(),
+                });
+            }
+            (Some(d), None) => Self::DURATION.check(at.key("duration"), d)?,
+            (None, Some(x)) => Self::distance_bound(speed).check(at.key("distance"), x)?,
+            (None, None) => {}
+        }
+        Self::THRESHOLDS.check_count(at.key("thresholds"), self.thresholds.len())?;
+        for (i, th) in self.thresholds.iter().enumerate() {
+            let here = at.key("thresholds").index(i);
+            if th.channel.trim().is_empty() {
+                return Err(ScenarioError::Inconsistent {
+                    field: here.key("channel").into(),
+                    message: "name the channel, e.g. \"p2.moment\"".into(),
+                });
+            }
+            Self::LEVEL.check(here.key("level"), th.level)?;
+        }
+        Ok(())
+    }
+}
+
+impl Scenario {
+    /// Number of tie-down straps.
+    pub const STRAPS: Bound = Bound::closed(0.0, MAX_STRAPS as f64, "straps");
+    /// Number of observation points.
+    pub const POINTS: Bound = Bound::closed(0.0, MAX_POINTS as f64, "observation points");
+
+    /// Checks every field, section by section; the error names the field, its value and the
+    /// allowed range.
+    pub fn validate(&self) -> Result<(), ScenarioError> {
+        self.beam.validate()?;
+        if let Some(curve) = &self.fatigue {
+            curve.validate()?;
+        }
+        self.braces.validate(&self.beam)?;
+        self.vehicle.validate()?;
+        self.contact.validate()?;
+        self.road.validate()?;
+        Self::STRAPS.check_count("straps", self.straps.len())?;
+        for (i, strap) in self.straps.iter().enumerate() {
+            strap.validate(&FieldPath::new("straps").index(i), &self.beam)?;
+        }
+        Self::POINTS.check_count("points", self.points.len())?;
+        for (i, p) in self.points.iter().enumerate() {
+            self.beam
+                .position_bound()
+                .check(FieldPath::new("points").index(i).key("x"), p.x)?;
+        }
+        self.run.validate(self.top_frequency())?;
+        self.trip.validate(self.run.speed)?;
+        let steps = (self.run.duration + self.run.warm_up) / self.time_step();
+        if !RUN_STEPS.contains(steps) {
+            return Err(ScenarioError::OutOfRange {
+                field: "run.duration".into(),
+                value: self.run.duration,
+                allowed: RUN_STEPS.allowed(),
+            });
+        }
+        Ok(())
+    }
+}
