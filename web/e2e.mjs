@@ -82,9 +82,10 @@ function native(command, toml, ...extra) {
   return execFileSync(bin, [command, ...extra, "--json", "--scenario", file], { encoding: "utf8" }).trim();
 }
 
-/** A new page of `viewport` size, and the console errors (noise excepted) it will log. */
-async function watchedPage(browser, viewport) {
-  const page = await browser.newPage({ viewport });
+/** A new page of `viewport` size (and Playwright's page `options`: `deviceScaleFactor`,
+ * `isMobile`, `hasTouch`), and the console errors (noise excepted) it will log. */
+async function watchedPage(browser, viewport, options = {}) {
+  const page = await browser.newPage({ viewport, ...options });
   const errors = [];
   page.on("console", (m) => {
     if (m.type() === "error" && !NOISE.some((re) => re.test(m.text()))) errors.push(m.text());
@@ -326,6 +327,70 @@ async function dragCase(browser, base) {
   await page.close();
 }
 
+/** What the app draws with (its pixels per point, zoom and width in points) beside the canvas:
+ * the backing store must be the CSS size times the app's ratio, and a point `zoom` CSS pixels,
+ * whichever way the browser set its device pixel ratio. */
+async function checkDisplay(page, label) {
+  const d = JSON.parse(await page.evaluate(() => window.beamride.beamride_display()));
+  const c = await page.evaluate(() => {
+    const e = document.getElementById("beamride_canvas");
+    return { store: e.width, css: e.getBoundingClientRect().width, dpr: window.devicePixelRatio };
+  });
+  const ratio = d.pixels_per_point / d.zoom;
+  console.log(`     ${label}: canvas ${c.store} px over ${c.css} CSS px, devicePixelRatio ` +
+    `${c.dpr}; the app draws ${ratio} px per CSS px, ${d.width_points} points wide at zoom ${d.zoom}`);
+  check(Math.abs(c.store - c.css * ratio) <= 1,
+    `${label}: the backing store is the CSS width × the ratio the app draws with`);
+  check(Math.abs(d.width_points * d.zoom - c.css) <= 0.5,
+    `${label}: the app lays out in CSS pixels (a point is zoom CSS px)`);
+  return d;
+}
+
+/** A high-density screen: the layout is the CSS size's, and a click (mouse) or a tap (touch)
+ * at a widget's exported rectangle hits that widget. `options` are Playwright's page options;
+ * `browser` may have been started with `--force-device-scale-factor`. */
+async function densityCase(browser, base, { label, viewport, options = {}, touch = false }) {
+  console.log(`\n== ${label} (${viewport.width} × ${viewport.height})`);
+  const { page, errors } = await watchedPage(browser, viewport, options);
+  await page.goto(base);
+  await appStarted(page);
+  await page.waitForTimeout(800);
+  const d = await checkDisplay(page, label);
+  const narrow = viewport.width < 1000;
+  check((d.width_points < 1000) === narrow,
+    `${label}: the ${narrow ? "phone" : "side-panel"} layout of a ${viewport.width}-CSS-px window`);
+  const scroll = { x: Math.min(150, viewport.width / 2), y: viewport.height / 2 };
+  if (touch) {
+    // A finger: touch, rest, lift (through the DevTools protocol, as a phone's touch events).
+    const cdp = await page.context().newCDPSession(page);
+    const tap = async (r) => {
+      const { x, y } = centre(r);
+      await cdp.send("Input.dispatchTouchEvent", { type: "touchStart", touchPoints: [{ x, y }] });
+      await page.waitForTimeout(150);
+      await cdp.send("Input.dispatchTouchEvent", { type: "touchEnd", touchPoints: [] });
+    };
+    await tap(await widget(page, "Controls", scroll));
+    await page.waitForTimeout(600);
+    const rects = JSON.parse(await page.evaluate(() => window.beamride.beamride_widgets()));
+    check(rects["speed slider rail"] !== undefined,
+      `${label}: a tap on the Controls switch opens the controls`);
+  } else {
+    if (narrow) {
+      await clickOn(page, await widget(page, "Controls", scroll));
+      await page.waitForTimeout(600);
+    }
+    // A click at 85 % of the speed slider's rail sets the speed there.
+    const r = await widget(page, "speed slider rail", scroll);
+    await clickOn(page, [r[0] + 0.85 * (r[2] - r[0]), r[1], r[0] + 0.85 * (r[2] - r[0]), r[3]]);
+    await page.waitForTimeout(600);
+    const speed = (await scenarioOf(page)).run.speed;
+    console.log(`     a click at 85 % of the speed slider's rail: ${speed} m/s`);
+    check(speed > 25 && speed < 40, `${label}: a click on the speed slider's rail lands on it`);
+  }
+  check(errors.length === 0, `no console errors${errors.length ? ": " + errors.join(" | ") : ""}`);
+  await page.close();
+}
+
 /** The scenario saved as TOML through the browser's download, and a TOML file loaded through
  * its file chooser, both by clicking the app's buttons. */
 async function fileCase(browser, base) {
@@ -428,6 +493,25 @@ try {
     subServer.close();
   }
   await dragCase(browser, base);
+  // High-density screens (issue 24): the two ways headless Chromium sets the ratio, which it
+  // does not keep consistent (`src/app/display.rs`).
+  await densityCase(browser, base, {
+    label: "deviceScaleFactor 2, mouse", viewport: { width: 1280, height: 720 },
+    options: { deviceScaleFactor: 2 },
+  });
+  await densityCase(browser, base, {
+    label: "phone at deviceScaleFactor 3, touch", viewport: { width: 390, height: 844 },
+    options: { deviceScaleFactor: 3, isMobile: true, hasTouch: true }, touch: true,
+  });
+  const forced = await chromium.launch({ executablePath: chromiumPath, headless: true,
+    args: ["--force-device-scale-factor=2"] });
+  try {
+    await densityCase(forced, base, {
+      label: "--force-device-scale-factor=2, mouse", viewport: { width: 1280, height: 720 },
+    });
+  } finally {
+    await forced.close();
+  }
   await fileCase(browser, base);
   await sweepCase(browser, base);
   await panicCase(browser, base);

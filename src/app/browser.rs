@@ -104,3 +104,18 @@ pub fn pick_file() -> Result<(), String> {
 pub fn take_picked() -> Option<String> {
     PICKED.with(|p| p.borrow_mut().take())
 }
+
+/// The canvas's backing-store width (device pixels) and its size on the page (CSS pixels):
+/// what [`super::display::consistent_input`] derives the pixels per point from.
+pub fn canvas_metrics() -> Option<(u32, egui::Vec2)> {
+    let canvas = web_sys::window()?
+        .document()?
+        .get_element_by_id("beamride_canvas")?
+        .dyn_into::<web_sys::HtmlCanvasElement>()
+        .ok()?;
+    let r = canvas.get_bounding_client_rect();
+    Some((
+        canvas.width(),
+        egui::vec2(r.width() as f32, r.height() as f32),
+    ))
+}

@@ -14,6 +14,9 @@
 //! - [`sweep`]: parameter sweeps (`physics::studies`) for the charts, their rows computed by
 //!   [`sweep_worker`] (in a Web Worker on the page, else within the frame); [`quantity`]: picking
 //!   a [`crate::physics::Quantity`]; [`frame_timer`]: the frame-time readout;
+//! - the frame around them: [`top_bar`] (menus and the windows' switches), [`layout`] (the
+//!   panels' widths, and the windows they become in a narrow window), [`display`] (one source
+//!   for the page's pixels per point), [`exports`] (what the page can read of the app);
 //! - `web` (wasm only): entry point, exported state functions, browser file and URL access.
 //!
 //! The app never does physics itself: it edits a scenario and calls [`crate::physics`].
@@ -23,9 +26,12 @@ pub mod bending;
 pub mod browser;
 pub mod controls;
 pub mod design_chart;
+pub mod display;
 pub mod draw;
+pub mod exports;
 pub mod fragment;
 pub mod frame_timer;
+pub mod layout;
 pub mod lessons;
 pub mod live;
 pub mod modes_view;
@@ -43,6 +49,7 @@ pub mod sweep;
 pub mod sweep_chart;
 pub mod sweep_worker;
 pub mod time_plot;
+pub mod top_bar;
 pub mod trip_controls;
 pub mod trip_readout;
 pub mod typed_input;
@@ -51,8 +58,6 @@ pub mod views;
 #[cfg(target_arch = "wasm32")]
 pub mod web;
 pub mod widget_rects;
-
-use std::cell::RefCell;
 
 use web_time::{Duration, Instant};
 
@@ -65,115 +70,12 @@ pub use view::{View, ViewFrame};
 /// Largest wall-clock step fed to the simulation per frame, s (a stalled tab does not make the
 /// truck jump).
 const MAX_FRAME_DT: f64 = 1.0 / 15.0;
-/// The most of the window's width the two side panels take together, their frames included:
-/// the scene's panel keeps 40 % inside its margins (at 1280 points the controls get 318 and
-/// their sliders 88).
-const SIDE_PANELS_SHARE: f32 = 0.58;
-/// Points a side panel takes beyond its content's width (its margins and separator).
-const PANEL_FRAME: f32 = 7.0;
-/// The narrowest the controls panel gets, points: its rows with 50-point sliders.
-const CONTROLS_MIN_WIDTH: f32 = 270.0;
-/// The narrowest the readouts panel gets, points.
-const READOUTS_MIN_WIDTH: f32 = 280.0;
 /// Wall-clock seconds over which the status line's achieved playback rate is averaged.
 const ACHIEVED_RATE_WINDOW: f64 = 1.0;
 /// Most simulation steps per frame.
 const MAX_STEPS_PER_FRAME: usize = 2000;
 /// Time the visible sweep may use per frame.
 const SWEEP_BUDGET: Duration = Duration::from_micros(1500);
-
-thread_local! {
-    static EXPORTED: RefCell<Exported> = const { RefCell::new(Exported::EMPTY) };
-    static FRAME_TIME: RefCell<FrameTimes> = const { RefCell::new(FrameTimes::ZERO) };
-}
-
-/// The frame-time readout the page can read (see [`exported_frame_time`]).
-#[derive(Clone, Debug, PartialEq, serde::Serialize)]
-struct FrameTimes {
-    /// Smoothed (mean) app frame time, ms.
-    #[serde(rename = "frame_ms")]
-    mean_ms: f64,
-    /// Median app frame time, ms.
-    #[serde(rename = "median_frame_ms")]
-    median_ms: f64,
-    /// Worst app frame time of the window, ms.
-    #[serde(rename = "worst_frame_ms")]
-    worst_ms: f64,
-    /// Simulation time per frame, ms.
-    simulation_ms: f64,
-    /// Sweep time per frame, ms.
-    sweeps_ms: f64,
-    /// Simulation steps of the last frame.
-    steps: usize,
-    /// Frames drawn while the shown chart's sweep computed (edits excluded), in all.
-    sweep_frames: usize,
-    /// The app frame times of the last 300 of those, ms, oldest first (the page takes their
-    /// worst and percentiles).
-    sweep_frames_ms: Vec<f64>,
-    /// Median time one row of the shown chart's sweep took to compute, ms (0 before any).
-    sweep_row_ms: f64,
-    /// Whether the sweeps run in the page's Web Worker (else within the frame).
-    sweep_worker: bool,
-    /// Frames the statistics cover.
-    frames: usize,
-}
-
-impl FrameTimes {
-    const ZERO: Self = Self {
-        mean_ms: 0.0,
-        median_ms: 0.0,
-        worst_ms: 0.0,
-        simulation_ms: 0.0,
-        sweeps_ms: 0.0,
-        steps: 0,
-        sweep_frames: 0,
-        sweep_frames_ms: Vec::new(),
-        sweep_row_ms: 0.0,
-        sweep_worker: false,
-        frames: 0,
-    };
-}
-
-/// What the page can read of the app (see `web.rs`).
-struct Exported {
-    /// [`Live::state_json`].
-    state: String,
-    /// The scenario as TOML.
-    toml: String,
-    /// [`Live::road_json`].
-    road: String,
-}
-
-impl Exported {
-    const EMPTY: Self = Self {
-        state: String::new(),
-        toml: String::new(),
-        road: String::new(),
-    };
-}
-
-/// The frame-time readout as JSON: smoothed and worst app frame time, simulation time per
-/// frame (ms) and the steps of the last frame.
-pub fn exported_frame_time() -> String {
-    FRAME_TIME.with(|f| serde_json::to_string(&*f.borrow()).unwrap_or_default())
-}
-
-/// The current scenario and its stationary RMS as JSON, in the shape of `beamride rms --json`
-/// (empty before the first frame).
-pub fn exported_state() -> String {
-    EXPORTED.with(|e| e.borrow().state.clone())
-}
-
-/// The current scenario as TOML.
-pub fn exported_toml() -> String {
-    EXPORTED.with(|e| e.borrow().toml.clone())
-}
-
-/// The road's summary as JSON, in the shape of `beamride road --json` (its digest identifies the
-/// realisation bit for bit).
-pub fn exported_road() -> String {
-    EXPORTED.with(|e| e.borrow().road.clone())
-}
 
 /// The app.
 pub struct BeamrideApp {
@@ -315,12 +217,11 @@ impl BeamrideApp {
             return;
         }
         self.exported_revision = Some(self.live.revision());
-        let exported = Exported {
-            state: self.live.state_json().to_string(),
-            toml: self.live.scenario().to_toml(),
-            road: self.live.road_json(),
-        };
-        EXPORTED.with(|e| *e.borrow_mut() = exported);
+        exports::publish(
+            self.live.state_json().to_string(),
+            self.live.scenario().to_toml(),
+            self.live.road_json(),
+        );
     }
 
     /// Advances the animation by `wall_dt` seconds of wall-clock time (scaled by the playback
@@ -478,15 +379,8 @@ impl BeamrideApp {
         if narrow {
             self.narrow_windows(ui.ctx());
         } else {
-            // The side panels leave the scene at least 40 % of the window: at 125–150 % zoom
-            // on a 1280-pixel screen (1024–853 points) their 300 + 400 points left it a strip.
-            // The controls keep the 270 points their rows need with the shortest sliders; the
-            // readouts take the rest of the share (their tables wrap their names to fit).
-            let width = ui.ctx().content_rect().width();
-            let share = SIDE_PANELS_SHARE * width;
-            let controls = (3.0 / 7.0 * share).max(CONTROLS_MIN_WIDTH);
-            let readouts = (share - controls - 2.0 * PANEL_FRAME).max(READOUTS_MIN_WIDTH);
-            self.slider_width = slider_width_in(controls);
+            let (controls, readouts) = layout::side_panel_widths(ui.ctx().content_rect().width());
+            self.slider_width = layout::slider_width_in(controls);
             egui::Panel::left("controls")
                 .default_size(300.0)
                 .max_size(controls)
@@ -540,9 +434,9 @@ impl BeamrideApp {
     /// beside it they would leave the scene a sliver.
     fn narrow_windows(&mut self, ctx: &egui::Context) {
         let screen = ctx.content_rect();
-        let width = narrow_window_width(screen.width());
+        let width = layout::narrow_window_width(screen.width());
         let height = (screen.height() - 80.0).max(200.0);
-        self.slider_width = slider_width_in(width);
+        self.slider_width = layout::slider_width_in(width);
         // The controls open at the left, the readouts at the right: side by side where the
         // window is wide enough for both (150 % zoom); on a phone the top bar opens one at a
         // time.
@@ -594,84 +488,6 @@ impl BeamrideApp {
             ui.colored_label(egui::Color32::from_rgb(150, 80, 0), note);
         }
         self.readouts.ui(ui, &self.live);
-    }
-
-    fn lessons_menu_ui(&mut self, ui: &mut egui::Ui) {
-        let mut chosen = None;
-        ui.menu_button("Lessons", |ui| {
-            for (i, lesson) in lessons::LESSONS.iter().enumerate() {
-                if ui.button(lesson.title).on_hover_text(lesson.text).clicked() {
-                    chosen = Some(i);
-                    ui.close();
-                }
-            }
-        })
-        .response
-        .on_hover_text("Set the app up to show one effect, with a note on what to watch");
-        if let Some(i) = chosen {
-            self.open_lesson(i);
-        }
-    }
-
-    fn top_bar_ui(&mut self, ui: &mut egui::Ui, narrow: bool) {
-        if narrow {
-            // A phone: the menus and the panels' switches, wrapped; no subtitle or timings.
-            ui.horizontal_wrapped(|ui| {
-                ui.heading("beamride");
-                self.lessons_menu_ui(ui);
-                ui.menu_button("Present", |ui| {
-                    presentation::menu_ui(ui, &mut self.state.presentation);
-                });
-                // Where the two windows would lie one over the other, opening one closes the
-                // other.
-                let one_at_a_time = !narrow_windows_side_by_side(ui.ctx().content_rect().width());
-                let (controls, readouts) = (&mut self.show_controls, &mut self.show_readouts);
-                window_switch_ui(ui, "Controls", controls, readouts, one_at_a_time);
-                window_switch_ui(ui, "Readouts", readouts, controls, one_at_a_time);
-            });
-        } else {
-            let t = &self.timer;
-            let timings = format!(
-                "frame {:.2} ms median, {:.2} mean (worst {:.2} of the last {}; simulation \
-                 {:.2} ms, {} steps)",
-                1e3 * t.median(),
-                1e3 * t.mean(),
-                1e3 * t.worst(),
-                t.frames(),
-                1e3 * t.simulation(),
-                self.live.last_steps()
-            );
-            // The timings first, so the subtitle is what is cut short when room runs out.
-            let mut show_timings = self.show_timings;
-            egui::containers::Sides::new()
-                .shrink_left()
-                .truncate()
-                .show(
-                    ui,
-                    |ui| {
-                        ui.heading("beamride");
-                        self.lessons_menu_ui(ui);
-                        ui.menu_button("Present", |ui| {
-                            presentation::menu_ui(ui, &mut self.state.presentation);
-                        });
-                        ui.label(
-                            "a beam-shaped package on two braces on a truck, over an ISO 8608 road",
-                        );
-                    },
-                    |ui| {
-                        ui.toggle_value(&mut show_timings, "frame time")
-                            .on_hover_text(
-                                "Show the time of the app's own work per frame: simulation \
-                                 steps, charts and building the UI (smoothed; worst of the last \
-                                 second)",
-                            );
-                        if show_timings {
-                            ui.label(timings);
-                        }
-                    },
-                );
-            self.show_timings = show_timings;
-        }
     }
 
     fn central_ui(&mut self, ui: &mut egui::Ui) {
@@ -728,13 +544,12 @@ impl BeamrideApp {
             .as_ref()
             .is_some_and(|w| w.as_ref().is_ok_and(|w| w.running()));
         let t = &self.timer;
-        FRAME_TIME.with(|f| {
-            let mut f = f.borrow_mut();
+        exports::publish_frame_times(|f| {
             // Refilled in place: no allocation per frame.
             let mut sweep_frames_ms = std::mem::take(&mut f.sweep_frames_ms);
             sweep_frames_ms.clear();
             sweep_frames_ms.extend(t.while_sweeping().iter().map(|s| 1e3 * s));
-            *f = FrameTimes {
+            *f = exports::FrameTimes {
                 mean_ms: 1e3 * t.mean(),
                 median_ms: 1e3 * t.median(),
                 worst_ms: 1e3 * t.worst(),
@@ -777,39 +592,18 @@ impl BeamrideApp {
     }
 }
 
-/// The top bar's switch `label` of a panel's window, `open`; with `one_at_a_time`, opening it
-/// closes the `other`.
-fn window_switch_ui(
-    ui: &mut egui::Ui,
-    label: &str,
-    open: &mut bool,
-    other: &mut bool,
-    one_at_a_time: bool,
-) {
-    if ui.toggle_value(open, label).clicked() && *open && one_at_a_time {
-        *other = false;
-    }
-}
-
-/// The controls' slider length in a panel or window `panel` points wide, points: shorter in a
-/// panel squeezed by a small or zoomed window, so their labels fit (the panel's widest row is
-/// 230 points besides its slider).
-fn slider_width_in(panel: f32) -> f32 {
-    (panel - 230.0).clamp(50.0, 100.0)
-}
-
-/// The width of the panels' windows in a narrow window `screen` points wide, points.
-fn narrow_window_width(screen: f32) -> f32 {
-    (screen - 16.0).clamp(200.0, 360.0)
-}
-
-/// Whether in a narrow window `screen` points wide the two panels' windows fit side by side.
-fn narrow_windows_side_by_side(screen: f32) -> bool {
-    screen >= 2.0 * narrow_window_width(screen) + 24.0
-}
-
 impl eframe::App for BeamrideApp {
+    /// In the browser, the pixels per point follow the canvas's backing store, not
+    /// `devicePixelRatio` (see [`display`]).
+    #[cfg(target_arch = "wasm32")]
+    fn raw_input_hook(&mut self, ctx: &egui::Context, raw_input: &mut egui::RawInput) {
+        if let Some((store_width, css)) = browser::canvas_metrics() {
+            display::consistent_input(raw_input, store_width, css, ctx.zoom_factor());
+        }
+    }
+
     fn ui(&mut self, ui: &mut egui::Ui, _frame: &mut eframe::Frame) {
+        display::note(ui.ctx());
         let dt = f64::from(ui.input(|i| i.stable_dt));
         self.frame(ui, dt);
     }

@@ -93,25 +93,25 @@ fn show_loading_error(document: &web_sys::Document, message: &str) {
 /// prints (empty until the app has drawn its first frame).
 #[wasm_bindgen]
 pub fn beamride_state() -> String {
-    super::exported_state()
+    super::exports::state()
 }
 
 /// The current scenario as TOML (what `beamride --scenario FILE.toml` reads).
 #[wasm_bindgen]
 pub fn beamride_scenario_toml() -> String {
-    super::exported_toml()
+    super::exports::toml()
 }
 
 /// The road's summary as JSON (what `beamride road --json` prints, digest included).
 #[wasm_bindgen]
 pub fn beamride_road() -> String {
-    super::exported_road()
+    super::exports::road()
 }
 
 /// The frame-time readout as JSON (`frame_ms`, `worst_frame_ms`, `simulation_ms`, `steps`).
 #[wasm_bindgen]
 pub fn beamride_frame_time() -> String {
-    super::exported_frame_time()
+    super::exports::frame_time()
 }
 
 /// Where the widgets the browser test drives with the mouse were last drawn, as JSON
@@ -119,6 +119,13 @@ pub fn beamride_frame_time() -> String {
 #[wasm_bindgen]
 pub fn beamride_widgets() -> String {
     super::widget_rects::exported()
+}
+
+/// What the app last drew with, as JSON (`pixels_per_point`, `native_pixels_per_point`,
+/// `zoom`, `width_points`), for the browser test's check that layout and canvas agree.
+#[wasm_bindgen]
+pub fn beamride_display() -> String {
+    super::display::exported()
 }
 
 /// In the sweep worker: takes a job (JSON of a `SweepJob`) from the page, replacing the earlier

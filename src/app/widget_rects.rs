@@ -9,8 +9,8 @@ thread_local! {
     static RECTS: RefCell<BTreeMap<&'static str, [f32; 4]>> = const { RefCell::new(BTreeMap::new()) };
 }
 
-/// Notes where the widget `name` was drawn this frame, in CSS pixels of the page (egui's points
-/// times the UI scale, which is the zoom factor on top of the device's pixel ratio).
+/// Notes where the widget `name` was drawn this frame, in CSS pixels of the page: egui's points
+/// times the UI scale (its zoom factor), whatever the device's pixel ratio (`display`).
 pub fn note(ui: &egui::Ui, name: &'static str, response: &egui::Response) {
     note_rect(ui, name, response.rect);
 }
