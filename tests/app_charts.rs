@@ -14,7 +14,7 @@ use beamride::physics::{Location, Quantity, RoadClass, Scenario};
 use egui::accesskit::Role;
 use egui_kittest::kittest::Queryable;
 
-mod common;
+use crate::common;
 
 /// The exact RMS of the scenario as set equals the sweep's row at its front-brace stiffness,
 /// for equal braces and for braces set apart (k2 = 5 k1): the dots sit on the curves.

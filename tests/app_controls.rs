@@ -8,7 +8,7 @@ use beamride::physics::{ContactModel, RoadProfile, Scenario};
 use egui::accesskit::Role;
 use egui_kittest::kittest::Queryable;
 
-mod common;
+use crate::common;
 use common::harness;
 
 #[test]
@@ -228,7 +228,7 @@ fn typed_values_are_taken_or_refused_with_a_word() {
     for (typed, said) in [
         (
             "999",
-            "run.speed = 999 is not allowed: expected 0 < v ≤ 100 m/s",
+            "run.speed = 999 is not allowed: expected more than 0 and at most 100 m/s",
         ),
         ("-5", "run.speed = -5 is not allowed"),
         ("abc", "'abc' typed for speed [m/s] is not a number"),

@@ -8,7 +8,7 @@ use beamride::physics::{ContactModel, Obstacle, RoadClass, Scenario, SectionShap
 use egui::accesskit::Role;
 use egui_kittest::kittest::Queryable;
 
-mod common;
+use crate::common;
 
 #[test]
 fn default_state_has_an_empty_fragment() {

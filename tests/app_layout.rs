@@ -16,7 +16,7 @@ use egui::accesskit::Role;
 use egui_kittest::Harness;
 use egui_kittest::kittest::Queryable;
 
-mod common;
+use crate::common;
 use common::{PaintedText, harness_of_size, painted_texts};
 
 /// The window sizes, points: a phone, a 1280-pixel screen at 150 % zoom (both with the panels

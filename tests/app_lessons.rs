@@ -15,7 +15,7 @@ use egui::accesskit::Role;
 use egui_kittest::Harness;
 use egui_kittest::kittest::Queryable;
 
-mod common;
+use crate::common;
 use common::{harness, harness_of_size, painted_texts};
 
 /// Whether the last frame painted a text equal to `text`.

@@ -9,7 +9,7 @@ use egui::accesskit::Role;
 use egui_kittest::Harness;
 use egui_kittest::kittest::Queryable;
 
-mod common;
+use crate::common;
 use common::harness;
 
 fn shows(h: &Harness<'_, BeamrideApp>, text: &str) -> bool {
@@ -116,7 +116,7 @@ fn running_rms_is_collected() {
 #[test]
 fn exported_state_has_the_cli_shape() {
     let h = harness(BeamrideApp::new(State::default()));
-    let json: serde_json::Value = serde_json::from_str(&beamride::app::exported_state()).unwrap();
+    let json: serde_json::Value = serde_json::from_str(&beamride::app::exports::state()).unwrap();
     for key in [
         "scenario",
         "method",
@@ -137,10 +137,10 @@ fn exported_state_has_the_cli_shape() {
     // back may differ from the written one in the last bit).
     let live = &h.state().live;
     assert_eq!(
-        beamride::app::exported_state(),
+        beamride::app::exports::state(),
         live.report().to_json(live.scenario()).to_string()
     );
-    let toml = beamride::app::exported_toml();
+    let toml = beamride::app::exports::toml();
     assert_eq!(Scenario::from_toml(&toml).unwrap(), *live.scenario());
 }
 

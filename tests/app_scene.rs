@@ -10,7 +10,7 @@ use beamride::app::{BeamrideApp, State};
 use egui::Pos2;
 use egui_kittest::Harness;
 
-mod common;
+use crate::common;
 use common::{harness_of_size, painted_texts};
 
 /// The app of a link at 1600 × 1000.

@@ -2,7 +2,7 @@
 //! truck (the bending view), rendered by wgpu on the CPU (Debian's lavapipe Vulkan driver,
 //! which check.sh installs) and compared pixel by pixel with the images committed under
 //! `tests/snapshots/`. A changed layout, a text drawn over another, a chart gone blank fails
-//! here; after an intended change, `UPDATE_SNAPSHOTS=1 cargo test --test app_snapshots`
+//! here; after an intended change, `UPDATE_SNAPSHOTS=1 cargo test --test app app_snapshots`
 //! writes the new images, to be looked at and committed.
 //!
 //! Frames are of a fixed 1/60 s: the tabs are drawn paused at the start of the road, the

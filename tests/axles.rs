@@ -433,13 +433,13 @@ fn a_malformed_axle_list_is_an_error_naming_the_field() {
     let swapped = axle_table(rear) + &axle_table(front);
     assert_eq!(
         field_of(&Scenario::from_toml(&swapped).unwrap_err()),
-        "vehicle.axles[1].position"
+        "vehicle.axles.1.position"
     );
     // Two axles at the same place are out of order too.
     let same = axle_table(front) + &axle_table(front);
     assert_eq!(
         field_of(&Scenario::from_toml(&same).unwrap_err()),
-        "vehicle.axles[1].position"
+        "vehicle.axles.1.position"
     );
     // A negative mass on the third axle of the tandem.
     let mut s = tandem();
@@ -447,18 +447,18 @@ fn a_malformed_axle_list_is_an_error_naming_the_field() {
     let text = s.vehicle.axles.iter().map(axle_table).collect::<String>();
     assert_eq!(
         field_of(&Scenario::from_toml(&text).unwrap_err()),
-        "vehicle.axles[2].mass"
+        "vehicle.axles.2.mass"
     );
     // The same checks when the list is built in code.
     assert_eq!(
         field_of(&Model::new(&s).unwrap_err()),
-        "vehicle.axles[2].mass"
+        "vehicle.axles.2.mass"
     );
     let mut s = tandem();
     s.vehicle.axles[1].tyre_stiffness = 0.0;
     assert_eq!(
         field_of(&s.validate().unwrap_err()),
-        "vehicle.axles[1].tyre_stiffness"
+        "vehicle.axles.1.tyre_stiffness"
     );
     let mut s = tandem();
     s.vehicle.axles.truncate(1);

@@ -11,7 +11,7 @@
 //! at 17 and 47 Hz, and a sampled history misses the tops of their peaks.
 #![allow(clippy::unwrap_used)]
 
-mod common;
+use crate::common;
 
 use beamride::physics::{
     GRAVITY, Location, Model, Quantity, Rainflow, RoadProfile, Scenario, SectionParams,

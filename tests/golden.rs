@@ -14,7 +14,7 @@
 //! the list `vehicle.axles`): the old echo is read back through the scenario reader, which still
 //! takes the two-axle form, and must then equal the new echo field for field.
 //!
-//! `BEAMRIDE_BLESS=1 cargo test --test golden` rewrites the fixtures (only ever on the commit
+//! `BEAMRIDE_BLESS=1 cargo test --test cli golden` rewrites the fixtures (only ever on the commit
 //! before a step whose outputs must not change).
 #![allow(clippy::unwrap_used, clippy::expect_used)]
 
@@ -467,8 +467,8 @@ fn app_exported_state_is_unchanged() {
     let mut errors = Vec::new();
     for (name, fragment) in cases {
         let _app = beamride::app::BeamrideApp::from_fragment(fragment);
-        let new: Value = serde_json::from_str(&beamride::app::exported_state()).unwrap();
-        let road: Value = serde_json::from_str(&beamride::app::exported_road()).unwrap();
+        let new: Value = serde_json::from_str(&beamride::app::exports::state()).unwrap();
+        let road: Value = serde_json::from_str(&beamride::app::exports::road()).unwrap();
         let new = serde_json::json!({ "state": new, "road": road });
         let path = expected(&format!("{name}.json"));
         if blessing() {

@@ -5,10 +5,10 @@
 //! closed form in `src/physics/solve/unilateral.rs`.)
 #![allow(clippy::unwrap_used)]
 
-mod common;
+use crate::common;
 
 use beamride::physics::{
-    Model, RoadClass, RoadProfile, Scenario, Simulation, TimeGrid, newmark_report,
+    Contact, Model, RoadClass, RoadProfile, Scenario, Simulation, TimeGrid, newmark_report,
 };
 use common::rough;
 
@@ -140,6 +140,63 @@ fn no_contact_ever_pulls() {
         opened > steps / 100,
         "the rough road opens contacts: {opened} of {steps}"
     );
+}
+
+/// With contacts that may open, a tyre is off the road and a brace slack in exactly the steps
+/// it is open: the run's separation counts equal the contact log's open steps, so a fraction
+/// of the steps never passes 1. (An open contact whose linear force was tensile too used to be
+/// counted twice a step: `brace_tension_fraction` read 1.886 on grade D.)
+#[test]
+fn a_separation_counts_once_a_step() {
+    let mut s = rough();
+    s.run.duration = 20.0;
+    let model = Model::new(&s).unwrap();
+    let road = RoadProfile::for_run(&s);
+    let grid = TimeGrid::of(&s);
+    let mut sim = Simulation::new(
+        &model.structure,
+        &model.input,
+        grid.dt,
+        &road,
+        grid.start_position(s.run.speed),
+    )
+    .unwrap();
+    sim.set_unilateral(&model.structure, true);
+    sim.reset_separation();
+    let steps = grid.warm_steps + grid.steps;
+    for _ in 0..steps {
+        sim.step(&road);
+    }
+    let layout = sim.contacts();
+    let (sep, events) = (sim.separation(), sim.contact_events().unwrap());
+    for w in 0..layout.tyres {
+        let open = events[layout.index(Contact::Tyre(w))].open_steps;
+        assert_eq!(sep.tyre_loss_steps[w], open, "tyre {w}");
+        assert!(open <= steps);
+    }
+    for b in 0..layout.braces {
+        let open = events[layout.index(Contact::Brace(b))].open_steps;
+        assert_eq!(sep.brace_tension_steps[b], open, "brace {b}");
+        assert!(open <= steps);
+    }
+    assert!(
+        sep.brace_tension_steps.iter().any(|&n| n > steps / 100),
+        "grade D opens the braces: {:?} of {steps}",
+        sep.brace_tension_steps
+    );
+    // The report's fractions follow: each at most 1, and the brace's equal to its open share.
+    s.run.nonlinear = true;
+    let report = newmark_report(&Model::new(&s).unwrap()).unwrap();
+    let separation = report.separation.as_ref().unwrap();
+    let contacts = report.contacts.as_ref().unwrap();
+    for (b, f) in separation.brace_tension_fraction.iter().enumerate() {
+        assert!((0.0..=1.0).contains(f), "brace {b}: {f}");
+        let open = contacts[layout.index(Contact::Brace(b))].open_fraction;
+        assert!((f - open).abs() < 1e-12, "brace {b}: {f} vs open {open}");
+    }
+    for f in &separation.tyre_loss_fraction {
+        assert!((0.0..=1.0).contains(f), "{f}");
+    }
 }
 
 /// The app at grade D, 20 m/s, point contact, 3e7 N/m braces with separating contacts: over
@@ -274,15 +331,15 @@ fn bad_straps_are_named() {
     for (toml, field) in [
         (
             "[[straps]]\nbeam_position = 2.0\nstiffness = 5e5\npretension = -10\n",
-            "straps[0].pretension",
+            "straps.0.pretension",
         ),
         (
             "[[straps]]\nbeam_position = 9.5\nstiffness = 5e5\npretension = 10\n",
-            "straps[0].beam_position",
+            "straps.0.beam_position",
         ),
         (
             "[[straps]]\nbeam_position = 2.0\nstiffness = -1\npretension = 10\n",
-            "straps[0].stiffness",
+            "straps.0.stiffness",
         ),
     ] {
         let e = Scenario::from_toml(toml).unwrap_err().to_string();

@@ -68,7 +68,7 @@ proptest! {
             1 => { s.beam.flexural_rigidity = bad; "beam.flexural_rigidity" }
             2 => { s.braces.front.stiffness = bad; "braces.front.stiffness" }
             3 => { s.vehicle.body_mass = bad; "vehicle.body_mass" }
-            4 => { s.vehicle.axles[1].tyre_stiffness = bad; "vehicle.axles[1].tyre_stiffness" }
+            4 => { s.vehicle.axles[1].tyre_stiffness = bad; "vehicle.axles.1.tyre_stiffness" }
             5 => { s.run.speed = bad; "run.speed" }
             6 => { s.road.band_max = bad; "road.band_max" }
             _ => { s.contact.tyre_radius = bad; "contact.tyre_radius" }
@@ -124,19 +124,19 @@ fn extreme_masses_and_stiffnesses_are_named() {
             1e10,
         ),
         (
-            "vehicle.axles[0].mass",
+            "vehicle.axles.0.mass",
             |s, x| s.vehicle.axles[0].mass = x,
             0.1,
             1e6,
         ),
         (
-            "vehicle.axles[1].suspension_stiffness",
+            "vehicle.axles.1.suspension_stiffness",
             |s, x| s.vehicle.axles[1].suspension_stiffness = x,
             1.0,
             1e14,
         ),
         (
-            "vehicle.axles[0].tyre_stiffness",
+            "vehicle.axles.0.tyre_stiffness",
             |s, x| s.vehicle.axles[0].tyre_stiffness = x,
             1.0,
             1e14,

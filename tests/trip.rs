@@ -13,7 +13,7 @@ use beamride::physics::{
 };
 use egui_kittest::kittest::Queryable;
 
-mod common;
+use crate::common;
 
 use common::{beamride, json, rough};
 
@@ -158,28 +158,28 @@ fn bad_trips_are_errors_naming_the_field_and_the_range() {
             "not both",
         ),
         ("[trip]\nduration = -1\n", "trip.duration", "1e7"),
-        ("[trip]\nduration = 0.5\n", "trip.duration", "1 s"),
-        ("[trip]\nduration = nan\n", "trip.duration", "1 s"),
+        ("[trip]\nduration = 0.5\n", "trip.duration", "1 to 1e7 s"),
+        ("[trip]\nduration = nan\n", "trip.duration", "1 to 1e7 s"),
         ("[trip]\ndistance = 1e12\n", "trip.distance", "1e8"),
         (
             "[[trip.thresholds]]\nchannel = \"p2.moment\"\nlevel = -5\n",
-            "trip.thresholds[0].level",
+            "trip.thresholds.0.level",
             "> 0",
         ),
         (
             "[[trip.thresholds]]\nchannel = \"\"\nlevel = 5\n",
-            "trip.thresholds[0].channel",
+            "trip.thresholds.0.channel",
             "p2.moment",
         ),
         (
             "[braces.rear]\nstiffness = 1e-308\n",
             "braces.rear.stiffness",
-            "1e0 to 1e14",
+            "1 to 1e14 N/m",
         ),
         (
             "[braces.front]\nstiffness = 1e20\n",
             "braces.front.stiffness",
-            "1e0 to 1e14",
+            "1 to 1e14 N/m",
         ),
     ] {
         let err = Scenario::from_toml(toml).unwrap_err();
@@ -190,7 +190,7 @@ fn bad_trips_are_errors_naming_the_field_and_the_range() {
     let s =
         Scenario::from_toml("[[trip.thresholds]]\nchannel = \"p9.moment\"\nlevel = 5\n").unwrap();
     let err = Model::new(&s).unwrap_err();
-    assert_eq!(field_of(&err), "trip.thresholds[0].channel");
+    assert_eq!(field_of(&err), "trip.thresholds.0.channel");
     assert!(err.to_string().contains("p3.moment"), "{err}");
     // And on the command line.
     let out = beamride(&["rms", "--trip-duration", "0"]);

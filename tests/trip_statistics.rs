@@ -26,7 +26,7 @@
 //! on the spread (likewise) are added to the sampling bounds.
 #![allow(clippy::unwrap_used)]
 
-mod common;
+use crate::common;
 
 use beamride::physics::{
     Model, RoadProfile, Scenario, Simulation, TimeGrid, TripReport, spectral_report,

@@ -27,8 +27,11 @@ fi
 # 5. Build the page and the native CLI the test compares with.
 step "building the page"
 bash web/build.sh
-step "building the native CLI"
-cargo build --bin beamride
+# The binary `cargo test` built for the CLI tests: `cargo build` would build it again with the
+# normal build's features (the test build unifies the dev-dependencies' features in), relinking
+# winit, egui and more. After `cargo test` this is a no-op.
+step "the native CLI (as the tests built it)"
+cargo test --no-run --test cli
 
 # 6. The browser test.
 step "browser end-to-end test"

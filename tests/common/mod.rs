@@ -1,6 +1,6 @@
 //! What the headless UI tests and the CLI tests share.
 // Each test file uses a part of this.
-#![allow(dead_code)]
+#![allow(dead_code, clippy::unwrap_used)]
 
 use std::process::Command;
 
