@@ -157,7 +157,13 @@ fn obstacle_and_playback_controls() {
     h.get_by_role_and_label(Role::Slider, "motion exaggeration [×]")
         .set_value_accesskit(100.0);
     h.run_steps(2);
-    assert!((h.state().state.playback.exaggeration - 100.0).abs() < 1e-9);
+    let set = h.state().state.playback.exaggeration;
+    assert!(set.is_some_and(|e| (e - 100.0).abs() < 1e-9), "{set:?}");
+    // Back to automatic: the factor the scenario's RMS gives (×20 on the paper's road).
+    h.get_by_label("automatic motion exaggeration").click();
+    h.run_steps(2);
+    assert_eq!(h.state().state.playback.exaggeration, None);
+    assert_eq!(h.state().live.motion_scale().auto(), 20.0);
 }
 
 #[test]
@@ -257,7 +263,7 @@ fn typed_values_are_taken_or_refused_with_a_word() {
     let mut h = harness(BeamrideApp::from_fragment("#rate=4&ex=1000"));
     h.run_steps(2);
     let p = &h.state().state.playback;
-    assert_eq!((p.rate, p.exaggeration), (4.0, 1000.0));
+    assert_eq!((p.rate, p.exaggeration), (4.0, Some(1000.0)));
 }
 
 /// The stiffness field reads 1.00e8, not 100000000, and a value typed in that form is read.

@@ -49,13 +49,13 @@ fn whole_scenario_round_trips() {
     });
     s.run.time_step = Some(1e-3);
     state.playback.rate = 0.25;
-    state.playback.exaggeration = 42.0;
+    state.playback.exaggeration = Some(42.0);
     state.separate_braces = true;
     let frag = to_fragment(&state);
     let back = from_fragment(&frag).unwrap();
     assert_eq!(back.scenario, state.scenario, "{frag}");
     assert_eq!(back.playback.rate, 0.25);
-    assert_eq!(back.playback.exaggeration, 42.0);
+    assert_eq!(back.playback.exaggeration, Some(42.0));
     assert!(back.separate_braces);
 }
 

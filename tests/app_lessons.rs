@@ -301,3 +301,113 @@ fn on_a_phone_the_panels_start_hidden_and_open_from_the_top_bar() {
     assert!(wide.query_by_label("Reset to paper").is_some());
     assert!(wide.query_by_label("Controls").is_none());
 }
+
+/// Lessons 6 and 7 (grade D, 20 m/s): the automatic motion exaggeration keeps the truck upright
+/// and in frame. At the fixed ×20 the truck was drawn pitching 20–50°, the beam standing up like
+/// a pole and the wheels leaving the picture; now the beam's drawn chord stays within 15° of
+/// level and every wheel inside the scene over hundreds of frames.
+#[test]
+fn the_rough_road_lessons_keep_the_truck_in_frame() {
+    for title in ["slack", "lifts off"] {
+        let i = LESSONS
+            .iter()
+            .position(|l| l.title.contains(title))
+            .unwrap();
+        let mut app = BeamrideApp::new(State::default());
+        app.open_lesson(i);
+        let mut h = harness_of_size(app, 1280.0, 720.0);
+        let (mut steepest, mut frames) = (0.0f32, 0);
+        for _ in 0..300 {
+            h.run_steps(1);
+            let scene = h.state().scene();
+            let (Some(world), Some(first), Some(last)) = (
+                scene.world_rect(),
+                scene.drawn().beam.first(),
+                scene.drawn().beam.last(),
+            ) else {
+                continue;
+            };
+            let chord = *last - *first;
+            steepest = steepest.max((chord.y / chord.x).abs().atan().to_degrees());
+            for (centre, radius, _) in &scene.drawn().wheels {
+                assert!(
+                    world.expand(*radius).contains(*centre),
+                    "{title}: a wheel at {centre:?} outside the scene {world:?}"
+                );
+            }
+            frames += 1;
+        }
+        assert!(frames > 250, "{title}: the scene was drawn");
+        assert!(
+            steepest < 15.0,
+            "{title}: the beam drawn at up to {steepest:.1}°"
+        );
+        let factor = h.state().live.motion_scale().auto();
+        assert!(factor <= 5.0, "{title}: ×{factor} on grade D");
+    }
+}
+
+/// A lesson starts clean: values pinned before it are not compared against (lesson 3 used to
+/// open at "×0.50" against lesson 2's grade-C pin).
+#[test]
+fn a_lesson_starts_with_nothing_pinned() {
+    let mut h = harness(BeamrideApp::new(State::default()));
+    h.get_by_label("Pin exact values").click();
+    h.run_steps(2);
+    assert!(h.query_by_label("Unpin values").is_some(), "pinned");
+    h.state_mut().open_lesson(1);
+    h.run_steps(2);
+    assert!(
+        h.query_by_label("Unpin values").is_none(),
+        "the lesson unpinned"
+    );
+    h.get_by_label("Pin exact values");
+}
+
+/// The bump lesson drives on a nearly smooth road, so the kick and the ringing are the bump's:
+/// the road's own RMS is under 2 % of the bump's height (grade B's was a sixth of it).
+#[test]
+fn the_bump_lesson_drives_on_a_nearly_smooth_road() {
+    let lesson = LESSONS.iter().find(|l| l.title.contains("bump")).unwrap();
+    let s = from_fragment(lesson.link).unwrap().scenario;
+    let bump = s.road.obstacle.as_ref().unwrap().height;
+    let road = s
+        .road
+        .grade
+        .band_variance(s.road.band_min, s.road.band_max)
+        .sqrt();
+    assert!(
+        road < 0.02 * bump,
+        "road RMS {road} m under a {bump} m bump"
+    );
+}
+
+/// Lesson 8 compares its braces with the paper's: it keeps the bending exaggeration the paper's
+/// defaults draw at, so the beam is seen to bend less. Left automatic, the factor jumped to fit
+/// the smaller bending and the beam looked as bent as before.
+#[test]
+fn the_brace_position_lesson_keeps_the_papers_bending_scale() {
+    let paper = BeamrideApp::new(State::default());
+    let paper_factor = paper.live.beam_samples().auto_bending();
+    let lesson = LESSONS
+        .iter()
+        .position(|l| l.title.contains("bends least"))
+        .unwrap();
+    let mut app = BeamrideApp::new(State::default());
+    app.open_lesson(lesson);
+    let set = app.state.playback.bending_exaggeration;
+    assert_eq!(
+        set,
+        Some(paper_factor),
+        "the lesson draws at the paper's ×{paper_factor}"
+    );
+    // At that scale the drawn bending is several times smaller than the paper's.
+    let (paper_rms, lesson_rms) = (
+        paper.live.beam_samples().elastic_rms,
+        app.live.beam_samples().elastic_rms,
+    );
+    assert!(
+        lesson_rms < paper_rms / 2.0,
+        "{lesson_rms} against {paper_rms}"
+    );
+}

@@ -139,7 +139,8 @@ fn bending_and_viewpoint_travel_in_the_link() {
     // motion's factor) and get the automatic bending.
     assert_eq!(from_fragment("bend=auto").unwrap(), State::default());
     let old = from_fragment("speed=20&ex=42").unwrap();
-    assert_eq!(old.playback.exaggeration, 42.0);
+    assert_eq!(old.playback.exaggeration, Some(42.0));
+    assert_eq!(from_fragment("ex=auto").unwrap(), State::default());
     assert_eq!(old.playback.bending_exaggeration, None);
     assert_eq!(old.playback.viewpoint, Viewpoint::Roadside);
     for bad in ["bend=0", "bend=fast", "bend=1e9", "view=sky"] {

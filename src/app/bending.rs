@@ -8,7 +8,7 @@
 //! Everything here combines the physics' own functionals ([`Structure::beam_deflection`],
 //! [`Structure::bending_moment`]); nothing is modelled anew.
 
-use crate::physics::{Functional, RoadInput, SpectralSolver, Structure};
+use crate::physics::{Functional, RoadInput, Simulation, SpectralSolver, Structure};
 
 /// Samples along the beam per element for the drawn curve and its colours.
 pub const SAMPLES_PER_ELEMENT: usize = 16;
@@ -27,6 +27,11 @@ pub const BENDING_TARGET: f64 = 0.025;
 const MOMENT_SPAN: f64 = 2.0;
 /// Range of the bending exaggeration (automatic or set), ×.
 pub const BENDING_RANGE: (f64, f64) = (1.0, 1e5);
+/// In a run whose contacts separate, the largest elastic deflection seen since the last change
+/// is drawn at most this fraction of the beam length. The landings bend the beam far more than
+/// the linear RMS foresees (on grade D, ×50 from the RMS drew the beam standing at 30°), so
+/// the factor there also yields to what the run has shown.
+pub const BENDING_PEAK: f64 = 0.1;
 
 /// The beam's rigid motion on its braces: the straight line through its deflection at the
 /// front and at the rear brace (a constant if they sit at the same point).
@@ -92,6 +97,16 @@ pub fn nice_at_least(min: f64) -> f64 {
         .unwrap_or(10.0 * decade)
 }
 
+/// The largest "nice" number (1, 2 or 5 times a power of ten) at most `max` (> 0).
+pub fn nice_at_most(max: f64) -> f64 {
+    let decade = 10f64.powf(max.log10().floor());
+    [5.0, 2.0, 1.0]
+        .into_iter()
+        .map(|m| m * decade)
+        .find(|&step| step <= max * (1.0 + 1e-12))
+        .unwrap_or(decade)
+}
+
 /// "Nice" numbers: 1, 2 or 5 times a power of ten, the nearest to `x` on a log scale.
 pub fn nice(x: f64) -> f64 {
     if !(x.is_finite() && x > 0.0) {
@@ -128,6 +143,10 @@ pub struct BeamSamples {
     pub elastic_rms: f64,
     /// Largest exact RMS of the bending moment along the beam, N·m.
     pub moment_rms: f64,
+    /// The elastic deflection at the RMS positions, observed in runs whose contacts separate.
+    elastic: Vec<Functional>,
+    /// Largest elastic deflection seen since [`BeamSamples::clear_peak`] in such a run, m.
+    peak_elastic: f64,
 }
 
 impl BeamSamples {
@@ -137,14 +156,33 @@ impl BeamSamples {
         let n = (SAMPLES_PER_ELEMENT * beam.elements).max(MIN_SAMPLES);
         let xs: Vec<f64> = (0..=n).map(|i| beam.length * i as f64 / n as f64).collect();
         let moment = xs.iter().map(|&x| structure.bending_moment(x)).collect();
+        let line = RigidLine::of(structure);
+        let elastic = rms_positions(beam.length)
+            .map(|x| elastic_deflection(structure, &line, x))
+            .collect();
         Self {
             xs,
             moment,
-            line: RigidLine::of(structure),
+            line,
             length: beam.length,
             elastic_rms: 0.0,
             moment_rms: 0.0,
+            elastic,
+            peak_elastic: 0.0,
         }
+    }
+
+    /// Takes the elastic deflection of `sim` now into the largest seen (a run whose contacts
+    /// separate calls it each frame).
+    pub fn observe(&mut self, sim: &Simulation) {
+        for f in &self.elastic {
+            self.peak_elastic = self.peak_elastic.max(sim.observe(f).abs());
+        }
+    }
+
+    /// Forgets the largest elastic deflection seen (a change or a restart).
+    pub fn clear_peak(&mut self) {
+        self.peak_elastic = 0.0;
     }
 
     /// Computes the exact RMS of the elastic deflection and of the moment along the beam for
@@ -155,13 +193,8 @@ impl BeamSamples {
         solver: &SpectralSolver,
         input: &RoadInput,
     ) {
-        let at: Vec<f64> = (0..RMS_POSITIONS)
-            .map(|i| self.length * i as f64 / (RMS_POSITIONS - 1) as f64)
-            .collect();
-        let mut functionals: Vec<Functional> = at
-            .iter()
-            .map(|&x| elastic_deflection(structure, &self.line, x))
-            .collect();
+        let at: Vec<f64> = rms_positions(self.length).collect();
+        let mut functionals = self.elastic.clone();
         functionals.extend(at.iter().map(|&x| structure.bending_moment(x)));
         let result = solver.variances(input, &functionals, RMS_TOLERANCE);
         let largest = |v: &[f64]| {
@@ -179,13 +212,18 @@ impl BeamSamples {
     }
 
     /// The automatic bending exaggeration: the largest elastic RMS drawn as [`BENDING_TARGET`]
-    /// of the beam length, rounded to a [`nice`] number within [`BENDING_RANGE`].
+    /// of the beam length, rounded to a [`nice`] number within [`BENDING_RANGE`]; after a
+    /// separating run has shown a larger deflection, at most [`BENDING_PEAK`] of it.
     pub fn auto_bending(&self) -> f64 {
         let (lo, hi) = BENDING_RANGE;
         if self.elastic_rms <= 0.0 {
             return lo;
         }
-        nice(BENDING_TARGET * self.length / self.elastic_rms).clamp(lo, hi)
+        let mut factor = nice(BENDING_TARGET * self.length / self.elastic_rms);
+        if self.peak_elastic > 0.0 {
+            factor = factor.min(nice_at_most(BENDING_PEAK * self.length / self.peak_elastic));
+        }
+        factor.clamp(lo, hi)
     }
 
     /// Half the span of the moment's colour scale, N·m: [`MOMENT_SPAN`] RMS of the largest
@@ -197,6 +235,11 @@ impl BeamSamples {
         }
         nice_at_least(m)
     }
+}
+
+/// The positions of the exact RMS along a beam of `length` m.
+fn rms_positions(length: f64) -> impl Iterator<Item = f64> {
+    (0..RMS_POSITIONS).map(move |i| length * i as f64 / (RMS_POSITIONS - 1) as f64)
 }
 
 #[cfg(test)]
@@ -219,6 +262,20 @@ mod tests {
         for (min, step) in cases {
             let got = nice_at_least(min);
             assert!((got / step - 1.0).abs() < 1e-12, "{min}: {got}, not {step}");
+        }
+    }
+
+    #[test]
+    fn nice_at_most_rounds_down_to_one_two_five() {
+        for (x, nice) in [
+            (1.0, 1.0),
+            (1.9, 1.0),
+            (2.0, 2.0),
+            (4.99, 2.0),
+            (5.0, 5.0),
+            (23.0, 20.0),
+        ] {
+            assert_eq!(nice_at_most(x), nice, "{x}");
         }
     }
 

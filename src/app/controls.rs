@@ -139,17 +139,38 @@ fn playback_ui(
         RATE_LIMITS.1,
     ))
     .on_hover_text("Simulated seconds per second: below 1 is slow motion");
-    ui.add(typing.clamped(
-        Slider::new(&mut p.exaggeration, MOTION_RANGE.0..=MOTION_RANGE.1).logarithmic(true),
-        "motion exaggeration [×]",
-        MOTION_LIMITS.0,
-        MOTION_LIMITS.1,
-    ))
-    .on_hover_text(
-        "Factor on the drawn rigid motion: the road, the body and axles, the braces and the \
-         beam's motion as a rigid bar on its braces. Sizes are to scale; a bar under the scene \
-         shows what a length of motion looks like",
-    );
+    let auto_motion = live.motion_scale().auto();
+    let mut motion = p.exaggeration.unwrap_or(auto_motion);
+    if ui
+        .add(typing.clamped(
+            Slider::new(&mut motion, MOTION_RANGE.0..=MOTION_RANGE.1).logarithmic(true),
+            "motion exaggeration [×]",
+            MOTION_LIMITS.0,
+            MOTION_LIMITS.1,
+        ))
+        .on_hover_text(
+            "Factor on the drawn rigid motion: the road, the body and axles, the braces and the \
+             beam's motion as a rigid bar on its braces. Sizes are to scale; a bar under the \
+             scene shows what a length of motion looks like",
+        )
+        .changed()
+    {
+        p.exaggeration = Some(motion);
+    }
+    let mut automatic_motion = p.exaggeration.is_none();
+    if ui
+        .checkbox(&mut automatic_motion, "automatic motion exaggeration")
+        .on_hover_text(format!(
+            "Keep the drawn truck's pitch within {:.0}° RMS and its motion within {:.1} m RMS \
+             (from the exact stationary response): ×20 on the paper's road, less on rough ones \
+             (now ×{auto_motion:.0})",
+            super::motion_scale::PITCH_LIMIT.to_degrees(),
+            super::motion_scale::VERTICAL_LIMIT
+        ))
+        .changed()
+    {
+        p.exaggeration = (!automatic_motion).then_some(auto_motion);
+    }
     let auto = live.beam_samples().auto_bending();
     let mut bending = p.bending_exaggeration.unwrap_or(auto);
     if ui

@@ -211,8 +211,8 @@ pub fn to_fragment(state: &State) -> String {
     if p.rate != d.rate {
         parts.push(format!("{RATE}={}", number(p.rate)));
     }
-    if p.exaggeration != d.exaggeration {
-        parts.push(format!("{EXAGGERATION}={}", number(p.exaggeration)));
+    if let Some(e) = p.exaggeration {
+        parts.push(format!("{EXAGGERATION}={}", number(e)));
     }
     if let Some(b) = p.bending_exaggeration {
         parts.push(format!("{BENDING}={}", number(b)));
@@ -498,9 +498,10 @@ fn read_entry(
             let (lo, hi) = RATE_LIMITS;
             state.playback.rate = playback_value(key, &text, lo, hi)?;
         }
+        EXAGGERATION if text == AUTO => state.playback.exaggeration = None,
         EXAGGERATION => {
             let (lo, hi) = MOTION_LIMITS;
-            state.playback.exaggeration = playback_value(key, &text, lo, hi)?;
+            state.playback.exaggeration = Some(playback_value(key, &text, lo, hi)?);
         }
         BENDING if text == AUTO => state.playback.bending_exaggeration = None,
         BENDING => {

@@ -51,11 +51,13 @@ pub const LESSONS: [Lesson; 8] = [
     },
     Lesson {
         title: "A bump's transient",
-        text: "A 5 cm bump, half a metre long, lies 60 m down the road. Watch the time plot as \
-               the front and then the rear wheel hit it: a sharp kick, then the body's pitch and \
-               bounce ringing down over a few seconds as the dampers take the energy out. Use \
-               slow motion to follow the beam bending on its braces.",
-        link: "road.obstacle.height=0.05&road.obstacle.length=0.5&road.obstacle.position=60&tab=time",
+        text: "A 5 cm bump, half a metre long, lies 60 m down a nearly smooth road (grade A \
+               with only its wavelengths under 2 m, a fraction of a millimetre high). Watch the \
+               time plot as the front and then the rear wheel hit it: a sharp kick, then the \
+               body's pitch and bounce ringing down over a few seconds as the dampers take the \
+               energy out. Use slow motion to follow the beam bending on its braces.",
+        link: "grade=A&road.band_min=0.5&road.obstacle.height=0.05&road.obstacle.length=0.5&\
+               road.obstacle.position=60&tab=time",
     },
     Lesson {
         title: "Brace slack on a rough road",
@@ -79,8 +81,8 @@ pub const LESSONS: [Lesson; 8] = [
                1.9 m of 8.66 m). Seen riding with the truck, the beam now hardly bends: the \
                bending relative to the truck bed and the bending moments drop several times \
                against the paper's brace positions, and the two braces carry the weight about \
-               equally.",
-        link: "braces.front.beam_position=6.75&braces.rear.beam_position=1.9&view=truck",
+               equally. The bending is drawn at the paper's scale (×200) so the two compare.",
+        link: "braces.front.beam_position=6.75&braces.rear.beam_position=1.9&view=truck&bend=200",
     },
 ];
 

@@ -15,6 +15,7 @@
 //! and the history is a preallocated ring buffer.
 
 use super::bending::BeamSamples;
+use super::motion_scale::MotionScale;
 use crate::physics::{
     Channel, Contact, ContactLayout, Location, Model, Modes, Quantity, Report, RoadProfile,
     RoadSample, RunningStats, Scenario, ScenarioError, Simulation, SpectralSolver,
@@ -208,6 +209,8 @@ pub struct Live {
     psd: PsdCurves,
     /// The beam sampled for the scene: moment functionals and the exact RMS along it.
     beam: BeamSamples,
+    /// The exact RMS of the rigid motion, and the automatic motion exaggeration they give.
+    motion: MotionScale,
     /// The road realisation.
     road: RoadProfile,
     /// The running simulation.
@@ -286,6 +289,7 @@ impl Live {
         let psd = psd_curves(&model, &solver);
         let mut beam = BeamSamples::new(&model.structure);
         beam.update_rms(&model.structure, &solver, &model.input);
+        let motion = MotionScale::of(&model.structure, &solver, &model.input, scenario);
         let channels = model.channels();
         let point_displacement = point_displacements(&channels, model.points.len());
         let history = History::new(model.structure.axle_count(), point_displacement.len());
@@ -302,6 +306,7 @@ impl Live {
             damped,
             psd,
             beam,
+            motion,
             road,
             sim,
             dt,
@@ -363,6 +368,7 @@ impl Live {
             BeamSamples::new(&model.structure)
         };
         beam.update_rms(&model.structure, solver, &model.input);
+        let motion = MotionScale::of(&model.structure, solver, &model.input, scenario);
 
         // Nothing failed: commit.
         if let Some(solver) = new_solver {
@@ -409,6 +415,7 @@ impl Live {
         self.report = report;
         self.psd = psd;
         self.beam = beam;
+        self.motion = motion;
         self.model = model;
         self.scenario = scenario.clone();
         self.revision += 1;
@@ -425,6 +432,8 @@ impl Live {
         self.values.resize(n, 0.0);
         self.stats_since = self.sim.time();
         self.sim.reset_separation();
+        self.beam.clear_peak();
+        self.motion.clear_peak();
     }
 
     /// Puts the truck back at the start of the road, at rest.
@@ -455,6 +464,14 @@ impl Live {
         };
         for _ in 0..steps {
             self.step();
+        }
+        if steps > 0 && self.sim.is_unilateral() {
+            // What the run has shown scales the picture: landings bend the beam and gaps open
+            // further than the linear RMS foresees.
+            self.beam.observe(&self.sim);
+            for i in 0..self.sim.contacts().len() {
+                self.motion.observe_gap(self.sim.contact_gap(i));
+            }
         }
         self.last_steps = steps;
         steps
@@ -528,6 +545,11 @@ impl Live {
     /// Response PSD of the deflection at each point.
     pub fn psd(&self) -> &PsdCurves {
         &self.psd
+    }
+
+    /// The exact RMS of the rigid motion and the automatic motion exaggeration.
+    pub fn motion_scale(&self) -> &MotionScale {
+        &self.motion
     }
 
     /// The beam sampled for the scene: its moment functionals (built once per structure) and

@@ -35,6 +35,7 @@ pub mod layout;
 pub mod lessons;
 pub mod live;
 pub mod modes_view;
+pub mod motion_scale;
 pub mod pin;
 pub mod plot_size;
 pub mod presentation;
@@ -336,6 +337,11 @@ impl BeamrideApp {
         self.open_fragment(lesson.link);
         if self.message.is_some() {
             return;
+        }
+        // A lesson starts clean: nothing pinned in an earlier one is compared against.
+        self.readouts.unpin();
+        for view in &mut self.views {
+            view.unpin();
         }
         self.sync();
         if let Err(e) = self.live.restart() {

@@ -41,6 +41,16 @@ pub struct Readouts {
 }
 
 impl Readouts {
+    /// Drops the pinned values.
+    pub fn unpin(&mut self) {
+        self.pinned = None;
+    }
+
+    /// Whether values are pinned.
+    pub fn is_pinned(&self) -> bool {
+        self.pinned.is_some()
+    }
+
     /// Shows the readouts of `live`.
     pub fn ui(&mut self, ui: &mut Ui, live: &Live) {
         let report = live.report();

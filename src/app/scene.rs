@@ -221,6 +221,13 @@ fn trim(x: f64) -> String {
     s.trim_end_matches('0').trim_end_matches('.').to_owned()
 }
 
+/// The motion exaggeration in use: the playback's, else the automatic one.
+pub fn motion_factor(live: &Live, playback: &Playback) -> f64 {
+    playback
+        .exaggeration
+        .unwrap_or_else(|| live.motion_scale().auto())
+}
+
 /// The bending exaggeration in use: the playback's, else the automatic one.
 pub fn bending_factor(live: &Live, playback: &Playback) -> f64 {
     playback
@@ -264,12 +271,9 @@ fn legends(
 ) -> Vec<Legend> {
     let text = |t: String| Part::Text(painter.layout_no_wrap(t, FontId::proportional(12.0), ink));
     let bending = bending_factor(live, playback);
-    let auto = if playback.bending_exaggeration.is_none() {
-        ", auto"
-    } else {
-        ""
-    };
-    let (rigid_m, rigid_px) = bar_length(playback.exaggeration, px_per_m);
+    let motion = motion_factor(live, playback);
+    let auto = |set: Option<f64>| if set.is_none() { ", auto" } else { "" };
+    let (rigid_m, rigid_px) = bar_length(motion, px_per_m);
     let (bending_m, bending_px) = bar_length(bending, px_per_m);
     let knm = trim(1e-3 * live.beam_samples().moment_scale());
     vec![
@@ -277,17 +281,19 @@ fn legends(
         Legend(vec![
             Part::VBar(rigid_px),
             text(format!(
-                "{} of motion ({})",
+                "{} of motion ({}{})",
                 length_text(rigid_m),
-                factor_text(playback.exaggeration)
+                factor_text(motion),
+                auto(playback.exaggeration)
             )),
         ]),
         Legend(vec![
             Part::VBar(bending_px),
             text(format!(
-                "{} of bending ({}{auto})",
+                "{} of bending ({}{})",
                 length_text(bending_m),
-                factor_text(bending)
+                factor_text(bending),
+                auto(playback.bending_exaggeration)
             )),
         ]),
         Legend(vec![
@@ -447,7 +453,7 @@ impl Scene {
     ) -> Vec<String> {
         let rect = painter.clip_rect();
         let world_from_screen = screen_from_world.inverse();
-        let ex = playback.exaggeration;
+        let ex = motion_factor(live, playback);
         let sim = live.sim();
         let model = live.model();
         let reference = Reference::of(model, sim.displacement(), playback.viewpoint);

@@ -18,8 +18,9 @@ pub struct Playback {
     /// Simulated seconds per wall-clock second (slow motion below 1).
     pub rate: f64,
     /// Factor on the drawn rigid motion: the road, the body and axles, the braces and the
-    /// beam's rigid motion on the braces.
-    pub exaggeration: f64,
+    /// beam's rigid motion on the braces; `None`: automatic, so that the truck keeps within a
+    /// few degrees of pitch and in frame ([`super::motion_scale`]).
+    pub exaggeration: Option<f64>,
     /// Factor on the drawn elastic deflection of the beam about its rigid motion on the
     /// braces; `None`: automatic, so that the largest bending shows at a few per cent of the
     /// beam's length ([`super::bending::BeamSamples::auto_bending`]).
@@ -34,7 +35,7 @@ impl Default for Playback {
         Self {
             playing: true,
             rate: 1.0,
-            exaggeration: 20.0,
+            exaggeration: None,
             bending_exaggeration: None,
             viewpoint: Viewpoint::default(),
         }

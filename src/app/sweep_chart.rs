@@ -164,6 +164,10 @@ impl View for SweepChart {
         self.sweep.advance(live, work);
     }
 
+    fn unpin(&mut self) {
+        self.pinned = None;
+    }
+
     fn sweep(&self) -> Option<&StudySweep> {
         Some(&self.sweep)
     }

@@ -37,4 +37,7 @@ pub trait View {
     fn animating(&self) -> bool {
         false
     }
+
+    /// Drops what the view keeps for comparison (pinned curves), as a lesson starts clean.
+    fn unpin(&mut self) {}
 }
