@@ -173,7 +173,7 @@ fn no_text_overlaps_with_the_brace_slack_warning() {
         h.run_steps(1);
         let texts = painted_texts(&h.output().shapes);
         assert!(
-            texts.iter().any(|t| t.text.starts_with("WARNING")),
+            texts.iter().any(|t| t.text.starts_with("Warning")),
             "no warning shows"
         );
     };
@@ -365,5 +365,51 @@ fn on_a_phone_the_top_bar_opens_one_window_at_a_time() {
         let app = harness.state();
         assert!(app.show_readouts, "{w}: the readouts open");
         assert_eq!(app.show_controls, both, "{w}: the controls stay open");
+    }
+}
+
+/// The scene's warning after braces went slack, at the projector's 1024 × 576, in plain words:
+/// how many times and for what share of the time, not steps, with no zero counts, wrapped
+/// rather than cut; in a run whose contacts separate it says the beam lifted off instead of
+/// that a brace went slack.
+#[test]
+fn the_slack_warning_counts_times_in_plain_words() {
+    for (fragment, says, never) in [
+        (SLACK, "went slack", "lifted off"),
+        (
+            "speed=20&grade=D&k=3e7&contact=point&run.nonlinear=true",
+            "lifted off",
+            "went slack",
+        ),
+    ] {
+        let mut h = harness_of_size(BeamrideApp::from_fragment(fragment), 1024.0, 576.0);
+        let mut summary = None;
+        for _ in 0..900 {
+            h.run_steps(1);
+            let texts = painted_texts(&h.output().shapes);
+            if let Some(t) = texts.iter().find(|t| t.text.contains("in the last")) {
+                summary = Some(t.clone());
+                break;
+            }
+        }
+        let Some(t) = summary else {
+            panic!("{fragment}: no summary of the separations showed");
+        };
+        let text = &t.text;
+        assert!(text.starts_with("Warning: in the last"), "{text}");
+        assert!(text.contains(says) && !text.contains(never), "{text}");
+        assert!(text.contains("of the time)"), "{text}");
+        for word in ["steps", " 0 times", "(0 %", "/"] {
+            assert!(!text.contains(word), "{fragment}: {word:?} in {text}");
+        }
+        assert!(!t.elided, "{fragment}: cut short: {text}");
+        let counts = h
+            .state()
+            .live
+            .sim()
+            .separation()
+            .brace_slack_episodes
+            .clone();
+        assert!(counts.iter().any(|&n| n > 0), "{counts:?}");
     }
 }

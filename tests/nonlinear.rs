@@ -178,6 +178,9 @@ fn a_separation_counts_once_a_step() {
         let open = events[layout.index(Contact::Brace(b))].open_steps;
         assert_eq!(sep.brace_tension_steps[b], open, "brace {b}");
         assert!(open <= steps);
+        // Each time it went slack is a lift-off of the beam from it.
+        let lift_offs = events[layout.index(Contact::Brace(b))].lift_offs;
+        assert_eq!(sep.brace_slack_episodes[b], lift_offs, "brace {b}");
     }
     assert!(
         sep.brace_tension_steps.iter().any(|&n| n > steps / 100),
@@ -196,6 +199,50 @@ fn a_separation_counts_once_a_step() {
     }
     for f in &separation.tyre_loss_fraction {
         assert!((0.0..=1.0).contains(f), "{f}");
+    }
+}
+
+/// In the linear model a brace goes slack once each time its total force turns tensile, however
+/// many steps it stays so: the run's count equals the number of runs of tensile steps recounted
+/// from its forces, and is far below the count of steps.
+#[test]
+fn a_brace_goes_slack_once_each_time_its_force_turns_tensile() {
+    let mut s = rough();
+    s.run.duration = 10.0;
+    let model = Model::new(&s).unwrap();
+    let road = RoadProfile::for_run(&s);
+    let grid = TimeGrid::of(&s);
+    let mut sim = Simulation::new(
+        &model.structure,
+        &model.input,
+        grid.dt,
+        &road,
+        grid.start_position(s.run.speed),
+    )
+    .unwrap();
+    sim.reset_separation();
+    let braces = sim.contacts().braces;
+    let (mut runs, mut was) = (vec![0u64; braces], vec![false; braces]);
+    for _ in 0..grid.warm_steps + grid.steps {
+        sim.step(&road);
+        let totals = sim.static_brace_loads().iter().zip(sim.brace_forces());
+        for (b, (load, force)) in totals.enumerate() {
+            let slack = load + force < 0.0;
+            runs[b] += u64::from(slack && !was[b]);
+            was[b] = slack;
+        }
+    }
+    let sep = sim.separation();
+    assert_eq!(sep.brace_slack_episodes, runs);
+    assert!(
+        runs.iter().any(|&n| n > 3),
+        "grade D slackens a brace: {runs:?}"
+    );
+    for (&times, &steps) in runs.iter().zip(&sep.brace_tension_steps) {
+        assert!(
+            times <= steps && (times == 0 || times < steps),
+            "{times} of {steps}"
+        );
     }
 }
 

@@ -41,13 +41,7 @@ pub fn point_colour(i: usize) -> Color32 {
 /// How the text names axle (or brace) `i` of `count`, front first: `front`, `rear`, and
 /// `axle 2` … between them.
 pub fn axle_name(i: usize, count: usize) -> String {
-    if i == 0 {
-        "front".to_owned()
-    } else if i + 1 == count {
-        "rear".to_owned()
-    } else {
-        format!("axle {}", i + 1)
-    }
+    crate::physics::place_name(i, count)
 }
 
 /// Where the beam's left end sits ahead of the body's centre of mass, m: the braces' beam points

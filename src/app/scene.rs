@@ -4,8 +4,8 @@
 //! or riding with the truck.
 //!
 //! The scene is three bands, so that no text is drawn over another: a header with the status
-//! line and the warnings (one line each, cut short with "…" when narrow; the whole warning on
-//! hover), the world (clipped to its band), and a footer of legends laid out left to right,
+//! line (cut short with "…" when narrow) and the warnings (wrapped to a few rows; the whole
+//! warning on hover), the world (clipped to its band), and a footer of legends laid out left to right,
 //! wrapping to further rows when narrow.
 
 use std::sync::Arc;
@@ -17,13 +17,20 @@ use super::bending::nice;
 use super::draw::{self, Drawn, Look, MomentColours, Pose, Reference, Viewpoint, WORLD};
 use super::live::Live;
 use super::state::Playback;
+use crate::physics::separation_summary;
 
 /// Road samples across the window.
 const ROAD_SAMPLES: usize = 400;
 /// Spacing of the distance marks on the road, m.
 const MARK_SPACING: f64 = 5.0;
-/// Height of the header band: the status line and the warning line, points.
-const HEADER: f32 = 44.0;
+/// Top of the warnings in the header, points.
+const WARNING_TOP: f32 = 24.0;
+/// Height of a row of warning text, points.
+const WARNING_ROW: f32 = 17.0;
+/// Most rows of warning text (the rest is on hover).
+const MAX_WARNING_ROWS: usize = 3;
+/// Height of the header band with one row of warnings (the status line above it), points.
+const HEADER: f32 = WARNING_TOP + WARNING_ROW + 3.0;
 /// Height of one row of the footer's legends, points.
 const FOOTER_ROW: f32 = 26.0;
 /// Rows of legends the scene's height is planned for ([`Scene::height_for`]).
@@ -54,6 +61,10 @@ pub struct Scene {
     drawn: Drawn,
     /// The world band of the last frame.
     world: Option<Rect>,
+    /// The rows of warnings the header holds, and the [`Live::revision`] they are for: they
+    /// grow to the longest warning since the last change and stay, so the world's scale does
+    /// not jump as warnings come and go.
+    warning_rows: (u64, usize),
     /// Simulated seconds per wall-clock second of the last second or so (set by the app),
     /// so the status line says when slow frames hold the animation below the asked rate.
     pub achieved_rate: Option<f64>,
@@ -311,33 +322,29 @@ fn legends(
     ]
 }
 
-/// The warnings of this moment: a tyre off the road, a brace in tension, else what happened
-/// since the last change.
+/// The warnings of this moment: a tyre off the road, a brace slack (the beam lifted off it, in
+/// a run whose contacts separate), else what happened since the last change.
 fn warnings(live: &Live, tyre_off: &[bool], brace_slack: &[bool]) -> Vec<String> {
+    let separating = live.sim().is_unilateral();
     let mut warnings = Vec::new();
     for (i, _) in tyre_off.iter().enumerate().filter(|(_, off)| **off) {
-        let name = draw::axle_name(i, tyre_off.len());
-        warnings.push(format!("{name} tyre has left the road"));
+        let place = draw::axle_name(i, tyre_off.len());
+        warnings.push(format!("the {place} tyre is off the road"));
     }
     for (i, _) in brace_slack.iter().enumerate().filter(|(_, slack)| **slack) {
-        let name = draw::axle_name(i, brace_slack.len());
-        warnings.push(format!("{name} brace is slack (in tension)"));
+        let place = draw::axle_name(i, brace_slack.len());
+        warnings.push(if separating {
+            format!("the beam has lifted off the {place} brace")
+        } else {
+            format!("the {place} brace is slack: it would have to pull the beam down")
+        });
     }
-    let sep = live.sim().separation();
-    if warnings.is_empty() && sep.any() {
-        let steps = |counts: &[u64]| {
-            counts
-                .iter()
-                .map(u64::to_string)
-                .collect::<Vec<_>>()
-                .join(" / ")
-        };
-        warnings.push(format!(
-            "since the last change: tyre off the road {} steps, brace slack {} steps (front to \
-             rear); the linear model assumes they hold",
-            steps(&sep.tyre_loss_steps),
-            steps(&sep.brace_tension_steps)
-        ));
+    if warnings.is_empty() {
+        let sep = live.sim().separation();
+        let summary = separation_summary(sep, live.running_seconds(), live.dt(), separating);
+        if let Some(summary) = summary {
+            warnings.push(summary);
+        }
     }
     warnings
 }
@@ -375,13 +382,34 @@ impl Scene {
         let ink = Color32::from_gray(30);
         let width = rect.width() - 2.0 * MARGIN;
 
+        // The header: the status line, then the warnings wrapped to at most
+        // [`MAX_WARNING_ROWS`] rows (the whole text on hover).
+        let warnings = warnings(live, &live.tyre_off_road(), &live.brace_slack());
+        let warning = (!warnings.is_empty()).then(|| {
+            let text = warnings.join("; ");
+            let mut job = egui::text::LayoutJob::simple(
+                format!("Warning: {text}"),
+                FontId::proportional(13.0),
+                draw::TENSION,
+                width.max(10.0),
+            );
+            job.wrap.max_rows = MAX_WARNING_ROWS;
+            (painter.layout_job(job), text)
+        });
+        let rows = warning.as_ref().map_or(1, |(g, _)| g.rows.len());
+        if self.warning_rows.0 != live.revision() {
+            self.warning_rows = (live.revision(), 1);
+        }
+        self.warning_rows.1 = self.warning_rows.1.max(rows).min(MAX_WARNING_ROWS);
+        let header = HEADER + WARNING_ROW * (self.warning_rows.1 - 1) as f32;
+
         // The footer's rows decide the world's band, whose scale decides the scale bars: lay
         // out for one row, then again for as many as that needed.
         let world_band = |rows: usize| {
             let footer = FOOTER_ROW * rows as f32 + 4.0;
-            let bottom = (rect.bottom() - footer).max(rect.top() + HEADER + 1.0);
+            let bottom = (rect.bottom() - footer).max(rect.top() + header + 1.0);
             Rect::from_min_max(
-                pos2(rect.left(), rect.top() + HEADER),
+                pos2(rect.left(), rect.top() + header),
                 pos2(rect.right(), bottom),
             )
         };
@@ -398,7 +426,7 @@ impl Scene {
         self.world = Some(world_rect);
         let world_painter = painter.with_clip_rect(world_rect.intersect(painter.clip_rect()));
         let screen_from_world = draw::screen_from_world(world_rect);
-        let warnings = self.world_ui(&world_painter, &screen_from_world, live, playback);
+        self.world_ui(&world_painter, &screen_from_world, live, playback);
 
         // The footer: its legends row by row.
         let footer_rect = Rect::from_min_max(pos2(rect.left(), world_rect.bottom()), rect.max);
@@ -419,7 +447,6 @@ impl Scene {
             }
         }
 
-        // The header: the status line and the warnings, one line each.
         let status = one_line(
             &painter,
             status_text(live, playback, self.achieved_rate),
@@ -428,29 +455,31 @@ impl Scene {
             width,
         );
         painter.galley(rect.left_top() + vec2(MARGIN, 5.0), status, ink);
-        if !warnings.is_empty() {
-            let text = warnings.join("; ");
-            let line = one_line(
-                &painter,
-                format!("WARNING: {text}"),
-                FontId::proportional(13.0),
+        if let Some((galley, text)) = warning {
+            painter.galley(
+                rect.left_top() + vec2(MARGIN, WARNING_TOP),
+                galley,
                 draw::TENSION,
-                width,
             );
-            painter.galley(rect.left_top() + vec2(MARGIN, 24.0), line, draw::TENSION);
-            response.on_hover_text(format!("Warning: {text}"));
+            let follow = if live.sim().is_unilateral() {
+                ""
+            } else {
+                ". The linear model holds the tyres and braces on; tick \"tyres and braces may \
+                 separate\" to follow them"
+            };
+            response.on_hover_text(format!("Warning: {text}{follow}"));
         }
     }
 
     /// Draws the road, the vehicle and the beam into the world band (`painter` is clipped to
-    /// it); returns the warnings of this moment.
+    /// it).
     fn world_ui(
         &mut self,
         painter: &Painter,
         screen_from_world: &RectTransform,
         live: &Live,
         playback: &Playback,
-    ) -> Vec<String> {
+    ) {
         let rect = painter.clip_rect();
         let world_from_screen = screen_from_world.inverse();
         let ex = motion_factor(live, playback);
@@ -568,9 +597,7 @@ impl Scene {
             labels.push(label);
         }
         labels.paint(painter, rect);
-        let warnings = warnings(live, &pose.tyre_off, &pose.brace_slack);
         self.drawn = drawn;
-        warnings
     }
 }
 

@@ -8,7 +8,8 @@
 use egui::{Color32, RichText, Ui};
 
 use crate::physics::{
-    HOUR, SIGN_CHANGES_PER_HOUR, TripChannel, largest_expected_moment, largest_expected_stress,
+    HOUR, Location, SIGN_CHANGES_PER_HOUR, TripChannel, largest_expected_moment,
+    largest_expected_stress,
 };
 
 use super::live::Live;
@@ -36,6 +37,26 @@ fn peak_text(c: &TripChannel) -> String {
 /// A rate per hour to three significant digits.
 fn per_hour_text(rate_per_hour: f64) -> String {
     crate::physics::three_digits(rate_per_hour)
+}
+
+/// Where a channel's section lies, for people: `3.58 m, the section of largest static moment`,
+/// or the beam point `#1 (8.66 m)`.
+fn where_text(live: &Live, id: &str) -> String {
+    let report = live.report();
+    let Some(channel) = report.by_id(id) else {
+        return id.to_owned();
+    };
+    match channel.location {
+        Location::CriticalSection => format!(
+            "{:.2} m, the section of largest static moment",
+            report.critical_section
+        ),
+        Location::Point(i) => report
+            .points
+            .get(i)
+            .map_or_else(|| id.to_owned(), |p| format!("{} ({:.2} m)", p.name, p.x)),
+        _ => channel.label.clone(),
+    }
 }
 
 impl TripReadout {
@@ -82,7 +103,7 @@ impl TripReadout {
             let text = RichText::new(format!(
                 "expected peak tensile stress: {:.3} MPa at {}{}",
                 total * 1e-6,
-                c.id,
+                where_text(live, &c.id),
                 limit.map_or(String::new(), |f| format!(" (limit {:.2} MPa)", f * 1e-6))
             ));
             ui.label(if limit.is_some_and(|f| total > f) {
@@ -174,11 +195,7 @@ impl TripReadout {
             }
         }
         for w in &report.warnings {
-            ui.label(
-                RichText::new(format!("warning: {}", w.message))
-                    .color(WARNING_RED)
-                    .small(),
-            );
+            ui.label(RichText::new(format!("warning: {}", w.message)).color(WARNING_RED));
         }
     }
 }

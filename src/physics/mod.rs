@@ -35,7 +35,7 @@ pub use input::contact::{Footprint, footprint, footprint_filter, structure_footp
 pub use input::excitation::RoadInput;
 pub use input::road::{Harmonic, RoadProfile, RoadSample, RoadSummary};
 pub use model::beam::{Beam, ShapeFunctions};
-pub use model::contacts::{Contact, ContactLayout};
+pub use model::contacts::{Contact, ContactLayout, place_name};
 pub use model::dofs::{Dofs, Functional, LinearForm, Weighting};
 pub use model::rayleigh::{Rayleigh, beam_on_fixed_braces};
 pub use model::statics::Statics;
@@ -57,8 +57,8 @@ pub use output::trip::{
     poisson_exceedance, trip_channel, trip_report, zero_upcrossing_rate,
 };
 pub use output::warnings::{
-    RMS_OVER_STATIC, SETTLING_DECAYS, SIGN_CHANGES_PER_HOUR, Warning, WarningKind, load_warnings,
-    run_warnings, settling_time, slowest_decay, three_digits,
+    RMS_OVER_STATIC, SETTLING_DECAYS, SIGN_CHANGES_PER_HOUR, Warning, WarningKind, count_text,
+    load_warnings, run_warnings, separation_summary, settling_time, slowest_decay, three_digits,
 };
 pub use road_class::{REFERENCE_FREQUENCY, RoadClass};
 pub use scenario::{

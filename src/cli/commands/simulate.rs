@@ -10,7 +10,7 @@ use crate::cli::args::ScenarioArgs;
 use crate::cli::output;
 use crate::physics::{
     Location, Model, Quantity, RoadProfile, Scenario, ShapeFunctions, Simulation, SpectralSolver,
-    TimeGrid, run_warnings, slowest_decay, spectral_report_with,
+    TimeGrid, run_warnings, separation_summary, slowest_decay, spectral_report_with,
 };
 
 /// `beamride simulate`.
@@ -120,13 +120,14 @@ pub fn run(a: &SimulateArgs) -> anyhow::Result<()> {
         w.write_record(&row)?;
     }
     w.flush()?;
-    let sep = sim.separation();
-    if sep.any() {
-        eprintln!(
-            "warning: tyre off the road in {:?} steps, brace in tension in {:?} steps (front \
-             first); the linear model assumes they hold",
-            sep.tyre_loss_steps, sep.brace_tension_steps
-        );
+    let seconds = grid.steps as f64 * grid.dt;
+    if let Some(summary) = separation_summary(sim.separation(), seconds, grid.dt, s.run.nonlinear) {
+        let follow = if s.run.nonlinear {
+            ""
+        } else {
+            "; the linear model holds them on (--nonlinear lets them go)"
+        };
+        eprintln!("warning: {summary}{follow}");
     }
     peaks.print(&s);
     // The trip section's key lines and every warning (the run's own and the stationary ones).

@@ -19,6 +19,18 @@ pub enum Contact {
     Strap(usize),
 }
 
+/// Where the `i`-th of `count` tyres or braces (front first) sits, for people: `front`,
+/// `rear`, or `axle 2` between them.
+pub fn place_name(i: usize, count: usize) -> String {
+    if i == 0 {
+        "front".to_owned()
+    } else if i + 1 == count {
+        "rear".to_owned()
+    } else {
+        format!("axle {}", i + 1)
+    }
+}
+
 impl Contact {
     /// Its name for people, numbered from 1: `tyre 1`, `brace 2`, `strap 1`.
     pub fn name(self) -> String {

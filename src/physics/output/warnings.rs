@@ -8,7 +8,9 @@ use serde::Serialize;
 
 use super::channels::{Channel, Location};
 use super::trip::TripReport;
+use crate::physics::model::contacts::place_name;
 use crate::physics::scenario::Scenario;
+use crate::physics::solve::integrator::Separation;
 
 /// Sign changes per hour of a brace or tyre above which it is warned about.
 pub const SIGN_CHANGES_PER_HOUR: f64 = 1.0;
@@ -47,17 +49,140 @@ pub struct Warning {
     pub message: String,
 }
 
-/// `x` to three significant digits, plainly from 0.001 to 1e6 and in e-notation beyond.
+/// `x` to three significant digits, plainly from 0.001 to 1e9 (thousands grouped with commas:
+/// `23,900`) and in e-notation beyond.
 pub fn three_digits(x: f64) -> String {
     let a = x.abs();
     if a == 0.0 || !a.is_finite() {
         return format!("{x}");
     }
-    if !(1e-3..1e6).contains(&a) {
+    if !(1e-3..1e9).contains(&a) {
         return format!("{x:.2e}");
     }
-    let decimals = (2 - a.log10().floor() as i32).max(0) as usize;
-    format!("{x:.decimals$}")
+    let magnitude = a.log10().floor() as i32;
+    if magnitude < 3 {
+        let decimals = (2 - magnitude).max(0) as usize;
+        return format!("{x:.decimals$}");
+    }
+    let unit = 10f64.powi(magnitude - 2);
+    let rounded = ((a / unit).round() * unit) as u64;
+    let sign = if x < 0.0 { "-" } else { "" };
+    format!("{sign}{}", grouped(rounded))
+}
+
+/// `n` with its thousands grouped by commas: `23,904`.
+fn grouped(n: u64) -> String {
+    let digits = n.to_string();
+    let mut out = String::with_capacity(digits.len() + digits.len() / 3);
+    for (i, c) in digits.chars().enumerate() {
+        if i > 0 && (digits.len() - i).is_multiple_of(3) {
+            out.push(',');
+        }
+        out.push(c);
+    }
+    out
+}
+
+/// How many times, in words: `once`, `twice`, `24 times`, `1,204 times`.
+pub fn count_text(n: u64) -> String {
+    match n {
+        1 => "once".to_owned(),
+        2 => "twice".to_owned(),
+        n => format!("{} times", grouped(n)),
+    }
+}
+
+/// A share of the time: `3 %`, `0.4 %`, `under 0.1 %`.
+fn share_text(share: f64) -> String {
+    let percent = 100.0 * share;
+    if percent >= 1.0 {
+        format!("{percent:.0} %")
+    } else if percent >= 0.1 {
+        format!("{percent:.1} %")
+    } else {
+        "under 0.1 %".to_owned()
+    }
+}
+
+/// A stretch of time: `4.2 s`, `36 s`, `3 min`.
+fn seconds_text(seconds: f64) -> String {
+    if seconds < 10.0 {
+        format!("{seconds:.1} s")
+    } else if seconds < 120.0 {
+        format!("{seconds:.0} s")
+    } else {
+        format!("{:.0} min", seconds / 60.0)
+    }
+}
+
+/// What the tyres and braces did in the last `seconds` of a time run with step `time_step` s,
+/// in plain words: how many times each left the road or went slack and for what share of the
+/// time, those that never did left out; `None` when none did. `separating`: the run lets the
+/// contacts open (the beam lifts off a brace), else it holds them (a brace goes slack, which
+/// the linear model does not follow).
+pub fn separation_summary(
+    separation: &Separation,
+    seconds: f64,
+    time_step: f64,
+    separating: bool,
+) -> Option<String> {
+    let share = |steps: u64| share_text(steps as f64 * time_step / seconds.max(time_step));
+    // The first of a kind in full ("the front brace went slack twice (3 %)"), the others of
+    // that kind short ("the rear brace 3 times (0.4 %)").
+    let mut phrases = Vec::new();
+    let braces = separation.brace_slack_episodes.len();
+    let brace_counts = separation
+        .brace_slack_episodes
+        .iter()
+        .zip(&separation.brace_tension_steps);
+    let mut first = true;
+    for (b, (&times, &steps)) in brace_counts.enumerate() {
+        if times == 0 {
+            continue;
+        }
+        let place = place_name(b, braces);
+        let (times, share) = (count_text(times), share(steps));
+        phrases.push(match (first, separating) {
+            (true, true) => format!("the beam lifted off the {place} brace {times} ({share})"),
+            (true, false) => format!("the {place} brace went slack {times} ({share})"),
+            (false, _) => format!("the {place} brace {times} ({share})"),
+        });
+        first = false;
+    }
+    let tyres = separation.tyre_loss_episodes.len();
+    let tyre_counts = separation
+        .tyre_loss_episodes
+        .iter()
+        .zip(&separation.tyre_loss_steps);
+    let mut first = true;
+    for (w, (&times, &steps)) in tyre_counts.enumerate() {
+        if times == 0 {
+            continue;
+        }
+        let place = place_name(w, tyres);
+        let (times, share) = (count_text(times), share(steps));
+        phrases.push(if first {
+            format!("the {place} tyre left the road {times} ({share})")
+        } else {
+            format!("the {place} tyre {times} ({share})")
+        });
+        first = false;
+    }
+    if phrases.is_empty() {
+        return None;
+    }
+    // The share is said to be of the time once, in the first phrase.
+    if let Some(first) = phrases.first_mut()
+        && let Some(at) = first.rfind(')')
+        && !first.contains("of the time")
+    {
+        first.insert_str(at, " of the time");
+    }
+    let list = match phrases.split_last() {
+        Some((last, rest)) if !rest.is_empty() => format!("{} and {last}", rest.join(", ")),
+        _ => phrases.concat(),
+    };
+    Some(format!("in the last {}, {list}", seconds_text(seconds)))
 }
 
 /// A brace's or tyre's name for people: `brace 1`, `tyre 2`.
@@ -104,14 +229,13 @@ pub fn load_warnings(
                 kind: WarningKind::SignChanges,
                 channel: Some(c.id.clone()),
                 message: format!(
-                    "{} {event} {} times an hour ({} times in the {} s trip; Rice's rate for its \
-                     static load of {static_load:.0} N and RMS {:.0} N): {what}, and the linear \
-                     model does not follow it",
+                    "{} {event} about {} times an hour{} (Rice's rate for its static load of {} \
+                     N and RMS {} N): {what}, and the linear model does not follow it",
                     name_of(c),
                     three_digits(crossing.per_hour()),
-                    three_digits(crossing.expected_in_trip),
-                    three_digits(trip.map_or(0.0, |t| t.duration)),
-                    t.rms,
+                    trip.map_or(String::new(), |t| in_the_trip(crossing.expected_in_trip, t)),
+                    three_digits(static_load),
+                    three_digits(t.rms),
                 ),
             });
         }
@@ -130,6 +254,20 @@ pub fn load_warnings(
         }
     }
     out
+}
+
+/// ", about 1,200 in the 3 h trip" for a trip other than an hour long; empty for an hour (the
+/// count would repeat the rate).
+fn in_the_trip(expected: f64, trip: &TripReport) -> String {
+    if (trip.duration - 3600.0).abs() < 1.0 {
+        return String::new();
+    }
+    let length = if trip.duration >= 3600.0 {
+        format!("{} h", three_digits(trip.duration / 3600.0))
+    } else {
+        format!("{} min", three_digits(trip.duration / 60.0))
+    };
+    format!(", about {} in the {length} trip", three_digits(expected))
 }
 
 /// Warnings on a Newmark run of `scenario` on a road of period `road_period` m, with
@@ -217,8 +355,20 @@ mod tests {
         assert_eq!(three_digits(593.208), "593");
         assert_eq!(three_digits(2.583), "2.58");
         assert_eq!(three_digits(0.01234), "0.0123");
-        assert_eq!(three_digits(3600.0), "3600");
+        assert_eq!(three_digits(3600.0), "3,600");
+        assert_eq!(three_digits(23904.0), "23,900");
+        assert_eq!(three_digits(-15384.29), "-15,400");
         assert_eq!(three_digits(2.3e-5), "2.30e-5");
         assert_eq!(three_digits(0.0), "0");
+    }
+
+    #[test]
+    fn counts_and_shares_in_words() {
+        assert_eq!(count_text(1), "once");
+        assert_eq!(count_text(2), "twice");
+        assert_eq!(count_text(1204), "1,204 times");
+        assert_eq!(share_text(0.03), "3 %");
+        assert_eq!(share_text(0.004), "0.4 %");
+        assert_eq!(share_text(1e-5), "under 0.1 %");
     }
 }

@@ -196,22 +196,34 @@ pub struct Separation {
     /// Steps in which each axle's tyre load (static + dynamic) was negative: the tyre would
     /// have to pull the road, i.e. the wheel leaves the ground.
     pub tyre_loss_steps: Vec<u64>,
+    /// Times each tyre left the road: runs of such steps, counted at their first step.
+    pub tyre_loss_episodes: Vec<u64>,
     /// First time each tyre lost contact, s.
     pub first_tyre_loss: Vec<Option<f64>>,
     /// Steps in which each brace's total compression was negative: the brace is in tension
     /// (the beam would lift off a brace that can only push).
     pub brace_tension_steps: Vec<u64>,
+    /// Times each brace went slack: runs of such steps, counted at their first step.
+    pub brace_slack_episodes: Vec<u64>,
     /// First time each brace went into tension, s.
     pub first_brace_tension: Vec<Option<f64>>,
+    /// Whether each tyre was off the road in the last step (an episode goes on while it is).
+    tyre_lost_last: Vec<bool>,
+    /// Whether each brace was slack in the last step.
+    brace_slack_last: Vec<bool>,
 }
 
 impl Separation {
     fn new(axles: usize, braces: usize) -> Self {
         Self {
             tyre_loss_steps: vec![0; axles],
+            tyre_loss_episodes: vec![0; axles],
             first_tyre_loss: vec![None; axles],
             brace_tension_steps: vec![0; braces],
+            brace_slack_episodes: vec![0; braces],
             first_brace_tension: vec![None; braces],
+            tyre_lost_last: vec![false; axles],
+            brace_slack_last: vec![false; braces],
         }
     }
 
@@ -225,9 +237,14 @@ impl Separation {
 
     fn clear(&mut self) {
         self.tyre_loss_steps.fill(0);
+        self.tyre_loss_episodes.fill(0);
         self.first_tyre_loss.fill(None);
         self.brace_tension_steps.fill(0);
+        self.brace_slack_episodes.fill(0);
         self.first_brace_tension.fill(None);
+        // A separation under way when the counts restart is counted as one of the new ones.
+        self.tyre_lost_last.fill(false);
+        self.brace_slack_last.fill(false);
     }
 }
 
@@ -661,7 +678,11 @@ impl Simulation {
             if lost {
                 sep.tyre_loss_steps[w] += 1;
                 sep.first_tyre_loss[w].get_or_insert(time);
+                if !sep.tyre_lost_last[w] {
+                    sep.tyre_loss_episodes[w] += 1;
+                }
             }
+            sep.tyre_lost_last[w] = lost;
         }
         let nb = self.brace_forms.len();
         let (forms, forces) = (&self.brace_forms[..nb], &mut self.brace_forces[..nb]);
@@ -680,7 +701,11 @@ impl Simulation {
             if slack {
                 sep.brace_tension_steps[b] += 1;
                 sep.first_brace_tension[b].get_or_insert(time);
+                if !sep.brace_slack_last[b] {
+                    sep.brace_slack_episodes[b] += 1;
+                }
             }
+            sep.brace_slack_last[b] = slack;
         }
         let ns = self.strap_forms.len();
         for s in 0..ns {
