@@ -479,6 +479,48 @@ fn the_app_shows_the_trip() {
     assert!(shows("expected peak moment"));
     assert!(shows("slack events per hour"));
     assert!(shows("goes slack"));
+    // The warning gives the rate once, to three figures with its thousands grouped, and the
+    // count in the two-hour trip beside it.
+    let report = h.state().live.report();
+    let warning = report
+        .warnings
+        .iter()
+        .find(|w| w.message.contains("goes slack about"))
+        .unwrap();
+    assert!(
+        warning.message.contains("in the 2 h trip"),
+        "{}",
+        warning.message
+    );
+    assert!(shows(&warning.message));
+    let rate = warning.message.split("about ").nth(1).unwrap();
+    let rate = rate.split(' ').next().unwrap();
+    assert!(rate.contains(','), "{rate} an hour, grouped");
+    let per_hour: f64 = rate.replace(',', "").parse().unwrap();
+    let channel = warning.channel.as_deref().unwrap();
+    let exact = report.trip.as_ref().unwrap().by_id(channel).unwrap();
+    let exact = exact.critical.as_ref().unwrap().per_hour();
+    assert!(
+        (per_hour / exact - 1.0).abs() < 5e-3,
+        "{per_hour} against {exact}"
+    );
+}
+
+/// An hour's trip does not repeat its hourly rate as the trip's count.
+#[test]
+fn an_hours_trip_gives_the_slack_rate_once() {
+    let app = BeamrideApp::from_fragment("#speed=20&grade=D&k=3e7&contact=point");
+    let report = app.live.report();
+    let slack: Vec<&str> = report
+        .warnings
+        .iter()
+        .map(|w| w.message.as_str())
+        .filter(|m| m.contains("goes slack"))
+        .collect();
+    assert!(!slack.is_empty());
+    for m in slack {
+        assert!(!m.contains("in the") || !m.contains("trip"), "{m}");
+    }
 }
 
 /// With a tensile strength and an S–N curve, the app's trip readout shows the expected peak
@@ -501,6 +543,11 @@ fn the_app_shows_stress_and_fatigue() {
         "{total}"
     );
     assert!(shows("(limit 2.90 MPa)"));
+    // Where: the section of largest static moment, by its position.
+    assert!(shows(&format!(
+        "at {:.2} m, the section of largest static moment",
+        report.critical_section
+    )));
     assert!(shows("P(passes the limit in the trip)"));
     let damage = crit.damage.unwrap();
     assert!(shows(&format!("{:.2e} (Dirlik", damage.dirlik_trip)));

@@ -262,10 +262,19 @@ fn in_the_trip(expected: f64, trip: &TripReport) -> String {
     if (trip.duration - 3600.0).abs() < 1.0 {
         return String::new();
     }
+    // 2 h, not 2.00 h.
+    let trimmed = |x: f64| {
+        let s = three_digits(x);
+        if s.contains('.') {
+            s.trim_end_matches('0').trim_end_matches('.').to_owned()
+        } else {
+            s
+        }
+    };
     let length = if trip.duration >= 3600.0 {
-        format!("{} h", three_digits(trip.duration / 3600.0))
+        format!("{} h", trimmed(trip.duration / 3600.0))
     } else {
-        format!("{} min", three_digits(trip.duration / 60.0))
+        format!("{} min", trimmed(trip.duration / 60.0))
     };
     format!(", about {} in the {length} trip", three_digits(expected))
 }
