@@ -361,3 +361,79 @@ fn a_message_does_not_move_the_controls() {
     h.run_steps(2);
     assert!(h.state().message.is_none());
 }
+
+/// The straps the "tie-down straps" switch puts on travel in the link as a person would write
+/// them: `straps.0.beam_position=0.866`, not `0.8660000000000001` (the product 0.1 × 8.66).
+#[test]
+fn the_default_straps_write_without_float_noise() {
+    let mut state = State::default();
+    state.scenario.straps = beamride::physics::studies::default_straps(&state.scenario);
+    let frag = to_fragment(&state);
+    for entry in frag.split('&') {
+        let (key, value) = entry.split_once('=').unwrap();
+        let digits = value
+            .split(['e', 'E'])
+            .next()
+            .unwrap()
+            .chars()
+            .filter(char::is_ascii_digit)
+            .count();
+        assert!(digits <= 6, "{key}={value}");
+    }
+    assert!(frag.contains("straps.0.beam_position=0.866"), "{frag}");
+    assert!(frag.contains("straps.1.beam_position=7.794"), "{frag}");
+    assert_eq!(from_fragment(&frag).unwrap().scenario, state.scenario);
+}
+
+/// A scenario file with several mistakes is refused with each of them named, and the message
+/// says it was not loaded (the first alone used to show, beside a note "scenario loaded").
+#[test]
+fn a_toml_with_several_mistakes_names_each_and_is_not_loaded() {
+    let text = "[braces.front]\nstiffness = -5.0\n\n[run]\nspeed = 999.0\n\n[[points]]\nx = 99.0\n";
+    let problems = Scenario::from_toml_all(text).unwrap_err();
+    let fields: Vec<String> = problems.iter().map(ToString::to_string).collect();
+    assert_eq!(problems.len(), 3, "{fields:?}");
+    for field in ["braces.front.stiffness", "points.0.x", "run.speed"] {
+        assert!(
+            fields.iter().any(|f| f.contains(field)),
+            "{field} in {fields:?}"
+        );
+    }
+    // The first is the one validation alone reports.
+    let first = Scenario::from_toml(text).unwrap_err().to_string();
+    assert_eq!(first, fields[0]);
+    let message = beamride::app::sharing::scenario_from_toml(text).unwrap_err();
+    assert!(
+        message.starts_with("the scenario was not loaded: 3 problems: (1) "),
+        "{message}"
+    );
+    assert!(message.contains("(3) "), "{message}");
+    // A file that does not parse gives its one parse error.
+    let broken = Scenario::from_toml_all("[run\nspeed = 1").unwrap_err();
+    assert_eq!(broken.len(), 1);
+}
+
+/// A link carries the quantity the chart plots: opened with `q=bending_moment` the design chart
+/// plots the bending moment, and its link says so again (it came back as displacement).
+#[test]
+fn a_link_carries_the_charts_quantity() {
+    let mut h = common::harness(BeamrideApp::from_fragment("tab=design&q=bending_moment"));
+    h.run_steps(3);
+    assert_eq!(
+        h.state().state.quantity,
+        Some(beamride::physics::Quantity::BendingMoment)
+    );
+    let texts = common::painted_texts(&h.output().shapes);
+    let plotted = texts.iter().any(|t| t.text.contains("RMS bending moment"));
+    assert!(plotted, "the chart plots it");
+    let frag = to_fragment(&h.state().state);
+    assert!(frag.contains("q=bending_moment"), "{frag}");
+    // Displacement, the charts' first, is left unsaid; a bad name is refused with the choices.
+    let mut h = common::harness(BeamrideApp::from_fragment("tab=design"));
+    h.run_steps(3);
+    assert_eq!(h.state().state.quantity, None);
+    let Err(e) = from_fragment("q=weight") else {
+        panic!("q=weight read");
+    };
+    assert!(e.to_string().contains("bending_moment"), "{e}");
+}

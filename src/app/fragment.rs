@@ -16,7 +16,7 @@
 //! The presentation travels too (`theme=light`, `scale=1.5`, `full=1`); a link without those
 //! keys leaves the presentation of the app that opens it as it is ([`sets_presentation`]).
 
-use crate::physics::{MAX_AXLES, MAX_POINTS, Scenario, ScenarioError};
+use crate::physics::{MAX_AXLES, MAX_POINTS, Quantity, Scenario, ScenarioError};
 
 use super::bending::BENDING_RANGE;
 use super::state::{
@@ -50,6 +50,8 @@ const VIEWPOINT: &str = "view";
 const AUTO: &str = "auto";
 /// The plot tab shown.
 const TAB: &str = "tab";
+/// The key of the quantity the shown chart plots (`q=bending_moment`).
+const QUANTITY: &str = "q";
 /// Both brace stiffnesses at once.
 const BOTH_BRACES: &str = "k";
 /// The panels' theme (`theme=light`; absent: dark).
@@ -223,6 +225,9 @@ pub fn to_fragment(state: &State) -> String {
     if state.tab != PlotTab::default() {
         parts.push(format!("{TAB}={}", state.tab.key()));
     }
+    if let Some(q) = state.quantity {
+        parts.push(format!("{QUANTITY}={}", quantity_key(q)));
+    }
     let shown = &state.presentation;
     let plain = Presentation::default();
     if shown.theme != plain.theme {
@@ -235,6 +240,14 @@ pub fn to_fragment(state: &State) -> String {
         parts.push(format!("{FULL}={}", u8::from(shown.full_scene)));
     }
     parts.join("&")
+}
+
+/// A quantity's name in a link: its serde name (`bending_moment`, `brace_force`).
+fn quantity_key(q: Quantity) -> String {
+    serde_json::to_value(q)
+        .ok()
+        .and_then(|v| v.as_str().map(str::to_owned))
+        .unwrap_or_else(|| q.key().to_owned())
 }
 
 /// A TOML value from fragment text: `true` or `false`, an integer, a float, else a string (a
@@ -517,6 +530,18 @@ fn read_entry(
                 ))
             })?;
         }
+        QUANTITY => {
+            state.quantity = Some(
+                Quantity::ALL
+                    .into_iter()
+                    .find(|&q| quantity_key(q) == text)
+                    .ok_or_else(|| {
+                        let keys: Vec<String> =
+                            Quantity::ALL.into_iter().map(quantity_key).collect();
+                        bad(&format!("expected one of {}", keys.join(", ")))
+                    })?,
+            );
+        }
         TAB => {
             state.tab = PlotTab::of_key(&text)
                 .ok_or_else(|| bad(&format!("expected one of {}", plot_view_keys().join(", "))))?;
@@ -556,7 +581,15 @@ fn read_entry(
                     let short: Vec<&str> = ALIASES
                         .iter()
                         .map(|(short, _)| *short)
-                        .chain([BOTH_BRACES, RATE, EXAGGERATION, BENDING, VIEWPOINT, TAB])
+                        .chain([
+                            BOTH_BRACES,
+                            RATE,
+                            EXAGGERATION,
+                            BENDING,
+                            VIEWPOINT,
+                            TAB,
+                            QUANTITY,
+                        ])
                         .chain(PRESENTATION_KEYS)
                         .collect();
                     return Err(bad(&format!(

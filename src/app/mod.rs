@@ -62,7 +62,7 @@ pub mod widget_rects;
 
 use web_time::{Duration, Instant};
 
-use crate::physics::Scenario;
+use crate::physics::{Quantity, Scenario};
 
 pub use live::Live;
 pub use state::{PlotTab, State};
@@ -168,6 +168,7 @@ impl BeamrideApp {
             #[cfg(target_arch = "wasm32")]
             hash_state: None,
         };
+        app.pick_quantity();
         app.export();
         app
     }
@@ -322,6 +323,8 @@ impl BeamrideApp {
         };
         self.state.separate_braces = state.separate_braces;
         self.state.tab = state.tab;
+        self.state.quantity = state.quantity;
+        self.pick_quantity();
         // A link without presentation keys (a lesson) keeps what the class looks at.
         if fragment::sets_presentation(frag) {
             self.state.presentation = state.presentation;
@@ -520,6 +523,18 @@ impl BeamrideApp {
         };
         let shown = self.shown_view();
         self.views[shown].ui(ui, &self.live, &frame);
+        // The picked quantity travels in the link (displacement, every chart's first, unsaid).
+        self.state.quantity = self.views[shown]
+            .quantity()
+            .filter(|&q| q != Quantity::Displacement);
+    }
+
+    /// Gives the shown view the quantity the state names (from a link).
+    fn pick_quantity(&mut self) {
+        if let Some(q) = self.state.quantity {
+            let shown = self.shown_view();
+            self.views[shown].set_quantity(q);
+        }
     }
 
     /// One frame: advance, show, apply the edits made. `wall_dt` is the frame's duration, s.

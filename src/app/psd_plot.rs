@@ -31,6 +31,16 @@ impl View for PsdPlot {
         "Response PSD"
     }
 
+    fn quantity(&self) -> Option<Quantity> {
+        Some(self.quantity)
+    }
+
+    fn set_quantity(&mut self, quantity: Quantity) {
+        if PSD_QUANTITIES.contains(&quantity) {
+            self.quantity = quantity;
+        }
+    }
+
     /// Shows the plot.
     fn ui(&mut self, ui: &mut egui::Ui, live: &Live, _frame: &ViewFrame) {
         ui.horizontal_wrapped(|ui| {

@@ -48,12 +48,42 @@ impl Default for Sharing {
     }
 }
 
-/// Reads scenario TOML text, with a message naming the problem if it is not valid.
+/// Reads scenario TOML text, with a message listing every problem if it is not valid (and
+/// saying that it was not loaded).
 pub fn scenario_from_toml(text: &str) -> Result<Scenario, String> {
-    Scenario::from_toml(text).map_err(|e| format!("the TOML is not a valid scenario: {e}"))
+    Scenario::from_toml_all(text).map_err(|problems| match problems.as_slice() {
+        [one] => format!("the scenario was not loaded: {one}"),
+        many => {
+            let list: Vec<String> = many
+                .iter()
+                .enumerate()
+                .map(|(i, e)| format!("({}) {e}", i + 1))
+                .collect();
+            format!(
+                "the scenario was not loaded: {} problems: {}",
+                many.len(),
+                list.join("; ")
+            )
+        }
+    })
 }
 
 impl Sharing {
+    /// The request of scenario TOML `text`: load it (the note then says `done`), or the
+    /// message of its problems (the note then says it was not loaded).
+    fn read(&mut self, text: &str, done: &str) -> SharingRequest {
+        match scenario_from_toml(text) {
+            Ok(s) => {
+                self.note = done.to_owned();
+                SharingRequest::Load(Box::new(s))
+            }
+            Err(e) => {
+                self.note = "not loaded: see the message above".to_owned();
+                SharingRequest::Failed(e)
+            }
+        }
+    }
+
     /// Shows the section.
     pub fn ui(&mut self, ui: &mut Ui, state: &State) -> Option<SharingRequest> {
         let mut request = None;
@@ -114,10 +144,7 @@ impl Sharing {
             .labelled_by(label.id);
             ui.horizontal(|ui| {
                 if ui.button("Apply TOML").clicked() {
-                    request = Some(match scenario_from_toml(&self.toml_text) {
-                        Ok(s) => SharingRequest::Load(Box::new(s)),
-                        Err(e) => SharingRequest::Failed(e),
-                    });
+                    request = Some(self.read(&self.toml_text.clone(), "scenario applied"));
                 }
                 if ui.button("Show current").clicked() {
                     self.toml_text = toml.clone();
@@ -155,13 +182,7 @@ impl Sharing {
             }
         });
         if let Some(text) = super::browser::take_picked() {
-            request = Some(match scenario_from_toml(&text) {
-                Ok(s) => {
-                    self.note = "scenario loaded".to_owned();
-                    SharingRequest::Load(Box::new(s))
-                }
-                Err(e) => SharingRequest::Failed(e),
-            });
+            request = Some(self.read(&text, "scenario loaded"));
         }
         request
     }
@@ -192,13 +213,7 @@ impl Sharing {
             }
             if ui.button("Load TOML").clicked() {
                 request = Some(match std::fs::read_to_string(&self.path) {
-                    Ok(text) => match scenario_from_toml(&text) {
-                        Ok(s) => {
-                            self.note = format!("loaded {}", self.path);
-                            SharingRequest::Load(Box::new(s))
-                        }
-                        Err(e) => SharingRequest::Failed(e),
-                    },
+                    Ok(text) => self.read(&text, &format!("loaded {}", self.path)),
                     Err(e) => SharingRequest::Failed(format!("cannot read {}: {e}", self.path)),
                 });
             }

@@ -80,6 +80,8 @@ pub struct State {
     pub separate_braces: bool,
     /// The plot shown.
     pub tab: PlotTab,
+    /// The quantity the shown chart plots, when it is not the charts' first (displacement).
+    pub quantity: Option<crate::physics::Quantity>,
     /// How the window is shown in front of a class (theme, scale, full scene).
     pub presentation: Presentation,
 }

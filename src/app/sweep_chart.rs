@@ -168,6 +168,16 @@ impl View for SweepChart {
         self.pinned = None;
     }
 
+    fn quantity(&self) -> Option<Quantity> {
+        Some(self.quantity)
+    }
+
+    fn set_quantity(&mut self, quantity: Quantity) {
+        if chart_quantities().any(|q| q == quantity) {
+            self.quantity = quantity;
+        }
+    }
+
     fn sweep(&self) -> Option<&StudySweep> {
         Some(&self.sweep)
     }

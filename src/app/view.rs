@@ -2,6 +2,7 @@
 //! [`super::views::plot_views`]).
 
 use super::live::Live;
+use super::quantity::Quantity;
 use super::sweep::{StudySweep, Work};
 
 /// What a view is given to draw itself besides the live physics.
@@ -40,4 +41,12 @@ pub trait View {
 
     /// Drops what the view keeps for comparison (pinned curves), as a lesson starts clean.
     fn unpin(&mut self) {}
+
+    /// The quantity the view plots, if it has a picker for one.
+    fn quantity(&self) -> Option<Quantity> {
+        None
+    }
+
+    /// Picks `quantity` (from a link), if the view can show it.
+    fn set_quantity(&mut self, _quantity: Quantity) {}
 }

@@ -287,10 +287,14 @@ impl std::str::FromStr for Study {
 }
 
 /// The straps the strap-pretension study puts on a scenario that has none: one 1 m in from
-/// each end of the beam, 5e5 N/m each (webbing of a few metres), no damping.
+/// each end of the beam (a tenth of it on a beam under 10 m), 5e5 N/m each (webbing of a few
+/// metres), no damping. Their positions are rounded to the millimetre, so that a link or a
+/// TOML file writes them as a person would (`0.866`, not `0.8660000000000001`).
 pub fn default_straps(s: &Scenario) -> Vec<Strap> {
     let l = s.beam.length;
-    [1.0f64.min(0.1 * l), l - 1.0f64.min(0.1 * l)]
+    let inset = 1.0f64.min(l / 10.0);
+    let mm = |x: f64| (x * 1e3).round() / 1e3;
+    [mm(inset), mm(l - inset)]
         .into_iter()
         .map(|x| Strap {
             beam_position: x,

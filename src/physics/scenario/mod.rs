@@ -451,6 +451,19 @@ impl Scenario {
         Ok(scenario)
     }
 
+    /// Parses and validates a scenario from TOML text, with every problem of it: the parse
+    /// error alone if it does not parse, else each section's first problem
+    /// ([`Scenario::problems`]).
+    pub fn from_toml_all(text: &str) -> Result<Self, Vec<ScenarioError>> {
+        let scenario = Self::parse_toml(text).map_err(|e| vec![e])?;
+        let problems = scenario.problems();
+        if problems.is_empty() {
+            Ok(scenario)
+        } else {
+            Err(problems)
+        }
+    }
+
     /// Parses a scenario from TOML text without validating it (for callers that override some
     /// fields first and validate after).
     ///

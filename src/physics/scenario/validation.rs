@@ -338,36 +338,61 @@ impl Scenario {
     pub const POINTS: Bound = Bound::closed(0.0, MAX_POINTS as f64, "observation points");
 
     /// Checks every field, section by section; the error names the field, its value and the
-    /// allowed range.
+    /// allowed range. The first of [`Scenario::problems`].
     pub fn validate(&self) -> Result<(), ScenarioError> {
-        self.beam.validate()?;
+        match self.problems().into_iter().next() {
+            Some(e) => Err(e),
+            None => Ok(()),
+        }
+    }
+
+    /// Every problem of the scenario, section by section: the first of each section (and of
+    /// each strap and point), so that a file with several mistakes is told of all of them at
+    /// once. A section whose bounds depend on another (the braces, straps and points on the
+    /// beam's length; the run's time step on the road's wavebands; the trip on the speed) is
+    /// checked only once that one is valid. The order is that of [`Scenario::validate`]'s
+    /// checks, so its error is the first here.
+    pub fn problems(&self) -> Vec<ScenarioError> {
+        let mut problems = Vec::new();
+        let mut check = |r: Result<(), ScenarioError>| match r {
+            Ok(()) => true,
+            Err(e) => {
+                problems.push(e);
+                false
+            }
+        };
+        let beam = check(self.beam.validate());
         if let Some(curve) = &self.fatigue {
-            curve.validate()?;
+            check(curve.validate());
         }
-        self.braces.validate(&self.beam)?;
-        self.vehicle.validate()?;
-        self.contact.validate()?;
-        self.road.validate()?;
-        Self::STRAPS.check_count("straps", self.straps.len())?;
-        for (i, strap) in self.straps.iter().enumerate() {
-            strap.validate(&FieldPath::new("straps").index(i), &self.beam)?;
+        if beam {
+            check(self.braces.validate(&self.beam));
         }
-        Self::POINTS.check_count("points", self.points.len())?;
-        for (i, p) in self.points.iter().enumerate() {
-            self.beam
-                .position_bound()
-                .check(FieldPath::new("points").index(i).key("x"), p.x)?;
+        check(self.vehicle.validate());
+        check(self.contact.validate());
+        let road = check(self.road.validate());
+        if beam && check(Self::STRAPS.check_count("straps", self.straps.len())) {
+            for (i, strap) in self.straps.iter().enumerate() {
+                check(strap.validate(&FieldPath::new("straps").index(i), &self.beam));
+            }
         }
-        self.run.validate(self.top_frequency())?;
-        self.trip.validate(self.run.speed)?;
-        let steps = (self.run.duration + self.run.warm_up) / self.time_step();
-        if !RUN_STEPS.contains(steps) {
-            return Err(ScenarioError::OutOfRange {
-                field: "run.duration".into(),
-                value: self.run.duration,
-                allowed: RUN_STEPS.allowed(),
-            });
+        if beam && check(Self::POINTS.check_count("points", self.points.len())) {
+            for (i, p) in self.points.iter().enumerate() {
+                let at = FieldPath::new("points").index(i).key("x");
+                check(self.beam.position_bound().check(at, p.x));
+            }
         }
-        Ok(())
+        if road && check(self.run.validate(self.top_frequency())) {
+            check(self.trip.validate(self.run.speed));
+            let steps = (self.run.duration + self.run.warm_up) / self.time_step();
+            if !RUN_STEPS.contains(steps) {
+                check(Err(ScenarioError::OutOfRange {
+                    field: "run.duration".into(),
+                    value: self.run.duration,
+                    allowed: RUN_STEPS.allowed(),
+                }));
+            }
+        }
+        problems
     }
 }
