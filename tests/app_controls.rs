@@ -234,9 +234,12 @@ fn typed_values_are_taken_or_refused_with_a_word() {
     for (typed, said) in [
         (
             "999",
-            "run.speed = 999 is not allowed: expected more than 0 and at most 100 m/s",
+            "speed [m/s] must be more than 0 and at most 100 m/s, not 999 (run.speed)",
         ),
-        ("-5", "run.speed = -5 is not allowed"),
+        (
+            "-5",
+            "speed [m/s] must be more than 0 and at most 100 m/s, not -5",
+        ),
         ("abc", "'abc' typed for speed [m/s] is not a number"),
     ] {
         type_into(&mut h, "speed [m/s]", typed);

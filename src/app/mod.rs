@@ -29,6 +29,7 @@ pub mod design_chart;
 pub mod display;
 pub mod draw;
 pub mod exports;
+pub mod field_labels;
 pub mod fragment;
 pub mod frame_timer;
 pub mod layout;
@@ -205,7 +206,10 @@ impl BeamrideApp {
         }
         if s != self.live.scenario() {
             if let Err(e) = self.live.apply(s) {
-                self.message = Some(format!("that setting was not applied: {e}"));
+                self.message = Some(format!(
+                    "that setting was not applied: {}",
+                    field_labels::edit_refused(&e)
+                ));
                 self.state.scenario = self.live.scenario().clone();
             } else {
                 self.sharing.toml_text.clear();
