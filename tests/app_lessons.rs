@@ -411,3 +411,32 @@ fn the_brace_position_lesson_keeps_the_papers_bending_scale() {
         "{lesson_rms} against {paper_rms}"
     );
 }
+
+/// The Present menu stays open while its scale field is used, so 1.5 can be typed; the slider
+/// steps by 0.25.
+#[test]
+fn the_ui_scale_can_be_typed_in_the_present_menu() {
+    let mut h = harness(BeamrideApp::new(State::default()));
+    h.get_by_label("Present").click();
+    h.run_steps(2);
+    h.get_by_role_and_label(Role::SpinButton, "UI scale [×]")
+        .click();
+    h.run_steps(2);
+    assert!(
+        h.query_by_label("Full scene (F)").is_some(),
+        "the menu closed on a click in it"
+    );
+    h.get_by(|n| n.is_focused()).type_text("1.5");
+    h.key_press(egui::Key::Enter);
+    h.run_steps(3);
+    assert_eq!(h.state().state.presentation.scale, 1.5);
+    // Dragged, the slider lands on a quarter step.
+    h.get_by_role_and_label(Role::Slider, "UI scale [×]")
+        .set_value_accesskit(1.41);
+    h.run_steps(3);
+    let scale = h.state().state.presentation.scale;
+    assert!(
+        ((scale / 0.25) - (scale / 0.25).round()).abs() < 1e-9,
+        "{scale}"
+    );
+}

@@ -67,6 +67,18 @@ pub fn keys(ui: &Ui, p: &mut Presentation) {
     }
 }
 
+/// The "Present" menu button. The menu stays open while its controls are used (a click on the
+/// scale's number field closed it, so 1.5 could not be typed); a click outside closes it.
+pub fn menu_button(ui: &mut Ui, p: &mut Presentation) {
+    use egui::containers::menu::{MenuButton, MenuConfig};
+    MenuButton::new("Present")
+        .config(MenuConfig::new().close_behavior(egui::PopupCloseBehavior::CloseOnClickOutside))
+        .ui(ui, |ui| menu_ui(ui, p));
+}
+
+/// Steps of the UI-scale slider: 1, 1.25, 1.5 … (dragging used to land on 1.85 or 1.41).
+pub const SCALE_STEP: f64 = 0.25;
+
 /// The presentation menu's contents: theme, scale and the full-scene switch.
 pub fn menu_ui(ui: &mut Ui, p: &mut Presentation) {
     ui.horizontal(|ui| {
@@ -79,6 +91,7 @@ pub fn menu_ui(ui: &mut Ui, p: &mut Presentation) {
     ui.add(
         egui::Slider::new(&mut p.scale, lo..=hi)
             .text("UI scale [×]")
+            .step_by(SCALE_STEP)
             .fixed_decimals(2),
     )
     .on_hover_text("Everything larger, for the back of the room (Ctrl + and − also zoom)");

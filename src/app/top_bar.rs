@@ -27,9 +27,7 @@ impl BeamrideApp {
             ui.horizontal_wrapped(|ui| {
                 ui.heading("beamride");
                 self.lessons_menu_ui(ui);
-                ui.menu_button("Present", |ui| {
-                    presentation::menu_ui(ui, &mut self.state.presentation);
-                });
+                presentation::menu_button(ui, &mut self.state.presentation);
                 // Where the two windows would lie one over the other, opening one closes the
                 // other.
                 let one_at_a_time =
@@ -60,9 +58,7 @@ impl BeamrideApp {
                     |ui| {
                         ui.heading("beamride");
                         self.lessons_menu_ui(ui);
-                        ui.menu_button("Present", |ui| {
-                            presentation::menu_ui(ui, &mut self.state.presentation);
-                        });
+                        presentation::menu_button(ui, &mut self.state.presentation);
                         ui.label(
                             "a beam-shaped package on two braces on a truck, over an ISO 8608 road",
                         );
