@@ -180,3 +180,47 @@ fn the_brace_chart_labels_its_decades_on_a_phone() {
         );
     }
 }
+
+/// A pointer anywhere over the speed chart, off every curve, reads the nearest curve's value at
+/// its x, to three figures with its unit; away from the plot there is none. (egui_plot's label
+/// showed only with the pointer exactly on a curve, with four decimals.)
+#[test]
+fn the_chart_reads_the_nearest_curve_at_the_pointer() {
+    let mut state = State::default();
+    state.tab = beamride::app::state::PlotTab::of_key("speed").unwrap();
+    let mut h = common::harness_of_size(BeamrideApp::new(state), 1280.0, 720.0);
+    until_swept(&mut h);
+    // The plot: the y-axis label's right, the x-axis label's top.
+    let painted = common::painted_texts(&h.output().shapes);
+    let y_label = painted
+        .iter()
+        .find(|t| t.text.starts_with("RMS displacement"))
+        .unwrap();
+    let x_label = painted
+        .iter()
+        .find(|t| t.text.starts_with("vehicle speed"))
+        .unwrap();
+    let at = egui::pos2(x_label.rect.center().x, y_label.rect.top());
+    h.hover_at(at);
+    h.run_steps(2);
+    let shown = texts(&mut h);
+    let readout = shown
+        .iter()
+        .find(|t| t.contains(": RMS ") && t.contains(" mm at "))
+        .unwrap_or_else(|| panic!("no readout at {at:?} in {shown:?}"));
+    // `#1: RMS 18.1 mm at 10.3 m/s`: three significant figures.
+    let value = readout
+        .split(": RMS ")
+        .nth(1)
+        .unwrap()
+        .split(' ')
+        .next()
+        .unwrap();
+    let digits = value.chars().filter(char::is_ascii_digit).count();
+    assert!(digits <= 4, "{readout}");
+    assert!(value.parse::<f64>().unwrap() > 0.0, "{readout}");
+    // Away from the plot, no readout.
+    h.hover_at(egui::pos2(5.0, 5.0));
+    h.run_steps(2);
+    assert!(!texts(&mut h).iter().any(|t| t.contains(": RMS ")));
+}

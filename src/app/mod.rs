@@ -39,6 +39,7 @@ pub mod modes_view;
 pub mod motion_scale;
 pub mod pin;
 pub mod plot_size;
+pub mod pointer_readout;
 pub mod presentation;
 pub mod psd_plot;
 pub mod quantity;

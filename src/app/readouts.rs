@@ -242,8 +242,14 @@ fn separations_ui(ui: &mut Ui, live: &Live) {
         live.running_seconds()
     ));
     table_ui(ui, "separations", 4, |ui| {
-        for text in ["", "lift-offs", "longest [s]", "gap [mm]", "impact [kN]"] {
-            ui.label(RichText::new(text).strong());
+        // "times open", not "lift-offs": a strap does not lift off, it goes slack.
+        for text in ["", "times open", "longest [s]", "gap [mm]", "impact [kN]"] {
+            let label = ui.label(RichText::new(text).strong());
+            if text == "times open" {
+                label.on_hover_text(
+                    "A tyre left the road, the beam lifted off a brace, a strap went slack",
+                );
+            }
         }
         ui.end_row();
         for (i, e) in events.iter().enumerate() {

@@ -5,14 +5,15 @@
 //! one scenario beside the next one's.
 
 use egui::Color32;
-use egui_plot::{Legend, Line, LineStyle, Plot, Points, VLine};
+use egui_plot::{Legend, Line, LineStyle, MarkerShape, Plot, Points, VLine};
 
-use crate::physics::{Location, Quantity, Scenario};
+use crate::physics::{Location, Quantity, Scenario, three_digits};
 
 use super::draw::point_colour;
 use super::live::Live;
 use super::pin::scenario_summary;
 use super::plot_size;
+use super::pointer_readout;
 use super::quantity::{display_unit, point_quantities, power_of_ten, rms_label, select_menu};
 use super::sweep::{StudySweep, Work};
 use super::sweep_worker::RowRms;
@@ -221,18 +222,35 @@ impl View for SweepChart {
         let series = Self::series(live, q);
         let unit = display_unit(q);
         let this = &*self;
-        let hover = plot_size::hover_label(
-            move |x| (this.spec.value_text)(this.value_at(x)),
-            move |y| format!("RMS {y:.4} {unit}"),
-        );
+        // The curves, then the pinned ones (dashed), in plot coordinates.
+        let curves: Vec<Vec<[f64; 2]>> = series
+            .iter()
+            .map(|s| this.curve(this.sweep.rows(), q, s.location))
+            .collect();
+        let pinned_curves: Vec<Vec<[f64; 2]>> = this.pinned.as_ref().map_or_else(Vec::new, |p| {
+            series
+                .iter()
+                .map(|s| {
+                    let rows = p.rows.iter().map(|(x, r)| (*x, r.as_ref()));
+                    this.curve(rows, q, s.location)
+                })
+                .collect()
+        });
         let height = plot_size::remaining_height(ui, 80.0);
         let plot = plot_size::one_two_five_y(Plot::new(self.spec.id))
             .width(plot_size::width(ui))
             .height(height);
         // The curves, the pinned ones, the line and the dots as set.
         let entries = series.len() * (1 + usize::from(self.pinned.is_some())) + 2;
-        // See-through: in a small chart the legend sits over the curves.
-        let legend = Legend::default().background_alpha(0.55);
+        // In the corner the curves leave emptiest, see-through where it must cover some.
+        let all: Vec<&[[f64; 2]]> = curves
+            .iter()
+            .chain(&pinned_curves)
+            .map(Vec::as_slice)
+            .collect();
+        let legend = Legend::default()
+            .position(pointer_readout::emptiest_corner(&all, Some(0.0)))
+            .background_alpha(0.55);
         let mut plot = plot_size::legend_if_it_fits(plot, legend, height, entries)
             .x_axis_label((self.spec.axis)(scenario))
             .y_axis_label(plot_size::y_label(
@@ -242,21 +260,22 @@ impl View for SweepChart {
             ))
             .include_y(0.0)
             .allow_scroll(false)
-            .label_formatter(hover);
+            // The readout below names the value; egui_plot's own label would repeat it.
+            .show_x(false)
+            .show_y(false)
+            .label_formatter(|_| None);
         if self.sweep.study().log_axis() {
             plot = plot_size::decades_x(plot).x_axis_formatter(|m, _| power_of_ten(m.value));
         }
+        let ink = ui.visuals().strong_text_color();
         plot.show(ui, |plot| {
-            for s in &series {
-                let pts = this.curve(this.sweep.rows(), q, s.location);
-                plot.line(Line::new(&s.name, pts).color(s.colour));
+            for (s, pts) in series.iter().zip(&curves) {
+                plot.line(Line::new(&s.name, pts.clone()).color(s.colour));
             }
             if let Some(pinned) = &this.pinned {
-                for s in &series {
-                    let rows = pinned.rows.iter().map(|(x, r)| (*x, r.as_ref()));
-                    let pts = this.curve(rows, q, s.location);
+                for (s, pts) in series.iter().zip(&pinned_curves) {
                     plot.line(
-                        Line::new(format!("{}, pinned: {}", s.name, pinned.what), pts)
+                        Line::new(format!("{}, pinned: {}", s.name, pinned.what), pts.clone())
                             .color(s.colour.gamma_multiply(0.6))
                             .style(LineStyle::dashed_loose()),
                     );
@@ -272,7 +291,35 @@ impl View for SweepChart {
                 .filter_map(|s| live.report().rms(q, s.location))
                 .map(|rms| [now, scale * rms])
                 .collect();
-            plot.points(Points::new("exact RMS as set", here).radius(4.0));
+            // Hollow diamonds in the text colour: no point's colour (the default blue was #2's).
+            plot.points(
+                Points::new("exact RMS as set", here)
+                    .radius(5.0)
+                    .shape(MarkerShape::Diamond)
+                    .filled(false)
+                    .color(ink),
+            );
+            let readout: Vec<pointer_readout::Curve<'_>> = series
+                .iter()
+                .zip(&curves)
+                .map(|(s, pts)| pointer_readout::Curve {
+                    name: &s.name,
+                    colour: s.colour,
+                    points: pts,
+                })
+                .collect();
+            pointer_readout::show(
+                plot,
+                &readout,
+                |x, y| {
+                    format!(
+                        "RMS {} {unit} at {}",
+                        three_digits(y),
+                        (this.spec.value_text)(this.value_at(x))
+                    )
+                },
+                ink,
+            );
         });
     }
 }
