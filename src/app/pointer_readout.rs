@@ -45,7 +45,8 @@ pub fn nearest(curves: &[Curve<'_>], pointer: PlotPoint) -> Option<(usize, [f64;
 }
 
 /// Marks the nearest curve's value under the pointer (or a finger held on the plot) in `plot`:
-/// a dot in its colour and `name: value` beside it, `text(x, y)` giving the value and where.
+/// a dot in its colour and `name: value` at the top of the plot, `text(x, y)` giving the value
+/// and where.
 pub fn show(
     plot: &mut PlotUi<'_>,
     curves: &[Curve<'_>],
@@ -64,19 +65,15 @@ pub fn show(
             .radius(5.0)
             .color(curve.colour),
     );
-    // Left of the point on the right half of the plot, so the label stays inside.
+    // At the top centre of the plot, not beside the point: beside it, a label ran off a
+    // phone's narrow plot.
     let bounds = plot.plot_bounds();
-    let right_half = x > 0.5 * (bounds.min()[0] + bounds.max()[0]);
-    let anchor = if right_half {
-        Align2::RIGHT_BOTTOM
-    } else {
-        Align2::LEFT_BOTTOM
-    };
+    let top = PlotPoint::new(0.5 * (bounds.min()[0] + bounds.max()[0]), bounds.max()[1]);
     let label = egui::RichText::new(format!("{}: {}", curve.name, text(x, y)))
         .size(14.0)
         .strong()
         .color(ink);
-    plot.text(Text::new("", PlotPoint::new(x, y), label).anchor(anchor));
+    plot.text(Text::new("", top, label).anchor(Align2::CENTER_TOP));
 }
 
 /// The corner of the plot that `curves` leave emptiest (fewest points in its quarter-box;
