@@ -413,3 +413,22 @@ fn the_slack_warning_counts_times_in_plain_words() {
         assert!(counts.iter().any(|&n| n > 0), "{counts:?}");
     }
 }
+
+/// A note (here a link's bad entry) covers neither the scene's status line nor its warnings, at
+/// the projector's size and on a phone.
+#[test]
+fn a_note_leaves_the_status_line_in_view() {
+    for (w, h) in [(1024.0, 576.0), (1280.0, 720.0), (390.0, 844.0)] {
+        let mut harness = harness_of_size(BeamrideApp::from_fragment("speed=fast"), w, h);
+        harness.run_steps(3);
+        let texts = painted_texts(&harness.output().shapes);
+        let note = texts.iter().find(|t| t.text.starts_with("Note:")).unwrap();
+        let status = texts.iter().find(|t| t.text.starts_with("t = ")).unwrap();
+        assert!(
+            !note.rect.expand(4.0).intersects(status.rect),
+            "{w}×{h}: the note {:?} covers the status line {:?}",
+            note.rect,
+            status.rect
+        );
+    }
+}

@@ -424,7 +424,8 @@ impl BeamrideApp {
         let width = (ctx.content_rect().width() - 32.0).clamp(160.0, 760.0);
         egui::Area::new(egui::Id::unique("message"))
             .order(egui::Order::Foreground)
-            .anchor(egui::Align2::CENTER_TOP, egui::vec2(0.0, 44.0))
+            // At the bottom: at the top it covered the scene's status line.
+            .anchor(egui::Align2::CENTER_BOTTOM, egui::vec2(0.0, -12.0))
             .show(ctx, |ui| {
                 egui::Frame::popup(ui.style()).show(ui, |ui| {
                     ui.set_max_width(width);

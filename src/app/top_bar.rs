@@ -64,12 +64,11 @@ impl BeamrideApp {
                         );
                     },
                     |ui| {
-                        ui.toggle_value(&mut show_timings, "frame time")
-                            .on_hover_text(
-                                "Show the time of the app's own work per frame: simulation \
+                        ui.checkbox(&mut show_timings, "frame time").on_hover_text(
+                            "Show the time of the app's own work per frame: simulation \
                                  steps, charts and building the UI (smoothed; worst of the last \
                                  second)",
-                            );
+                        );
                         if show_timings {
                             ui.label(timings);
                         }
