@@ -6,8 +6,8 @@
 use std::collections::HashSet;
 
 use beamride::physics::{
-    Axle, DEFAULT_TOLERANCE, Functional, Location, Model, Quantity, Scenario, SpectralSolver,
-    Weighting, spectral_report, standard_channels,
+    Axle, BodyId, DEFAULT_TOLERANCE, Functional, Location, Model, Quantity, Scenario,
+    SpectralSolver, Weighting, spectral_report, standard_channels,
 };
 
 /// The coefficients of a linear form summed by DOF, dense.
@@ -55,8 +55,8 @@ fn at_a_brace_the_relative_displacement_is_its_elongation() {
             }
             // It has a beam part (the deflection there) and the body's bounce and pitch.
             let d = structure.dofs;
-            assert_eq!(a[d.body_bounce], -1.0);
-            assert!(a[d.body_pitch] != 0.0);
+            assert_eq!(a[d.body(BodyId::TRUCK).bounce], -1.0);
+            assert!(a[d.body(BodyId::TRUCK).pitch] != 0.0);
             assert!(a[..d.beam].iter().any(|c| *c != 0.0));
             // The velocity part is the damping's, on the same elongation.
             let c = brace.damping;

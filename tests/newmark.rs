@@ -2,7 +2,7 @@
 #![allow(clippy::unwrap_used, clippy::needless_range_loop)]
 
 use beamride::physics::{
-    Location, Model, Quantity, RoadClass, RoadProfile, RunningStats, Scenario, Simulation,
+    BodyId, Location, Model, Quantity, RoadClass, RoadProfile, RunningStats, Scenario, Simulation,
     SpectralSolver, Weighting, newmark_report, newmark_report_on, spectral_report,
 };
 
@@ -165,7 +165,7 @@ fn a_locked_vehicle_follows_the_road() {
         // The body's bounce is the road between the axles, interpolated linearly to the centre
         // of mass (0 on the axle positions' scale).
         let between = (p_front * rear.height - p_rear * front.height) / (p_front - p_rear);
-        worst = worst.max((z[d.body_bounce] - between).abs());
+        worst = worst.max((z[d.body(BodyId::TRUCK).bounce] - between).abs());
         stats.push(front.height);
     }
     assert!(

@@ -192,11 +192,12 @@ impl Reference {
         match viewpoint {
             Viewpoint::Roadside => Self::default(),
             Viewpoint::Truck => {
-                let d = &model.structure.dofs;
+                let s = &model.structure;
+                let bed = s.dofs.body(s.bed_body());
                 let at = |i: usize| z.get(i).copied().unwrap_or(0.0);
                 Self {
-                    bounce: at(d.body_bounce),
-                    pitch: at(d.body_pitch),
+                    bounce: at(bed.bounce),
+                    pitch: at(bed.pitch),
                 }
             }
         }
@@ -413,7 +414,8 @@ pub fn vehicle(
     let z = |i: usize| pose.z.get(i).copied().unwrap_or(0.0);
     let reference = Reference::of(model, pose.z, look.viewpoint);
     let ex = look.rigid;
-    let (yv, th) = (z(dofs.body_bounce), z(dofs.body_pitch));
+    let body = dofs.body(crate::physics::BodyId::TRUCK);
+    let (yv, th) = (z(body.bounce), z(body.pitch));
     let body_at = |d: f64| ex * (yv + d * th - reference.at(d));
     let r = axle_height(model);
     // Each axle's position ahead of the centre of mass, front first.

@@ -118,7 +118,7 @@ impl View for ModesView {
 fn largest_translation(shape: &[f64], dofs: &crate::physics::Dofs) -> (Option<usize>, f64) {
     let translation = |i: usize| {
         (i < dofs.beam && i.is_multiple_of(2))
-            || i == dofs.body_bounce
+            || dofs.body_ids().any(|b| dofs.body(b).bounce == i)
             || dofs.axle_dofs().any(|a| a == i)
     };
     (0..shape.len())

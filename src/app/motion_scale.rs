@@ -13,7 +13,7 @@
 //! the largest gap seen since the last change is also drawn at most [`GAP_LIMIT`].
 
 use super::bending::nice_at_most;
-use crate::physics::{Functional, RoadInput, Scenario, SpectralSolver, Structure};
+use crate::physics::{BodyId, Functional, RoadInput, Scenario, SpectralSolver, Structure};
 
 /// Largest RMS of the body's drawn pitch, rad (5°).
 pub const PITCH_LIMIT: f64 = 5.0 * std::f64::consts::PI / 180.0;
@@ -48,12 +48,10 @@ impl MotionScale {
     ) -> Self {
         let dofs = &structure.dofs;
         let of = |form: Vec<(usize, f64)>| Functional::of_displacement(form);
-        let mut functionals = vec![of(vec![(dofs.body_pitch, 1.0)])];
+        let body = dofs.body(BodyId::TRUCK);
+        let mut functionals = vec![of(vec![(body.pitch, 1.0)])];
         for (i, axle) in structure.vehicle.params.axles.iter().enumerate() {
-            functionals.push(of(vec![
-                (dofs.body_bounce, 1.0),
-                (dofs.body_pitch, axle.position),
-            ]));
+            functionals.push(of(body.point(axle.position, 1.0).into()));
             functionals.push(of(vec![(dofs.axle(i), 1.0)]));
         }
         for b in &structure.braces {

@@ -36,7 +36,7 @@ pub use input::excitation::RoadInput;
 pub use input::road::{Harmonic, RoadProfile, RoadSample, RoadSummary};
 pub use model::beam::{Beam, ShapeFunctions};
 pub use model::contacts::{Contact, ContactLayout, place_name};
-pub use model::dofs::{Dofs, Functional, LinearForm, Weighting};
+pub use model::dofs::{BodyDofs, BodyId, Dofs, Functional, LinearForm, Weighting};
 pub use model::rayleigh::{Rayleigh, beam_on_fixed_braces};
 pub use model::statics::Statics;
 pub use model::{Connection, ConnectionKind, Structure};

@@ -6,7 +6,7 @@
 //! brace carrying the beam's weight is in.
 
 use super::beam::Beam;
-use super::dofs::{Dofs, LinearForm};
+use super::dofs::{BodyId, Dofs, LinearForm};
 use crate::physics::scenario::{Brace, BraceParams};
 
 /// One brace placed in the coupled system.
@@ -14,6 +14,8 @@ use crate::physics::scenario::{Brace, BraceParams};
 pub struct PlacedBrace {
     /// The scenario's brace.
     pub brace: Brace,
+    /// The body it stands on.
+    pub body: BodyId,
     /// Signed distance of the body attachment ahead of the centre of mass, m.
     pub body_offset: f64,
     /// The brace elongation as a linear form of `Z`, m per unit DOF.
@@ -29,15 +31,16 @@ pub fn bed_offset(braces: &[PlacedBrace], x: f64) -> f64 {
     rear.body_offset + (x - l2) * (front.body_offset - rear.body_offset) / (l1 - l2)
 }
 
-/// Both braces, front first.
+/// Both braces, front first, on the truck's body.
 pub fn place(params: &BraceParams, beam: &Beam, dofs: &Dofs) -> Vec<PlacedBrace> {
+    let body = BodyId::TRUCK;
     let one = |brace: &Brace, body_offset: f64| {
         let s = beam.shape_functions(brace.beam_position);
         let mut elongation: LinearForm = (0..4).map(|i| (s.first_dof + i, s.value[i])).collect();
-        elongation.push((dofs.body_bounce, -1.0));
-        elongation.push((dofs.body_pitch, -body_offset));
+        elongation.extend(dofs.body(body).point(body_offset, -1.0));
         PlacedBrace {
             brace: brace.clone(),
+            body,
             body_offset,
             elongation,
         }

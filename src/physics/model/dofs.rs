@@ -13,15 +13,41 @@ pub(crate) fn apply(form: &[(usize, f64)], z: &[f64]) -> f64 {
     form.iter().map(|&(j, c)| c * z[j]).sum()
 }
 
+/// A rigid body of the vehicle, by its place among [`Dofs`]'s bodies: each has its own bounce
+/// and pitch pair, and each brace and strap names the body it stands on. Today the truck's body
+/// is the only one; a semitrailer or a dolly will follow it.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
+pub struct BodyId(pub usize);
+
+impl BodyId {
+    /// The truck's body: the paper's one rigid body.
+    pub const TRUCK: Self = Self(0);
+}
+
+/// The DOF pair of one rigid body in `Z`.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct BodyDofs {
+    /// Its bounce `yv` (up, m).
+    pub bounce: usize,
+    /// Its pitch `θv` (nose up, rad).
+    pub pitch: usize,
+}
+
+impl BodyDofs {
+    /// `scale` times the vertical motion of the body's point `offset` m ahead of its centre of
+    /// mass, `yv + offset·θv`, as linear-form terms.
+    pub fn point(self, offset: f64, scale: f64) -> [(usize, f64); 2] {
+        [(self.bounce, scale), (self.pitch, scale * offset)]
+    }
+}
+
 /// Where each unknown sits in `Z`.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub struct Dofs {
     /// Number of beam DOFs, `2·(nel + 1)`; they come first.
     pub beam: usize,
-    /// Body bounce `yv`.
-    pub body_bounce: usize,
-    /// Body pitch `θv`.
-    pub body_pitch: usize,
+    /// Number of rigid bodies; each has a bounce and a pitch after the beam's DOFs.
+    pub bodies: usize,
     /// Number of axles.
     pub axles: usize,
     /// Total number of DOFs.
@@ -29,22 +55,36 @@ pub struct Dofs {
 }
 
 impl Dofs {
-    /// The layout for a beam of `elements` elements on a vehicle of `axles` axles.
+    /// The layout for a beam of `elements` elements on a vehicle of one body and `axles` axles.
     pub fn new(elements: usize, axles: usize) -> Self {
         let beam = 2 * (elements + 1);
+        let bodies = 1;
         Self {
             beam,
-            body_bounce: beam,
-            body_pitch: beam + 1,
+            bodies,
             axles,
-            total: beam + 2 + axles,
+            total: beam + 2 * bodies + axles,
         }
+    }
+
+    /// The bounce and pitch of body `id`.
+    pub fn body(&self, id: BodyId) -> BodyDofs {
+        assert!(id.0 < self.bodies, "body {} of {}", id.0, self.bodies);
+        BodyDofs {
+            bounce: self.beam + 2 * id.0,
+            pitch: self.beam + 2 * id.0 + 1,
+        }
+    }
+
+    /// Every body, in the order of their DOFs.
+    pub fn body_ids(&self) -> impl Iterator<Item = BodyId> {
+        (0..self.bodies).map(BodyId)
     }
 
     /// Index of axle `i`'s displacement `y_i` (0 is the front axle).
     pub fn axle(&self, i: usize) -> usize {
         assert!(i < self.axles, "axle {i} of {}", self.axles);
-        self.beam + 2 + i
+        self.beam + 2 * self.bodies + i
     }
 
     /// Indices of every axle's displacement, front first.
@@ -211,6 +251,24 @@ mod tests {
             road: vec![(0.5 * scale, 0.0), (0.0, -2.0 * scale)],
             ..Functional::default()
         }
+    }
+
+    /// The truck's body keeps the paper's place in `Z`, right after the beam (`yv`, `θv`), and
+    /// the axles follow every body; each DOF is one body's or one axle's, once.
+    #[test]
+    fn each_body_has_its_own_bounce_and_pitch() {
+        let d = Dofs::new(4, 3);
+        let truck = d.body(BodyId::TRUCK);
+        assert_eq!((truck.bounce, truck.pitch), (10, 11));
+        assert_eq!(d.axle(0), 12);
+        let mut seen: Vec<usize> = d
+            .body_ids()
+            .flat_map(|b| [d.body(b).bounce, d.body(b).pitch])
+            .chain(d.axle_dofs())
+            .collect();
+        seen.sort_unstable();
+        assert_eq!(seen, (d.beam..d.total).collect::<Vec<_>>());
+        assert_eq!(truck.point(2.5, -1.0), [(10, -1.0), (11, -2.5)]);
     }
 
     #[test]

@@ -24,7 +24,7 @@ use crate::physics::scenario::Scenario;
 use beam::Beam;
 use braces::PlacedBrace;
 use contacts::ContactLayout;
-use dofs::{Dofs, LinearForm};
+use dofs::{BodyId, Dofs, LinearForm};
 use rayleigh::Rayleigh;
 use straps::PlacedStrap;
 use vehicle::Vehicle;
@@ -192,7 +192,7 @@ impl Structure {
         f.rows_mut(0, self.dofs.beam)
             .copy_from(&self.beam.weight_load(gravity));
         let v = &self.vehicle.params;
-        f[self.dofs.body_bounce] = -v.body_mass * gravity;
+        f[self.dofs.body(BodyId::TRUCK).bounce] = -v.body_mass * gravity;
         for (i, a) in v.axles.iter().enumerate() {
             f[self.dofs.axle(i)] = -a.mass * gravity;
         }

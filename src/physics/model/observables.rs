@@ -4,13 +4,18 @@
 
 use super::Structure;
 use super::contacts::Contact;
-use super::dofs::{Functional, LinearForm};
+use super::dofs::{BodyId, Functional, LinearForm};
 
 impl Structure {
     /// Beam deflection `w(x)` at `x` (m from the left end), m.
     pub fn beam_deflection(&self, x: f64) -> Functional {
         let s = self.beam.shape_functions(x);
         Functional::of_displacement((0..4).map(|i| (s.first_dof + i, s.value[i])).collect())
+    }
+
+    /// The body whose bed the beam rides on: the one its braces stand on.
+    pub fn bed_body(&self) -> BodyId {
+        self.braces.first().map_or(BodyId::TRUCK, |b| b.body)
     }
 
     /// Distance ahead of the body's centre of mass of the truck-bed point under the beam's `x`,
@@ -24,9 +29,8 @@ impl Structure {
     /// [`Structure::bed_offset`], m: the bending a viewer riding on the truck sees.
     pub fn relative_deflection(&self, x: f64) -> Functional {
         let mut f = self.beam_deflection(x);
-        f.displacement.push((self.dofs.body_bounce, -1.0));
-        f.displacement
-            .push((self.dofs.body_pitch, -self.bed_offset(x)));
+        let bed = self.dofs.body(self.bed_body());
+        f.displacement.extend(bed.point(self.bed_offset(x), -1.0));
         f
     }
 

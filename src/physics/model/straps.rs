@@ -6,7 +6,7 @@
 
 use super::beam::Beam;
 use super::braces::{PlacedBrace, bed_offset};
-use super::dofs::{Dofs, LinearForm};
+use super::dofs::{BodyId, Dofs, LinearForm};
 use crate::physics::scenario::Strap;
 
 /// One strap placed in the coupled system.
@@ -14,6 +14,8 @@ use crate::physics::scenario::Strap;
 pub struct PlacedStrap {
     /// The scenario's strap.
     pub strap: Strap,
+    /// The body whose bed it is anchored to (the braces' body).
+    pub body: BodyId,
     /// Distance ahead of the body's centre of mass of the bed point it is anchored to, m.
     pub body_offset: f64,
     /// The strap's elongation as a linear form of `Z` (positive: stretched).
@@ -32,14 +34,15 @@ pub fn place(
         .iter()
         .map(|strap| {
             let x = strap.beam_position;
+            let body = braces.first().map_or(BodyId::TRUCK, |b| b.body);
             let body_offset = bed_offset(braces, x);
             let s = beam.shape_functions(x);
             let mut elongation: LinearForm =
                 (0..4).map(|i| (s.first_dof + i, s.value[i])).collect();
-            elongation.push((dofs.body_bounce, -1.0));
-            elongation.push((dofs.body_pitch, -body_offset));
+            elongation.extend(dofs.body(body).point(body_offset, -1.0));
             PlacedStrap {
                 strap: strap.clone(),
+                body,
                 body_offset,
                 elongation,
             }

@@ -1,7 +1,7 @@
 //! The vehicle: a rigid body (bounce `yv`, pitch `θv` nose up) on a list of axles (`y_i`), each
 //! on its suspension and tyre, all about static equilibrium.
 
-use super::dofs::{Dofs, LinearForm};
+use super::dofs::{BodyId, Dofs, LinearForm};
 use crate::physics::scenario::{Axle, VehicleParams};
 
 /// The vehicle inside the coupled system.
@@ -22,11 +22,10 @@ impl Vehicle {
     /// Elongation of axle `i`'s suspension, `yv + p_i·θv − y_i` (`p_i` its position ahead of the
     /// centre of mass).
     pub fn suspension(&self, i: usize) -> LinearForm {
-        vec![
-            (self.dofs.body_bounce, 1.0),
-            (self.dofs.body_pitch, self.params.axles[i].position),
-            (self.dofs.axle(i), -1.0),
-        ]
+        let body = self.dofs.body(BodyId::TRUCK);
+        let mut form: LinearForm = body.point(self.params.axles[i].position, 1.0).into();
+        form.push((self.dofs.axle(i), -1.0));
+        form
     }
 
     /// Elongation of axle `i`'s tyre against a fixed road, `y_i` (the road enters as a load).
@@ -36,9 +35,10 @@ impl Vehicle {
 
     /// The mass of each vehicle DOF, `diag(mv, Iv, m_1, …)`, with its index.
     pub fn masses(&self) -> Vec<(usize, f64)> {
+        let body = self.dofs.body(BodyId::TRUCK);
         let mut out = vec![
-            (self.dofs.body_bounce, self.params.body_mass),
-            (self.dofs.body_pitch, self.params.body_pitch_inertia),
+            (body.bounce, self.params.body_mass),
+            (body.pitch, self.params.body_pitch_inertia),
         ];
         out.extend(
             self.params
