@@ -224,3 +224,36 @@ fn the_chart_reads_the_nearest_curve_at_the_pointer() {
     h.run_steps(2);
     assert!(!texts(&mut h).iter().any(|t| t.contains(": RMS ")));
 }
+
+/// The time axis labels several times all along the run, on a laptop and on a phone: its
+/// default decade grid showed only "0" from about 6 to 9 s (its 1 s labels too close, its 10 s
+/// ones outside the range).
+#[test]
+fn the_time_axis_labels_several_times_between_6_and_9_seconds() {
+    for (w, height) in [(1280.0, 720.0), (390.0, 844.0)] {
+        let mut h = common::harness_of_size(BeamrideApp::new(State::default()), w, height);
+        let mut checked = 0;
+        for _ in 0..560 {
+            h.run_steps(1);
+            let t = h.state().live.sim().time();
+            if !(6.0..9.0).contains(&t) {
+                continue;
+            }
+            let painted = common::painted_texts(&h.output().shapes);
+            let Some(axis) = painted.iter().find(|p| p.text == "t [s]") else {
+                continue;
+            };
+            let ticks: Vec<f64> = painted
+                .iter()
+                .filter(|p| {
+                    p.rect.center().y < axis.rect.top()
+                        && p.rect.center().y > axis.rect.top() - 22.0
+                })
+                .filter_map(|p| p.text.parse().ok())
+                .collect();
+            assert!(ticks.len() >= 3, "{w}: at t = {t:.2} s the time axis reads {ticks:?}");
+            checked += 1;
+        }
+        assert!(checked > 60, "{w}: {checked} frames between 6 and 9 s");
+    }
+}

@@ -103,6 +103,13 @@ pub fn one_two_five_y(plot: Plot<'_>) -> Plot<'_> {
         .y_axis_formatter(|mark, _| axis_number(mark.value, mark.step_size))
 }
 
+/// `plot` with the 1-2-5 grid on its x axis too, and labels that print its steps exactly: the
+/// time histories' axis, whose default decade grid showed only "0" between 6 and 9 s.
+pub fn one_two_five_x(plot: Plot<'_>) -> Plot<'_> {
+    plot.x_grid_spacer(one_two_five_grid())
+        .x_axis_formatter(|mark, _| axis_number(mark.value, mark.step_size))
+}
+
 /// `plot` with a grid of whole decades on its x axis, a log10 scale: its 1-2-5 grid in whole
 /// decades (1, 2, 5 … decades between labels, 30 points apart or more). egui_plot's default
 /// steps from one decade to ten, so a phone's brace chart of five decades, 55 points each,

@@ -31,7 +31,7 @@ impl View for TimePlot {
         let points = &live.model().points;
         let link = egui::Id::unique("time_axes");
         let each = (0.5 * frame.height - 6.0).max(60.0);
-        let road = plot_size::one_two_five_y(Plot::new("road_history"))
+        let road = plot_size::one_two_five_x(plot_size::one_two_five_y(Plot::new("road_history")))
             .width(plot_size::width(ui))
             .height(each);
         plot_size::legend_if_it_fits(road, Legend::default(), each, h.axles())
@@ -48,7 +48,7 @@ impl View for TimePlot {
                     plot.line(Line::new(name, mm(h.road(i))));
                 }
             });
-        let beam = plot_size::one_two_five_y(Plot::new("beam_history"))
+        let beam = plot_size::one_two_five_x(plot_size::one_two_five_y(Plot::new("beam_history")))
             .width(plot_size::width(ui))
             .height(each);
         plot_size::legend_if_it_fits(beam, Legend::default(), each, h.points())
