@@ -251,7 +251,10 @@ fn the_time_axis_labels_several_times_between_6_and_9_seconds() {
                 })
                 .filter_map(|p| p.text.parse().ok())
                 .collect();
-            assert!(ticks.len() >= 3, "{w}: at t = {t:.2} s the time axis reads {ticks:?}");
+            assert!(
+                ticks.len() >= 3,
+                "{w}: at t = {t:.2} s the time axis reads {ticks:?}"
+            );
             checked += 1;
         }
         assert!(checked > 60, "{w}: {checked} frames between 6 and 9 s");

@@ -13,6 +13,7 @@
 use beamride::app::state::{PlotTab, Viewpoint};
 use beamride::app::views::plot_view_keys;
 use beamride::app::{BeamrideApp, State};
+use egui_kittest::kittest::Queryable;
 use egui_kittest::{Harness, SnapshotOptions};
 
 /// The app paused after `frames` frames of driving, showing `tab`, in a 1280 × 720 window
@@ -58,4 +59,57 @@ fn every_tab_at_1280_by_720() {
     let mut h = paused("time", Viewpoint::Truck, 180);
     results.add(h.try_snapshot_options("ride_with_the_truck_1280x720", &options()));
     results.unwrap();
+}
+
+/// On a phone, the Controls window covers the scene; while its speed slider is dragged, the
+/// window's background turns see-through, so the scene behind it shows (its sky is light, the
+/// dark window's background let through brightens).
+#[test]
+fn the_controls_window_lets_the_scene_show_while_a_slider_moves() {
+    let mut h = Harness::builder()
+        .with_size(egui::vec2(390.0, 844.0))
+        .wgpu()
+        .build_ui_state(
+            |ui, app: &mut BeamrideApp| app.frame(ui, 1.0 / 60.0),
+            BeamrideApp::new(State::default()),
+        );
+    h.run_steps(3);
+    h.get_by_label("Controls").click();
+    h.run_steps(3);
+    let slider = h.get_by_role_and_label(egui::accesskit::Role::Slider, "speed [m/s]");
+    let rail = slider.rect();
+    let world = h.state().scene().world_rect().unwrap();
+    // The mean brightness of the window over the scene's world band (the widgets on it are
+    // the same either way; its background differs).
+    let (x0, x1) = (24u32, 360u32);
+    let (y0, y1) = (world.top() as u32, world.bottom() as u32);
+    let brightness = |h: &mut Harness<'static, BeamrideApp>| {
+        let image = h.render().unwrap();
+        let mut sum = 0u64;
+        for y in y0..y1 {
+            for x in x0..x1 {
+                let p = image.get_pixel(x, y);
+                sum += u64::from(p[0]) + u64::from(p[1]) + u64::from(p[2]);
+            }
+        }
+        sum / u64::from((x1 - x0) * (y1 - y0))
+    };
+    let still = brightness(&mut h);
+    // Press on the slider's rail and move along it, holding.
+    let from = rail.left_center() + egui::vec2(10.0, 0.0);
+    h.hover_at(from);
+    h.event(egui::Event::PointerButton {
+        pos: from,
+        button: egui::PointerButton::Primary,
+        pressed: true,
+        modifiers: egui::Modifiers::NONE,
+    });
+    h.run_steps(1);
+    h.hover_at(from + egui::vec2(30.0, 0.0));
+    h.run_steps(2);
+    let dragging = brightness(&mut h);
+    assert!(
+        dragging > still + 60,
+        "the window over the scene: brightness {still} still, {dragging} dragging"
+    );
 }

@@ -457,8 +457,13 @@ impl BeamrideApp {
         // time.
         let left = screen.left_top() + egui::vec2(8.0, 48.0);
         let right = egui::pos2((screen.right() - width - 8.0).max(left.x), left.y);
+        // While something is dragged (a slider), the windows' background turns see-through,
+        // so the scene they cover shows what the slider does.
+        let frame = egui::Frame::window(&ctx.global_style())
+            .multiply_with_opacity(window_opacity(ctx.dragged_id().is_some()));
         let window = |title: &'static str, at: egui::Pos2| {
             egui::Window::new(title)
+                .frame(frame)
                 .default_pos(at)
                 .default_width(width)
                 .max_width(width)
@@ -638,6 +643,12 @@ impl eframe::App for BeamrideApp {
 
 /// Runs the app in a native window, showing the state of `fragment` (a URL fragment) or of
 /// `toml` (scenario TOML), else the defaults.
+/// The opacity of the narrow layout's windows' background: see-through while a control in them
+/// is dragged.
+pub fn window_opacity(dragging: bool) -> f32 {
+    if dragging { 0.25 } else { 1.0 }
+}
+
 #[cfg(not(target_arch = "wasm32"))]
 pub fn run_native(fragment: Option<String>, toml: Option<String>) -> eframe::Result {
     let options = eframe::NativeOptions {
