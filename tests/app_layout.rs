@@ -337,13 +337,14 @@ fn the_narrow_windows_open_side_by_side_where_they_fit() {
     let title = |name: &str| {
         texts
             .iter()
-            .find(|t| t.text == name && t.shows())
+            // The window's title, not the top bar's switch of the same name.
+            .find(|t| t.text == name && t.shows() && t.rect.top() > 40.0)
             .unwrap_or_else(|| panic!("no window {name:?}"))
             .rect
             .center()
             .x
     };
-    let (controls, readouts) = (title("Scenario"), title("Results"));
+    let (controls, readouts) = (title("Controls"), title("Readouts"));
     assert!(
         readouts - controls >= 360.0,
         "centred at {controls} and {readouts}"
@@ -357,10 +358,10 @@ fn the_narrow_windows_open_side_by_side_where_they_fit() {
 fn on_a_phone_the_top_bar_opens_one_window_at_a_time() {
     for (w, h, both) in [(390.0, 844.0, false), (853.0, 480.0, true)] {
         let mut harness = harness_of_size(BeamrideApp::from_fragment(""), w, h);
-        harness.get_by_label("Controls").click();
+        common::switch(&harness, "Controls").click();
         harness.run_steps(2);
         assert!(harness.state().show_controls, "{w}: the controls open");
-        harness.get_by_label("Readouts").click();
+        common::switch(&harness, "Readouts").click();
         harness.run_steps(2);
         let app = harness.state();
         assert!(app.show_readouts, "{w}: the readouts open");

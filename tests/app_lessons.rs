@@ -279,20 +279,20 @@ fn on_a_phone_the_panels_start_hidden_and_open_from_the_top_bar() {
     }
     assert!(painted(&h, "Lessons") && painted(&h, "Controls") && painted(&h, "Readouts"));
 
-    h.get_by_label("Controls").click();
+    common::switch(&h, "Controls").click();
     h.run_steps(3);
     assert!(h.state().show_controls);
     let reset = h.get_by_label("Reset to paper").rect();
     assert!(screen.contains_rect(reset), "{reset:?}");
     // One window at a time: they would lie one over the other.
-    h.get_by_label("Readouts").click();
+    common::switch(&h, "Readouts").click();
     h.run_steps(3);
     assert!(h.state().show_readouts);
     assert!(h.query_by_label("Static loads").is_some());
     assert!(!h.state().show_controls);
     assert!(h.query_by_label("Reset to paper").is_none());
     // The switch closes its window again.
-    h.get_by_label("Readouts").click();
+    common::switch(&h, "Readouts").click();
     h.run_steps(3);
     assert!(!h.state().show_readouts);
     assert!(h.query_by_label("Static loads").is_none());

@@ -10,6 +10,7 @@
 //! sweep is run to its end, so every frame drawn is the same on every run.
 #![allow(clippy::unwrap_used)]
 
+use crate::common;
 use beamride::app::state::{PlotTab, Viewpoint};
 use beamride::app::views::plot_view_keys;
 use beamride::app::{BeamrideApp, State};
@@ -74,7 +75,7 @@ fn the_controls_window_lets_the_scene_show_while_a_slider_moves() {
             BeamrideApp::new(State::default()),
         );
     h.run_steps(3);
-    h.get_by_label("Controls").click();
+    common::switch(&h, "Controls").click();
     h.run_steps(3);
     let slider = h.get_by_role_and_label(egui::accesskit::Role::Slider, "speed [m/s]");
     let rail = slider.rect();

@@ -472,12 +472,12 @@ impl BeamrideApp {
                 .vscroll(true)
         };
         let mut open = self.show_controls;
-        window("Scenario", left)
+        window("Controls", left)
             .open(&mut open)
             .show(ctx, |ui| self.controls_panel_ui(ui));
         self.show_controls = open;
         let mut open = self.show_readouts;
-        window("Results", right)
+        window("Readouts", right)
             .open(&mut open)
             .show(ctx, |ui| self.readouts_panel_ui(ui));
         self.show_readouts = open;

@@ -144,3 +144,11 @@ pub fn rough() -> Scenario {
     s.contact.model = ContactModel::Point;
     s
 }
+
+/// The top bar's switch of the narrow layout's window `name` (the window's title reads the
+/// same, as a label).
+pub fn switch<'a>(h: &'a Harness<'static, BeamrideApp>, name: &'a str) -> egui_kittest::Node<'a> {
+    use egui::accesskit::Role;
+    use egui_kittest::kittest::Queryable;
+    h.get_by(|n| n.label().as_deref() == Some(name) && n.role() == Role::Button)
+}
