@@ -206,25 +206,58 @@ fn tick_labels(texts: &[PaintedText], axis: &PaintedText, half: f32) -> Vec<(f64
 
 /// Both time-history plots label several values on their y axes at 1280 × 720 once the beam
 /// swings ±50 mm: egui_plot's default grid steps by tens, and the deflection plot showed only
-/// "0" (its 10 mm labels too close to draw, its 100 mm ones outside the range).
+/// "0" (its 10 mm labels too close to draw, its 100 mm ones outside the range). So they do at
+/// 853 × 480 points (a 1280-pixel screen at 150 %), where the scene took the height and left the
+/// plots 40 points: the column now scrolls instead.
 #[test]
 fn the_time_histories_label_several_values() {
-    let mut h = harness_of_size(BeamrideApp::from_fragment(""), 1280.0, 720.0);
+    for (w, h) in [(1280.0, 720.0), (853.0, 480.0)] {
+        the_time_histories_label_several_values_at(w, h);
+    }
+}
+
+fn the_time_histories_label_several_values_at(width: f32, height: f32) {
+    let mut h = harness_of_size(BeamrideApp::from_fragment(""), width, height);
     h.run_steps(240);
-    let texts = painted_texts(&h.output().shapes);
-    let label = |name: &str| {
+    // Scrolls the column (where it scrolls) by `dy` points, the pointer over the scene.
+    let scroll = |h: &mut egui_kittest::Harness<'static, BeamrideApp>, dy: f32| {
+        h.hover_at(egui::pos2(0.5 * width, 0.3 * height));
+        h.event(egui::Event::MouseWheel {
+            unit: egui::MouseWheelUnit::Point,
+            delta: egui::vec2(0.0, dy),
+            phase: egui::TouchPhase::Move,
+            source: egui::MouseWheelSource::Wheel,
+            modifiers: egui::Modifiers::NONE,
+        });
+        h.run_steps(3);
+    };
+    // The road plot at the column's top, the deflection plot at its foot (the same frame where
+    // the column does not scroll).
+    let at_top = painted_texts(&h.output().shapes);
+    scroll(&mut h, -1000.0);
+    let at_foot = painted_texts(&h.output().shapes);
+    let find = |texts: &[PaintedText], names: &[&str]| -> PaintedText {
         texts
             .iter()
-            .find(|t| t.text == name)
-            .unwrap_or_else(|| panic!("no {name:?}"))
+            .find(|t| names.contains(&t.text.as_str()))
+            .cloned()
+            .unwrap_or_else(|| panic!("no {names:?}"))
     };
-    let (road, beam) = (label("road [mm]"), label("beam deflection [mm]"));
+    // A short plot's axis reads "[mm]" alone.
+    let deflection = ["beam deflection [mm]", "[mm]"];
     // The two plots are equally high, one above the other, each centred on its axis label.
-    let half = 0.5 * (beam.rect.center().y - road.rect.center().y);
-    for axis in [road, beam] {
-        let labels = tick_labels(&texts, axis, half);
+    let half = 0.5
+        * (find(&at_foot, &deflection).rect.center().y
+            - find(&at_foot, &["road [mm]"]).rect.center().y);
+    for (texts, names) in [(&at_top, &["road [mm]"][..]), (&at_foot, &deflection[..])] {
+        let axis = find(texts, names);
+        let labels = tick_labels(texts, &axis, half);
         let sorted: Vec<f64> = labels.iter().map(|l| l.0).collect();
-        assert!(sorted.len() >= 3, "{:?} labels only {sorted:?}", axis.text);
+        assert!(
+            sorted.len() >= 3,
+            "{width}: {:?} labels only {sorted:?}",
+            axis.text
+        );
         // Evenly stepped: 1, 2 or 5 times a power of ten, 30 to 80 points apart.
         let step = sorted[1] - sorted[0];
         let mantissa = step / 10f64.powf(step.log10().floor());

@@ -13,6 +13,13 @@ const CONTROLS_MIN_WIDTH: f32 = 270.0;
 /// The narrowest the readouts panel gets, points.
 const READOUTS_MIN_WIDTH: f32 = 280.0;
 
+/// The least height the scene keeps, points: its header, a world band the truck fits in and a
+/// row of legends.
+pub const SCENE_MIN_HEIGHT: f32 = 240.0;
+/// The least height of the plots below the scene (their tabs included), points: two
+/// time-history plots that each label several values.
+pub const PLOTS_MIN_HEIGHT: f32 = 400.0;
+
 /// The widths of the controls and readouts panels beside the scene in a window `width` points
 /// wide, points: the side panels leave the scene at least 40 % of the window (at 125–150 % zoom
 /// on a 1280-pixel screen, 1024–853 points, their 300 + 400 points left it a strip). The

@@ -512,9 +512,29 @@ impl BeamrideApp {
 
     fn central_ui(&mut self, ui: &mut egui::Ui) {
         let total = ui.available_height();
-        // Tall enough for the world window at the panel's width, at most 60 % of the height.
+        let least = layout::SCENE_MIN_HEIGHT + layout::PLOTS_MIN_HEIGHT;
+        if total >= least {
+            self.central_content(ui, total);
+        } else {
+            // Too short for the scene and the plots at their floors (1280 pixels at 150 %, a
+            // phone on its side): both keep their floors and the column scrolls, instead of
+            // the plots shrinking to a strip labelled "0".
+            egui::ScrollArea::vertical()
+                .auto_shrink([false, false])
+                .show(ui, |ui| self.central_content(ui, least));
+        }
+    }
+
+    /// The scene, the tabs and the shown view in `total` points of height.
+    fn central_content(&mut self, ui: &mut egui::Ui, total: f32) {
+        let top = ui.cursor().top();
+        // Tall enough for the world window at the panel's width, at most 60 % of the height,
+        // and leaving the plots their floor: the scene yields first, down to its own.
         let fitted = scene::Scene::height_for(ui.available_width());
-        let scene_height = fitted.min(0.6 * total).max(200.0);
+        let scene_height = fitted
+            .min(0.6 * total)
+            .min(total - layout::PLOTS_MIN_HEIGHT)
+            .max(layout::SCENE_MIN_HEIGHT);
         self.scene
             .ui(ui, &self.live, &self.state.playback, scene_height);
         let shown = self.shown_view();
@@ -528,12 +548,17 @@ impl BeamrideApp {
                 }
             }
         });
+        let shown = self.shown_view();
+        let height = (total - (ui.cursor().top() - top)).max(80.0);
         let frame = ViewFrame {
-            height: ui.available_height(),
+            height,
             animation_time: self.animation_time,
         };
-        let shown = self.shown_view();
-        self.views[shown].ui(ui, &self.live, &frame);
+        let size = egui::vec2(ui.available_width(), height);
+        let (views, live) = (&mut self.views, &self.live);
+        ui.allocate_ui_with_layout(size, egui::Layout::top_down(egui::Align::Min), |ui| {
+            views[shown].ui(ui, live, &frame);
+        });
         // The picked quantity travels in the link (displacement, every chart's first, unsaid).
         self.state.quantity = self.views[shown]
             .quantity()
