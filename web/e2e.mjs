@@ -427,6 +427,20 @@ async function fileCase(browser, base) {
   console.log(`     loaded other.toml: ${loaded.run.speed} m/s, grade ${loaded.road.grade}`);
   check(loaded.run.speed === 23.5 && loaded.road.grade === "E" &&
     loaded.braces.front.stiffness === 4e7, "the chosen TOML file is the scenario now");
+
+  // A file with a mistake is not loaded: the scenario stays the one shown (the message listing
+  // each problem is the app's, checked in `tests/app_fragment.rs`).
+  const bad = other.replace(/^speed = .*$/m, "speed = 999.0");
+  const [badChooser] = await Promise.all([
+    page.waitForEvent("filechooser", { timeout: 10000 }),
+    clickOn(page, load),
+  ]);
+  await badChooser.setFiles({ name: "bad.toml", mimeType: "text/plain", buffer: Buffer.from(bad) });
+  await page.waitForTimeout(1500);
+  const kept = await scenarioOf(page);
+  console.log(`     loaded bad.toml (speed = 999): ${kept.run.speed} m/s`);
+  check(kept.run.speed === 23.5 && kept.road.grade === "E",
+    "a TOML file with a mistake is not loaded; the scenario stays");
   check(errors.length === 0, `no console errors${errors.length ? ": " + errors.join(" | ") : ""}`);
   await page.close();
 }
