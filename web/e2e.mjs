@@ -445,6 +445,37 @@ async function fileCase(browser, base) {
   await page.close();
 }
 
+/** A value read by a finger on a phone (issue 24, item 5): a touch held on the speed chart
+ * shows the nearest curve's value at the top of the plot, and lifting the finger removes it. The
+ * plot's top band is compared before, during and after the touch (the chart is still once its
+ * sweep is done). */
+async function touchReadoutCase(browser, base) {
+  console.log("\n== a value read by a finger held on the speed chart (390 × 844, touch)");
+  const { page, errors } = await watchedPage(browser, { width: 390, height: 844 },
+    { deviceScaleFactor: 3, isMobile: true, hasTouch: true });
+  await page.goto(base + "#tab=speed");
+  await appStarted(page);
+  await page.waitForTimeout(4000);
+  const r = await widget(page, "sweep chart", { x: 195, y: 700 });
+  await page.waitForTimeout(500);
+  const band = () => page.screenshot({
+    clip: { x: r[0] + 2, y: r[1] + 2, width: r[2] - r[0] - 4, height: 26 },
+  });
+  const before = await band();
+  const cdp = await page.context().newCDPSession(page);
+  const { x, y } = centre(r);
+  await cdp.send("Input.dispatchTouchEvent", { type: "touchStart", touchPoints: [{ x, y }] });
+  await page.waitForTimeout(700);
+  const held = await band();
+  await cdp.send("Input.dispatchTouchEvent", { type: "touchEnd", touchPoints: [] });
+  await page.waitForTimeout(700);
+  const after = await band();
+  check(!held.equals(before), "a finger held on the chart shows a value at the plot's top");
+  check(after.equals(before), "lifting the finger removes it");
+  check(errors.length === 0, `no console errors${errors.length ? ": " + errors.join(" | ") : ""}`);
+  await page.close();
+}
+
 /** Frames drawn during sweeps the sweep case collects. */
 const SWEEP_FRAMES = 300;
 /** What `sweepCase` measured. */
@@ -527,6 +558,7 @@ try {
     await forced.close();
   }
   await fileCase(browser, base);
+  await touchReadoutCase(browser, base);
   await sweepCase(browser, base);
   await panicCase(browser, base);
   // A lesson's link (the braces moved toward least bending, riding with the truck) on a phone.

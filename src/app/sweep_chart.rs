@@ -268,7 +268,7 @@ impl View for SweepChart {
             plot = plot_size::decades_x(plot).x_axis_formatter(|m, _| power_of_ten(m.value));
         }
         let ink = ui.visuals().strong_text_color();
-        plot.show(ui, |plot| {
+        let shown = plot.show(ui, |plot| {
             for (s, pts) in series.iter().zip(&curves) {
                 plot.line(Line::new(&s.name, pts.clone()).color(s.colour));
             }
@@ -321,5 +321,7 @@ impl View for SweepChart {
                 ink,
             );
         });
+        // Where the browser test touches the chart.
+        super::widget_rects::note(ui, "sweep chart", &shown.response);
     }
 }
