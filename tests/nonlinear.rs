@@ -12,6 +12,23 @@ use beamride::physics::{
 };
 use common::rough;
 
+/// The model, road, time grid and a simulation of `s` at the start of its run (linear
+/// contacts).
+fn at_the_start(s: &Scenario) -> (Model, RoadProfile, TimeGrid, Simulation) {
+    let model = Model::new(s).unwrap();
+    let road = RoadProfile::for_run(s);
+    let grid = TimeGrid::of(s);
+    let sim = Simulation::new(
+        &model.structure,
+        &model.input,
+        grid.dt,
+        &road,
+        grid.start_position(s.run.speed),
+    )
+    .unwrap();
+    (model, road, grid, sim)
+}
+
 fn close(a: f64, b: f64, tol: f64) -> bool {
     (a - b).abs() <= tol * a.abs().max(b.abs()).max(f64::MIN_POSITIVE)
 }
@@ -91,17 +108,7 @@ fn the_linear_twin_is_the_linear_run() {
 fn no_contact_ever_pulls() {
     let mut s = rough();
     s.run.duration = 20.0;
-    let model = Model::new(&s).unwrap();
-    let road = RoadProfile::for_run(&s);
-    let grid = TimeGrid::of(&s);
-    let mut sim = Simulation::new(
-        &model.structure,
-        &model.input,
-        grid.dt,
-        &road,
-        grid.start_position(s.run.speed),
-    )
-    .unwrap();
+    let (model, road, grid, mut sim) = at_the_start(&s);
     sim.set_unilateral(&model.structure, true);
     let (na, nb) = (sim.tyre_forces().len(), sim.brace_forces().len());
     let (mut opened, mut steps) = (0u64, 0u64);
@@ -150,17 +157,7 @@ fn no_contact_ever_pulls() {
 fn a_separation_counts_once_a_step() {
     let mut s = rough();
     s.run.duration = 20.0;
-    let model = Model::new(&s).unwrap();
-    let road = RoadProfile::for_run(&s);
-    let grid = TimeGrid::of(&s);
-    let mut sim = Simulation::new(
-        &model.structure,
-        &model.input,
-        grid.dt,
-        &road,
-        grid.start_position(s.run.speed),
-    )
-    .unwrap();
+    let (model, road, grid, mut sim) = at_the_start(&s);
     sim.set_unilateral(&model.structure, true);
     sim.reset_separation();
     let steps = grid.warm_steps + grid.steps;
@@ -209,17 +206,7 @@ fn a_separation_counts_once_a_step() {
 fn a_brace_goes_slack_once_each_time_its_force_turns_tensile() {
     let mut s = rough();
     s.run.duration = 10.0;
-    let model = Model::new(&s).unwrap();
-    let road = RoadProfile::for_run(&s);
-    let grid = TimeGrid::of(&s);
-    let mut sim = Simulation::new(
-        &model.structure,
-        &model.input,
-        grid.dt,
-        &road,
-        grid.start_position(s.run.speed),
-    )
-    .unwrap();
+    let (_, road, grid, mut sim) = at_the_start(&s);
     sim.reset_separation();
     let braces = sim.contacts().braces;
     let (mut runs, mut was) = (vec![0u64; braces], vec![false; braces]);

@@ -115,6 +115,29 @@ fn seconds_text(seconds: f64) -> String {
     }
 }
 
+/// The phrases of one kind of contact (tyres or braces, front first) given each one's `(times,
+/// steps)`: `phrase(first, place, times, share)` for those that separated at all.
+fn kind_phrases<'a>(
+    counts: impl ExactSizeIterator<Item = (&'a u64, &'a u64)>,
+    share: impl Fn(u64) -> String,
+    phrase: impl Fn(bool, &str, &str, &str) -> String,
+) -> Vec<String> {
+    let count = counts.len();
+    counts
+        .enumerate()
+        .filter(|(_, (times, _))| **times > 0)
+        .enumerate()
+        .map(|(k, (i, (&times, &steps)))| {
+            phrase(
+                k == 0,
+                &place_name(i, count),
+                &count_text(times),
+                &share(steps),
+            )
+        })
+        .collect()
+}
+
 /// What the tyres and braces did in the last `seconds` of a time run with step `time_step` s,
 /// in plain words: how many times each left the road or went slack and for what share of the
 /// time, those that never did left out; `None` when none did. `separating`: the run lets the
@@ -129,45 +152,28 @@ pub fn separation_summary(
     let share = |steps: u64| share_text(steps as f64 * time_step / seconds.max(time_step));
     // The first of a kind in full ("the front brace went slack twice (3 %)"), the others of
     // that kind short ("the rear brace 3 times (0.4 %)").
-    let mut phrases = Vec::new();
-    let braces = separation.brace_slack_episodes.len();
-    let brace_counts = separation
+    let braces = separation
         .brace_slack_episodes
         .iter()
         .zip(&separation.brace_tension_steps);
-    let mut first = true;
-    for (b, (&times, &steps)) in brace_counts.enumerate() {
-        if times == 0 {
-            continue;
-        }
-        let place = place_name(b, braces);
-        let (times, share) = (count_text(times), share(steps));
-        phrases.push(match (first, separating) {
+    let mut phrases = kind_phrases(braces, &share, |first, place, times, share| {
+        match (first, separating) {
             (true, true) => format!("the beam lifted off the {place} brace {times} ({share})"),
             (true, false) => format!("the {place} brace went slack {times} ({share})"),
             (false, _) => format!("the {place} brace {times} ({share})"),
-        });
-        first = false;
-    }
-    let tyres = separation.tyre_loss_episodes.len();
-    let tyre_counts = separation
+        }
+    });
+    let tyres = separation
         .tyre_loss_episodes
         .iter()
         .zip(&separation.tyre_loss_steps);
-    let mut first = true;
-    for (w, (&times, &steps)) in tyre_counts.enumerate() {
-        if times == 0 {
-            continue;
-        }
-        let place = place_name(w, tyres);
-        let (times, share) = (count_text(times), share(steps));
-        phrases.push(if first {
+    phrases.extend(kind_phrases(tyres, &share, |first, place, times, share| {
+        if first {
             format!("the {place} tyre left the road {times} ({share})")
         } else {
             format!("the {place} tyre {times} ({share})")
-        });
-        first = false;
-    }
+        }
+    }));
     if phrases.is_empty() {
         return None;
     }
