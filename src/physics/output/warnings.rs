@@ -156,7 +156,7 @@ pub fn separation_summary(
         .brace_slack_episodes
         .iter()
         .zip(&separation.brace_tension_steps);
-    let mut phrases = kind_phrases(braces, &share, |first, place, times, share| {
+    let mut phrases = kind_phrases(braces, share, |first, place, times, share| {
         match (first, separating) {
             (true, true) => format!("the beam lifted off the {place} brace {times} ({share})"),
             (true, false) => format!("the {place} brace went slack {times} ({share})"),
@@ -167,7 +167,7 @@ pub fn separation_summary(
         .tyre_loss_episodes
         .iter()
         .zip(&separation.tyre_loss_steps);
-    phrases.extend(kind_phrases(tyres, &share, |first, place, times, share| {
+    phrases.extend(kind_phrases(tyres, share, |first, place, times, share| {
         if first {
             format!("the {place} tyre left the road {times} ({share})")
         } else {
