@@ -253,7 +253,10 @@ proptest! {
         if with_noise {
             link.push_str(&noise);
         }
-        let strict = beamride::app::fragment::from_fragment(&format!("#{link}"));
+        // Both readings get the fragment as the browser hands it over, '#' and all; a link
+        // that itself begins with '#' then has that '#' as part of its first entry.
+        let fragment = format!("#{link}");
+        let strict = beamride::app::fragment::from_fragment(&fragment);
         if let Ok(state) = &strict {
             prop_assert!(state.scenario.validate().is_ok());
             let again = beamride::app::fragment::to_fragment(state);
@@ -263,10 +266,10 @@ proptest! {
         // Read leniently, the same link is always a valid scenario: the strict reading's
         // when that succeeds, else with at least one entry left out and named; what it
         // applied writes back to a link that reads strictly.
-        let reading = beamride::app::fragment::read_fragment(&link);
+        let reading = beamride::app::fragment::read_fragment(&fragment);
         prop_assert!(reading.state.scenario.validate().is_ok());
         // Every entry is applied or left out, once.
-        let entries = link.strip_prefix('#').unwrap_or(&link).split('&').filter(|e| !e.is_empty());
+        let entries = link.split('&').filter(|e| !e.is_empty());
         prop_assert_eq!(reading.applied + reading.left_out.len(), entries.count());
         match &strict {
             Ok(state) => {
