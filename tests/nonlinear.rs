@@ -456,7 +456,7 @@ fn undamped_the_truck_keeps_the_energy_the_road_gives_it() {
     let mut k0 = st.stiffness.clone();
     for c in &st.connections {
         let (form, f_s, axle) = match c.kind {
-            ConnectionKind::Suspension(_) => continue,
+            ConnectionKind::Suspension(_) | ConnectionKind::Hitch(_) => continue,
             ConnectionKind::Tyre(w) => (c.elongation.clone(), statics.tyre_loads[w], Some(w)),
             ConnectionKind::Brace(b) => (c.elongation.clone(), statics.brace_loads[b], None),
             ConnectionKind::Strap(j) => (

@@ -22,3 +22,4 @@ mod spectral;
 mod statics;
 mod studies;
 mod trip_statistics;
+mod vehicles;

@@ -193,7 +193,7 @@ impl Reference {
             Viewpoint::Roadside => Self::default(),
             Viewpoint::Truck => {
                 let s = &model.structure;
-                let bed = s.dofs.body(s.bed_body());
+                let bed = s.dofs.body(s.bed_body(s.beam.length / 2.0));
                 let at = |i: usize| z.get(i).copied().unwrap_or(0.0);
                 Self {
                     bounce: at(bed.bounce),

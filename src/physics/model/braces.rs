@@ -6,7 +6,8 @@
 //! brace carrying the beam's weight is in.
 
 use super::beam::Beam;
-use super::dofs::{BodyId, Dofs, LinearForm};
+use super::dofs::{BodyId, LinearForm};
+use super::vehicle::Vehicle;
 use crate::physics::scenario::{Brace, BraceParams};
 
 /// One brace placed in the coupled system.
@@ -22,22 +23,37 @@ pub struct PlacedBrace {
     pub elongation: LinearForm,
 }
 
-/// Distance ahead of the body's centre of mass of the truck-bed point under the beam's `x`,
-/// m: the straight line through the braces' body attachments, mapped onto the beam through the
-/// braces' beam positions (so the bed under a brace is its attachment).
-pub fn bed_offset(braces: &[PlacedBrace], x: f64) -> f64 {
+/// Distance ahead of its body's centre of mass of the bed point under the beam's `x`, m, and
+/// that body. When both braces stand on one body: the straight line through their body
+/// attachments, mapped onto the beam through their beam positions (so the bed under a brace is
+/// its attachment; the paper's truck). When they stand on two (a girder on a tractor and a
+/// dolly): the bed of the nearer brace's body, level with the beam.
+pub fn bed_offset(braces: &[PlacedBrace], x: f64) -> (BodyId, f64) {
     let (front, rear) = (&braces[0], &braces[braces.len() - 1]);
     let (l1, l2) = (front.brace.beam_position, rear.brace.beam_position);
-    rear.body_offset + (x - l2) * (front.body_offset - rear.body_offset) / (l1 - l2)
+    if front.body == rear.body {
+        let offset =
+            rear.body_offset + (x - l2) * (front.body_offset - rear.body_offset) / (l1 - l2);
+        return (front.body, offset);
+    }
+    let nearer = if (x - l1).abs() <= (x - l2).abs() {
+        front
+    } else {
+        rear
+    };
+    (
+        nearer.body,
+        nearer.body_offset + (x - nearer.brace.beam_position),
+    )
 }
 
-/// Both braces, front first, on the truck's body.
-pub fn place(params: &BraceParams, beam: &Beam, dofs: &Dofs) -> Vec<PlacedBrace> {
-    let body = BodyId::TRUCK;
+/// Both braces, front first, each on the body it names (the first body when it names none).
+pub fn place(params: &BraceParams, beam: &Beam, vehicle: &Vehicle) -> Vec<PlacedBrace> {
     let one = |brace: &Brace, body_offset: f64| {
+        let body = BodyId(vehicle.params.body_index(&brace.body).unwrap_or(0));
         let s = beam.shape_functions(brace.beam_position);
         let mut elongation: LinearForm = (0..4).map(|i| (s.first_dof + i, s.value[i])).collect();
-        elongation.extend(dofs.body(body).point(body_offset, -1.0));
+        elongation.extend(vehicle.dofs.body(body).point(body_offset, -1.0));
         PlacedBrace {
             brace: brace.clone(),
             body,

@@ -14,13 +14,13 @@ pub(crate) fn apply(form: &[(usize, f64)], z: &[f64]) -> f64 {
 }
 
 /// A rigid body of the vehicle, by its place among [`Dofs`]'s bodies: each has its own bounce
-/// and pitch pair, and each brace and strap names the body it stands on. Today the truck's body
-/// is the only one; a semitrailer or a dolly will follow it.
+/// and pitch pair, and each brace and strap names the body it stands on. The first is the
+/// truck's (or the tractor's) body; a semitrailer or a dolly follows it.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
 pub struct BodyId(pub usize);
 
 impl BodyId {
-    /// The truck's body: the paper's one rigid body.
+    /// The first body: the paper's one rigid body, or a tractor.
     pub const TRUCK: Self = Self(0);
 }
 
@@ -55,10 +55,10 @@ pub struct Dofs {
 }
 
 impl Dofs {
-    /// The layout for a beam of `elements` elements on a vehicle of one body and `axles` axles.
-    pub fn new(elements: usize, axles: usize) -> Self {
+    /// The layout for a beam of `elements` elements on a vehicle of `bodies` bodies and `axles`
+    /// axles.
+    pub fn new(elements: usize, bodies: usize, axles: usize) -> Self {
         let beam = 2 * (elements + 1);
-        let bodies = 1;
         Self {
             beam,
             bodies,
@@ -100,7 +100,11 @@ impl Dofs {
             names.push(format!("w{node}"));
             names.push(format!("phi{node}"));
         }
+        // The first body keeps the paper's names; the others are numbered from 2.
         names.extend(["yv".to_owned(), "thetav".to_owned()]);
+        for k in 2..=self.bodies {
+            names.extend([format!("yv{k}"), format!("thetav{k}")]);
+        }
         names.extend((1..=self.axles).map(|i| format!("y{i}")));
         names
     }
@@ -257,7 +261,7 @@ mod tests {
     /// the axles follow every body; each DOF is one body's or one axle's, once.
     #[test]
     fn each_body_has_its_own_bounce_and_pitch() {
-        let d = Dofs::new(4, 3);
+        let d = Dofs::new(4, 1, 3);
         let truck = d.body(BodyId::TRUCK);
         assert_eq!((truck.bounce, truck.pitch), (10, 11));
         assert_eq!(d.axle(0), 12);

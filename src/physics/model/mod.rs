@@ -24,7 +24,7 @@ use crate::physics::scenario::Scenario;
 use beam::Beam;
 use braces::PlacedBrace;
 use contacts::ContactLayout;
-use dofs::{BodyId, Dofs, LinearForm};
+use dofs::{Dofs, LinearForm};
 use rayleigh::Rayleigh;
 use straps::PlacedStrap;
 use vehicle::Vehicle;
@@ -40,6 +40,9 @@ pub enum ConnectionKind {
     Brace(usize),
     /// Tie-down strap `i`.
     Strap(usize),
+    /// The coupling of trailer `i` to the body ahead (its fifth wheel or drawbar), in the order
+    /// of the trailers that have one.
+    Hitch(usize),
 }
 
 /// One spring-damper of the system.
@@ -70,8 +73,8 @@ pub struct Structure {
     pub dofs: Dofs,
     /// The unilateral contacts (tyres, braces, straps) and the one order they are indexed in.
     pub contacts: ContactLayout,
-    /// Every spring-damper: the suspensions, then the tyres (axle order), then the braces,
-    /// then the straps.
+    /// Every spring-damper: the suspensions, the hitches, then the tyres (axle order), then
+    /// the braces, then the straps.
     pub connections: Vec<Connection>,
     /// Mass matrix `M`.
     pub mass: DMatrix<f64>,
@@ -97,12 +100,16 @@ impl Structure {
     pub fn new(scenario: &Scenario) -> Result<Self, ScenarioError> {
         scenario.validate()?;
         let beam = Beam::new(&scenario.beam);
-        let dofs = Dofs::new(scenario.beam.elements, scenario.vehicle.axles.len());
+        let dofs = Dofs::new(
+            scenario.beam.elements,
+            scenario.vehicle.body_count(),
+            scenario.vehicle.axles.len(),
+        );
         let vehicle = Vehicle {
             params: scenario.vehicle.clone(),
             dofs,
         };
-        let braces = braces::place(&scenario.braces, &beam, &dofs);
+        let braces = braces::place(&scenario.braces, &beam, &vehicle);
         let rayleigh = rayleigh::fit_beam_on_braces(&beam, &braces, scenario.beam.damping_ratio)?;
 
         let mut connections = Vec::new();
@@ -112,6 +119,14 @@ impl Structure {
                 stiffness: a.suspension_stiffness,
                 damping: a.suspension_damping,
                 elongation: vehicle.suspension(i),
+            });
+        }
+        for (k, (towed, towing, hitch)) in vehicle.hitches().into_iter().enumerate() {
+            connections.push(Connection {
+                kind: ConnectionKind::Hitch(k),
+                stiffness: hitch.stiffness,
+                damping: hitch.damping,
+                elongation: vehicle.hitch(towed, towing, &hitch),
             });
         }
         for (i, a) in vehicle.axles().iter().enumerate() {
@@ -131,7 +146,7 @@ impl Structure {
             });
         }
 
-        let straps = straps::place(&scenario.straps, &beam, &dofs, &braces);
+        let straps = straps::place(&scenario.straps, &beam, &vehicle, &braces);
         for (i, s) in straps.iter().enumerate() {
             connections.push(Connection {
                 kind: ConnectionKind::Strap(i),
@@ -185,14 +200,16 @@ impl Structure {
         eigen::undamped_modes(&self.mass, &self.stiffness)
     }
 
-    /// The gravity load vector: the beam's weight as consistent nodal loads, the body's weight
+    /// The gravity load vector: the beam's weight as consistent nodal loads, each body's weight
     /// at its centre of mass, the axles' weights. N (and N·m).
     pub fn gravity_load(&self, gravity: f64) -> DVector<f64> {
         let mut f = DVector::zeros(self.dofs.total);
         f.rows_mut(0, self.dofs.beam)
             .copy_from(&self.beam.weight_load(gravity));
         let v = &self.vehicle.params;
-        f[self.dofs.body(BodyId::TRUCK).bounce] = -v.body_mass * gravity;
+        for body in self.dofs.body_ids() {
+            f[self.dofs.body(body).bounce] = -v.body_inertia(body.0).0 * gravity;
+        }
         for (i, a) in v.axles.iter().enumerate() {
             f[self.dofs.axle(i)] = -a.mass * gravity;
         }
@@ -203,6 +220,9 @@ impl Structure {
     pub fn total_weight(&self, gravity: f64) -> f64 {
         let v = &self.vehicle.params;
         let mut mass = self.beam.mass() + v.body_mass;
+        for t in &v.trailers {
+            mass += t.mass;
+        }
         for a in &v.axles {
             mass += a.mass;
         }

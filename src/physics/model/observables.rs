@@ -13,25 +13,59 @@ impl Structure {
         Functional::of_displacement((0..4).map(|i| (s.first_dof + i, s.value[i])).collect())
     }
 
-    /// The body whose bed the beam rides on: the one its braces stand on.
-    pub fn bed_body(&self) -> BodyId {
-        self.braces.first().map_or(BodyId::TRUCK, |b| b.body)
+    /// The body whose bed the beam rides on at `x`: the one its braces stand on, or the
+    /// nearer brace's when they stand on two.
+    pub fn bed_body(&self, x: f64) -> BodyId {
+        super::braces::bed_offset(&self.braces, x).0
     }
 
-    /// Distance ahead of the body's centre of mass of the truck-bed point under the beam's `x`,
+    /// Distance ahead of its body's centre of mass of the truck-bed point under the beam's `x`,
     /// m: the straight line through the braces' body attachments, mapped onto the beam through
     /// the braces' beam positions (so the relative deflection at a brace is its elongation).
     pub fn bed_offset(&self, x: f64) -> f64 {
-        super::braces::bed_offset(&self.braces, x)
+        super::braces::bed_offset(&self.braces, x).1
     }
 
     /// Beam deflection relative to the truck bed, `w(x) − (yv + d(x)·θv)` with `d(x)` the
     /// [`Structure::bed_offset`], m: the bending a viewer riding on the truck sees.
     pub fn relative_deflection(&self, x: f64) -> Functional {
         let mut f = self.beam_deflection(x);
-        let bed = self.dofs.body(self.bed_body());
-        f.displacement.extend(bed.point(self.bed_offset(x), -1.0));
+        let (body, offset) = super::braces::bed_offset(&self.braces, x);
+        f.displacement
+            .extend(self.dofs.body(body).point(offset, -1.0));
         f
+    }
+
+    /// Bounce of body `body` at its centre of mass, m (up positive).
+    pub fn body_bounce(&self, body: BodyId) -> Functional {
+        Functional::of_displacement(vec![(self.dofs.body(body).bounce, 1.0)])
+    }
+
+    /// Pitch of body `body`, rad (nose up positive).
+    pub fn body_pitch(&self, body: BodyId) -> Functional {
+        Functional::of_displacement(vec![(self.dofs.body(body).pitch, 1.0)])
+    }
+
+    /// Dynamic compression of hitch `k` (the `k`-th coupling, in the trailers' order), N
+    /// (positive: the towed body presses down on the coupling harder).
+    pub fn hitch_force(&self, k: usize) -> Functional {
+        let c = self
+            .connections
+            .iter()
+            .filter(|c| matches!(c.kind, super::ConnectionKind::Hitch(_)))
+            .nth(k)
+            .expect("a hitch of the structure");
+        let scaled =
+            |s: f64| -> LinearForm { c.elongation.iter().map(|&(j, a)| (j, -s * a)).collect() };
+        Functional {
+            displacement: scaled(c.stiffness),
+            velocity: if c.damping > 0.0 {
+                scaled(c.damping)
+            } else {
+                Vec::new()
+            },
+            ..Functional::default()
+        }
     }
 
     /// Bending moment at `x` (sagging positive, as `EI·w''`), N·m, from the dynamic equilibrium

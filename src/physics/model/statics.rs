@@ -24,6 +24,9 @@ pub struct Statics {
     pub suspension_loads: Vec<f64>,
     /// Tension of each strap, N: its pretension (what it is tightened to at rest).
     pub strap_loads: Vec<f64>,
+    /// Compression of each hitch, in the trailers' order (positive: the towed body rests on the
+    /// coupling), N.
+    pub hitch_loads: Vec<f64>,
 }
 
 impl Statics {
@@ -54,6 +57,7 @@ impl Statics {
             brace_loads: Vec::new(),
             suspension_loads: Vec::new(),
             strap_loads: Vec::new(),
+            hitch_loads: Vec::new(),
         };
         for c in &structure.connections {
             let force = -c.stiffness
@@ -63,6 +67,7 @@ impl Statics {
                     .sum::<f64>();
             match c.kind {
                 ConnectionKind::Suspension(_) => statics.suspension_loads.push(force),
+                ConnectionKind::Hitch(_) => statics.hitch_loads.push(force),
                 ConnectionKind::Tyre(_) => statics.tyre_loads.push(force),
                 ConnectionKind::Brace(_) => statics.brace_loads.push(force),
                 ConnectionKind::Strap(i) => statics

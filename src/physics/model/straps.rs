@@ -6,7 +6,8 @@
 
 use super::beam::Beam;
 use super::braces::{PlacedBrace, bed_offset};
-use super::dofs::{BodyId, Dofs, LinearForm};
+use super::dofs::{BodyId, LinearForm};
+use super::vehicle::Vehicle;
 use crate::physics::scenario::Strap;
 
 /// One strap placed in the coupled system.
@@ -14,7 +15,7 @@ use crate::physics::scenario::Strap;
 pub struct PlacedStrap {
     /// The scenario's strap.
     pub strap: Strap,
-    /// The body whose bed it is anchored to (the braces' body).
+    /// The body whose bed it is anchored to (the braces' body, or the nearer brace's).
     pub body: BodyId,
     /// Distance ahead of the body's centre of mass of the bed point it is anchored to, m.
     pub body_offset: f64,
@@ -22,24 +23,22 @@ pub struct PlacedStrap {
     pub elongation: LinearForm,
 }
 
-/// The straps, anchored to the bed under their beam points (the bed through the braces' body
-/// attachments).
+/// The straps, anchored to the bed under their beam points ([`bed_offset`]).
 pub fn place(
     straps: &[Strap],
     beam: &Beam,
-    dofs: &Dofs,
+    vehicle: &Vehicle,
     braces: &[PlacedBrace],
 ) -> Vec<PlacedStrap> {
     straps
         .iter()
         .map(|strap| {
             let x = strap.beam_position;
-            let body = braces.first().map_or(BodyId::TRUCK, |b| b.body);
-            let body_offset = bed_offset(braces, x);
+            let (body, body_offset) = bed_offset(braces, x);
             let s = beam.shape_functions(x);
             let mut elongation: LinearForm =
                 (0..4).map(|i| (s.first_dof + i, s.value[i])).collect();
-            elongation.extend(dofs.body(body).point(body_offset, -1.0));
+            elongation.extend(vehicle.dofs.body(body).point(body_offset, -1.0));
             PlacedStrap {
                 strap: strap.clone(),
                 body,

@@ -1,8 +1,10 @@
-//! The vehicle: a rigid body (bounce `yv`, pitch `θv` nose up) on a list of axles (`y_i`), each
-//! on its suspension and tyre, all about static equilibrium.
+//! The vehicle: rigid bodies (each a bounce `yv` and a pitch `θv`, nose up), the hitches that
+//! couple a body to the one ahead, and the axles (`y_i`), each on its suspension under its body
+//! and on its tyre; all about static equilibrium. Positions are in the vehicle frame (m ahead of
+//! the first body's centre of mass).
 
-use super::dofs::{BodyId, Dofs, LinearForm};
-use crate::physics::scenario::{Axle, VehicleParams};
+use super::dofs::{BodyDofs, BodyId, Dofs, LinearForm};
+use crate::physics::scenario::{Axle, Hitch, VehicleParams};
 
 /// The vehicle inside the coupled system.
 #[derive(Clone, Debug)]
@@ -19,11 +21,27 @@ impl Vehicle {
         &self.params.axles
     }
 
-    /// Elongation of axle `i`'s suspension, `yv + p_i·θv − y_i` (`p_i` its position ahead of the
-    /// centre of mass).
+    /// The body axle `i`'s suspension holds up.
+    pub fn axle_body(&self, i: usize) -> BodyId {
+        BodyId(self.params.axle_body(i))
+    }
+
+    /// The DOF pair of `body` and its centre of mass in the vehicle frame, m.
+    fn frame(&self, body: BodyId) -> (BodyDofs, f64) {
+        (self.dofs.body(body), self.params.body_inertia(body.0).2)
+    }
+
+    /// `scale` times the vertical motion of `body`'s point at `x` in the vehicle frame.
+    pub fn point(&self, body: BodyId, x: f64, scale: f64) -> [(usize, f64); 2] {
+        let (dofs, centre) = self.frame(body);
+        dofs.point(x - centre, scale)
+    }
+
+    /// Elongation of axle `i`'s suspension, `yv + p_i·θv − y_i` (`p_i` its position ahead of its
+    /// body's centre of mass).
     pub fn suspension(&self, i: usize) -> LinearForm {
-        let body = self.dofs.body(BodyId::TRUCK);
-        let mut form: LinearForm = body.point(self.params.axles[i].position, 1.0).into();
+        let x = self.params.axles[i].position;
+        let mut form: LinearForm = self.point(self.axle_body(i), x, 1.0).into();
         form.push((self.dofs.axle(i), -1.0));
         form
     }
@@ -33,13 +51,31 @@ impl Vehicle {
         vec![(self.dofs.axle(i), 1.0)]
     }
 
-    /// The mass of each vehicle DOF, `diag(mv, Iv, m_1, …)`, with its index.
+    /// The hitches, as `(towed body, towing body, hitch)`, in the trailers' order.
+    pub fn hitches(&self) -> Vec<(BodyId, BodyId, Hitch)> {
+        self.params
+            .hitches()
+            .map(|(towed, towing, h)| (BodyId(towed), BodyId(towing), h.clone()))
+            .collect()
+    }
+
+    /// Elongation of a hitch: the towed body's point at the coupling less the towing body's
+    /// (positive: the towed body lifts off the coupling).
+    pub fn hitch(&self, towed: BodyId, towing: BodyId, hitch: &Hitch) -> LinearForm {
+        let mut form: LinearForm = self.point(towed, hitch.position, 1.0).into();
+        form.extend(self.point(towing, hitch.position, -1.0));
+        form
+    }
+
+    /// The mass of each vehicle DOF, `diag(mv, Iv, …, m_1, …)`, with its index.
     pub fn masses(&self) -> Vec<(usize, f64)> {
-        let body = self.dofs.body(BodyId::TRUCK);
-        let mut out = vec![
-            (body.bounce, self.params.body_mass),
-            (body.pitch, self.params.body_pitch_inertia),
-        ];
+        let mut out = Vec::with_capacity(self.dofs.total - self.dofs.beam);
+        for body in self.dofs.body_ids() {
+            let (mass, inertia, _) = self.params.body_inertia(body.0);
+            let d = self.dofs.body(body);
+            out.push((d.bounce, mass));
+            out.push((d.pitch, inertia));
+        }
         out.extend(
             self.params
                 .axles

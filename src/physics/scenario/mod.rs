@@ -6,94 +6,25 @@
 
 use serde::{Deserialize, Serialize};
 
+mod beam;
+mod braces;
+mod presets;
 mod validation;
+mod vehicle;
+
+pub use beam::BeamParams;
+pub use braces::{Brace, BraceParams};
+pub use presets::VehiclePreset;
+pub use vehicle::{Axle, Hitch, Trailer, VehicleParams};
 
 use super::bound::Bound;
 use super::error::{ScenarioError, plain_words};
 use super::road_class::RoadClass;
 use super::section::{SectionParams, SnCurve};
+use vehicle::{PAPER_FRONT_RATIO, PAPER_REAR_RATIO, PAPER_WHEELBASE};
 
 /// Standard gravity, m/s².
 pub const GRAVITY: f64 = 9.81;
-
-/// The beam-shaped package: a free-free Euler-Bernoulli beam.
-#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
-#[serde(default, deny_unknown_fields)]
-pub struct BeamParams {
-    /// Beam length `L`, m.
-    pub length: f64,
-    /// Flexural rigidity `EI`, N·m².
-    pub flexural_rigidity: f64,
-    /// Mass per unit length `ρA`, kg/m.
-    pub mass_per_length: f64,
-    /// Number of equal Hermite-cubic elements (paper: 4).
-    pub elements: usize,
-    /// Rayleigh damping ratio `ζ` at the first two modes of the beam on its braces (paper: 0.02).
-    pub damping_ratio: f64,
-    /// The cross-section and material, for stress (default: the assumed concrete rectangle
-    /// fitted to `EI` and `ρA`).
-    pub section: SectionParams,
-}
-
-impl Default for BeamParams {
-    fn default() -> Self {
-        Self {
-            length: 8.66,
-            flexural_rigidity: 3.0e7,
-            mass_per_length: 230.95,
-            elements: 4,
-            damping_ratio: 0.02,
-            section: SectionParams::default(),
-        }
-    }
-}
-
-/// One brace: a spring-damper between a point of the beam and a point of the vehicle body.
-#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields)]
-pub struct Brace {
-    /// Where the brace holds the beam, measured from the beam's left end (`l1`, `l2`), m.
-    pub beam_position: f64,
-    /// Brace stiffness `k`, N/m.
-    pub stiffness: f64,
-    /// Brace damping `c`, N·s/m (paper: 0).
-    pub damping: f64,
-    /// Distance from the body's centre of mass as a fraction of `L0` (`b1` ahead, `b2` behind).
-    pub body_ratio: f64,
-}
-
-/// The two braces.
-#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
-#[serde(default, deny_unknown_fields)]
-pub struct BraceParams {
-    /// Brace 1, the front one (ahead of the body's centre of mass).
-    pub front: Brace,
-    /// Brace 2, the rear one.
-    pub rear: Brace,
-    /// Reference length `L0` on the vehicle body, m (brace 1 sits `b1·L0` ahead of the centre of
-    /// mass, brace 2 `b2·L0` behind it).
-    pub body_length: f64,
-}
-
-impl Default for BraceParams {
-    fn default() -> Self {
-        Self {
-            front: Brace {
-                beam_position: 7.05,
-                stiffness: 1.0e8,
-                damping: 0.0,
-                body_ratio: 0.519,
-            },
-            rear: Brace {
-                beam_position: 3.577,
-                stiffness: 1.0e8,
-                damping: 0.0,
-                body_ratio: 0.481,
-            },
-            body_length: 4.0,
-        }
-    }
-}
 
 /// A tie-down strap: holds a point of the beam down to the truck bed under it; pulls, never
 /// pushes.
@@ -109,80 +40,6 @@ pub struct Strap {
     pub damping: f64,
     /// The tension it is tightened to with the beam at rest, N (≥ 0).
     pub pretension: f64,
-}
-
-/// One axle of the vehicle: unsprung mass, suspension and tyre.
-#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields)]
-pub struct Axle {
-    /// Distance of the axle ahead of the body's centre of mass, m (negative behind). The paper's
-    /// `a1·S` for the front axle and `−a2·S` for the rear one.
-    pub position: f64,
-    /// Unsprung (axle) mass `m`, kg.
-    pub mass: f64,
-    /// Suspension stiffness `Ks`, N/m.
-    pub suspension_stiffness: f64,
-    /// Suspension damping `Cs`, N·s/m.
-    pub suspension_damping: f64,
-    /// Tyre stiffness `Kt`, N/m.
-    pub tyre_stiffness: f64,
-    /// Tyre damping `Ct`, N·s/m.
-    pub tyre_damping: f64,
-}
-
-/// The vehicle: a rigid body (bounce and pitch) on its axles, listed front to rear. The paper's
-/// half-car has two.
-#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
-#[serde(default, deny_unknown_fields)]
-pub struct VehicleParams {
-    /// Sprung (body) mass `mv`, kg.
-    pub body_mass: f64,
-    /// Body pitch moment of inertia `Iv`, kg·m².
-    pub body_pitch_inertia: f64,
-    /// The axles, front first; at least two.
-    pub axles: Vec<Axle>,
-}
-
-/// The paper's wheelbase `S`, m, and axle positions `a1 = 0.519`, `a2 = 0.481` as fractions of it.
-const PAPER_WHEELBASE: f64 = 4.27;
-const PAPER_FRONT_RATIO: f64 = 0.519;
-const PAPER_REAR_RATIO: f64 = 0.481;
-
-impl Default for VehicleParams {
-    fn default() -> Self {
-        Self {
-            body_mass: 1.7735e4,
-            body_pitch_inertia: 1.47e5,
-            axles: vec![
-                Axle {
-                    position: PAPER_FRONT_RATIO * PAPER_WHEELBASE,
-                    mass: 1500.0,
-                    suspension_stiffness: 2.47e6,
-                    suspension_damping: 3.0e4,
-                    tyre_stiffness: 3.74e6,
-                    tyre_damping: 3.9e3,
-                },
-                Axle {
-                    position: -(PAPER_REAR_RATIO * PAPER_WHEELBASE),
-                    mass: 1000.0,
-                    suspension_stiffness: 4.23e6,
-                    suspension_damping: 4.0e4,
-                    tyre_stiffness: 4.6e6,
-                    tyre_damping: 4.3e3,
-                },
-            ],
-        }
-    }
-}
-
-impl VehicleParams {
-    /// Distance from the first to the last axle, m (the paper's wheelbase `S` for two axles).
-    pub fn wheelbase(&self) -> f64 {
-        match (self.axles.first(), self.axles.last()) {
-            (Some(f), Some(r)) => f.position - r.position,
-            _ => 0.0,
-        }
-    }
 }
 
 /// A point of the beam at which the motion and the bending moment are reported.
@@ -437,6 +294,8 @@ pub const MIN_STEPS_PER_PERIOD: f64 = 4.0;
 pub const MAX_ELEMENTS: usize = 64;
 /// Most axles accepted.
 pub const MAX_AXLES: usize = 8;
+/// Most rigid bodies of a vehicle accepted (a tractor and three trailers).
+pub const MAX_BODIES: usize = 4;
 /// Most observation points accepted.
 pub const MAX_POINTS: usize = 32;
 /// Most tie-down straps accepted.
@@ -471,14 +330,21 @@ impl Scenario {
     /// scenario table by table, so `[braces.rear] stiffness = 2e8` keeps the rear brace's
     /// position.
     ///
+    /// `vehicle.preset = "NAME"` starts from that preset's vehicle, braces and beam
+    /// ([`VehiclePreset`]) instead of the paper's; the rest of the file is laid over it.
+    ///
     /// The two-axle form of earlier versions (`vehicle.wheelbase`, `[vehicle.front]` and
     /// `[vehicle.rear]` with `wheelbase_ratio`) is read too, as the list `[[vehicle.axles]]`.
     pub fn parse_toml(text: &str) -> Result<Self, ScenarioError> {
         let mut user: toml::Table =
             toml::from_str(text).map_err(|e| ScenarioError::Parse(e.to_string()))?;
         upgrade_two_axle_form(&mut user)?;
-        let mut merged = toml::Table::try_from(Self::default())
-            .map_err(|e| ScenarioError::Parse(e.to_string()))?;
+        let mut base = Self::default();
+        if let Some(preset) = take_preset(&mut user)? {
+            base.set_vehicle(preset);
+        }
+        let mut merged =
+            toml::Table::try_from(base).map_err(|e| ScenarioError::Parse(e.to_string()))?;
         overlay(&mut merged, user);
         merged
             .try_into()
@@ -590,6 +456,20 @@ impl Scenario {
         }));
     }
 
+    /// Sets the vehicle, the braces and the beam to `preset`'s ([`VehiclePreset::parts`]); the
+    /// road, the run, the contact, the points and the straps stay.
+    pub fn set_vehicle(&mut self, preset: VehiclePreset) {
+        (self.vehicle, self.braces, self.beam) = preset.parts();
+    }
+
+    /// The preset whose vehicle, braces and beam this scenario has, if any.
+    pub fn vehicle_preset(&self) -> Option<VehiclePreset> {
+        VehiclePreset::ALL.into_iter().find(|p| {
+            let (vehicle, braces, beam) = p.parts();
+            vehicle == self.vehicle && braces == self.braces && beam == self.beam
+        })
+    }
+
     /// Sets both brace stiffnesses, N/m.
     pub fn set_brace_stiffness(&mut self, stiffness: f64) {
         self.braces.front.stiffness = stiffness;
@@ -631,6 +511,23 @@ fn overlay(base: &mut toml::Table, top: toml::Table) {
             }
         }
     }
+}
+
+/// Removes `vehicle.preset` from a user's table and reads it.
+fn take_preset(user: &mut toml::Table) -> Result<Option<VehiclePreset>, ScenarioError> {
+    let Some(toml::Value::Table(v)) = user.get_mut("vehicle") else {
+        return Ok(None);
+    };
+    let Some(value) = v.remove("preset") else {
+        return Ok(None);
+    };
+    let name = value.as_str().unwrap_or_default();
+    VehiclePreset::from_name(name)
+        .map(Some)
+        .map_err(|message| ScenarioError::Inconsistent {
+            field: "vehicle.preset".into(),
+            message,
+        })
 }
 
 /// Rewrites the two-axle form of earlier versions in a user's table: `vehicle.wheelbase` `S`,

@@ -7,9 +7,9 @@
 //! would name no field.
 
 use super::{
-    Axle, BeamParams, Brace, BraceParams, ContactParams, MAX_AXLES, MAX_ELEMENTS, MAX_POINTS,
-    MAX_STRAPS, MAX_THRESHOLDS, MAX_TRIP_DURATION, MIN_STEPS_PER_PERIOD, Obstacle, RoadParams,
-    RunParams, Scenario, Strap, TripParams, TyreData, VehicleParams,
+    Axle, BeamParams, Brace, BraceParams, ContactParams, Hitch, MAX_AXLES, MAX_BODIES,
+    MAX_ELEMENTS, MAX_POINTS, MAX_STRAPS, MAX_THRESHOLDS, MAX_TRIP_DURATION, MIN_STEPS_PER_PERIOD,
+    Obstacle, RoadParams, RunParams, Scenario, Strap, Trailer, TripParams, TyreData, VehicleParams,
 };
 use crate::physics::bound::{Bound, FieldPath};
 use crate::physics::error::ScenarioError;
@@ -58,8 +58,9 @@ impl Brace {
     );
     /// Brace damping.
     pub const DAMPING: Bound = Bound::closed(0.0, 1e10, "N·s/m");
-    /// Distance from the body's centre of mass as a fraction of `L0`.
-    pub const BODY_RATIO: Bound = Bound::closed(0.0, 10.0, "");
+    /// Distance from its body's centre of mass as a fraction of `L0` (negative: on the other
+    /// side of it).
+    pub const BODY_RATIO: Bound = Bound::closed(-10.0, 10.0, "");
 
     fn validate(&self, at: &FieldPath, beam: &BeamParams) -> Result<(), ScenarioError> {
         beam.position_bound()
@@ -74,11 +75,14 @@ impl BraceParams {
     /// Reference length `L0` on the body.
     pub const BODY_LENGTH: Bound = Bound::positive("m");
 
-    fn validate(&self, beam: &BeamParams) -> Result<(), ScenarioError> {
+    fn validate(&self, beam: &BeamParams, vehicle: &VehicleParams) -> Result<(), ScenarioError> {
         let at = FieldPath::new("braces");
         Self::BODY_LENGTH.check(at.key("body_length"), self.body_length)?;
         self.front.validate(&at.key("front"), beam)?;
         self.rear.validate(&at.key("rear"), beam)?;
+        for (side, brace) in [("front", &self.front), ("rear", &self.rear)] {
+            vehicle.named_body(&at.key(side).key("body"), &brace.body)?;
+        }
         if (self.front.beam_position - self.rear.beam_position).abs() < 1e-6 * beam.length {
             return Err(ScenarioError::Inconsistent {
                 field: at.key("front").key("beam_position").into(),
@@ -94,9 +98,9 @@ impl BraceParams {
 }
 
 impl Axle {
-    /// Distance ahead of the body's centre of mass.
+    /// Position in the vehicle frame.
     pub const POSITION: Bound =
-        Bound::closed(-100.0, 100.0, "m").because("ahead of the body's centre of mass");
+        Bound::closed(-100.0, 100.0, "m").because("ahead of the first body's centre of mass");
     /// Unsprung mass.
     pub const MASS: Bound = Bound::closed(0.1, 1e6, "kg");
     /// Suspension or tyre stiffness.
@@ -114,6 +118,67 @@ impl Axle {
     }
 }
 
+impl Hitch {
+    /// Vertical stiffness of a coupling.
+    pub const STIFFNESS: Bound = Bound::closed(1.0, 1e14, "N/m");
+    /// Its damping.
+    pub const DAMPING: Bound = Bound::closed(0.0, 1e10, "N·s/m");
+
+    fn validate(&self, at: &FieldPath) -> Result<(), ScenarioError> {
+        Axle::POSITION.check(at.key("position"), self.position)?;
+        Self::STIFFNESS.check(at.key("stiffness"), self.stiffness)?;
+        Self::DAMPING.check(at.key("damping"), self.damping)
+    }
+}
+
+impl Trailer {
+    /// Mass of a trailer.
+    pub const MASS: Bound = Bound::closed(1.0, 1e7, "kg");
+    /// Its pitch inertia.
+    pub const PITCH_INERTIA: Bound = Bound::closed(1.0, 1e10, "kg·m²");
+
+    fn validate(&self, at: &FieldPath) -> Result<(), ScenarioError> {
+        if self.name.trim().is_empty() {
+            return Err(ScenarioError::Inconsistent {
+                field: at.key("name").into(),
+                message: "name the body (\"semitrailer\", \"dolly\"): axles and braces name \
+                          the body they stand on"
+                    .into(),
+            });
+        }
+        Self::MASS.check(at.key("mass"), self.mass)?;
+        Self::PITCH_INERTIA.check(at.key("pitch_inertia"), self.pitch_inertia)?;
+        Axle::POSITION.check(at.key("position"), self.position)?;
+        Axle::POSITION.check(at.key("front"), self.front)?;
+        Bound::closed(-100.0, self.front, "m")
+            .because("behind its front end")
+            .check(at.key("rear"), self.rear)?;
+        Bound::closed(self.rear, self.front, "m")
+            .because("between the body's ends")
+            .check(at.key("position"), self.position)?;
+        if let Some(h) = &self.hitch {
+            h.validate(&at.key("hitch"))?;
+            self.on_body(at.key("hitch").key("position"), h.position)?;
+        }
+        Ok(())
+    }
+
+    /// That `x` (vehicle frame) lies on this body, between its ends.
+    fn on_body(&self, field: FieldPath, x: f64) -> Result<(), ScenarioError> {
+        if (self.rear..=self.front).contains(&x) {
+            return Ok(());
+        }
+        Err(ScenarioError::OutOfRange {
+            field: field.into(),
+            value: x,
+            allowed: format!(
+                "{} to {} m: on the {}, between its rear and front ends",
+                self.rear, self.front, self.name
+            ),
+        })
+    }
+}
+
 impl VehicleParams {
     /// Sprung mass.
     pub const BODY_MASS: Bound = Bound::closed(1.0, 1e7, "kg");
@@ -122,15 +187,43 @@ impl VehicleParams {
     /// Number of axles.
     pub const AXLES: Bound = Bound::closed(2.0, MAX_AXLES as f64, "axles")
         .because("one axle leaves the body free to pitch");
+    /// Number of trailers.
+    pub const TRAILERS: Bound = Bound::closed(0.0, (MAX_BODIES - 1) as f64, "trailers");
 
     fn validate(&self) -> Result<(), ScenarioError> {
         let at = FieldPath::new("vehicle");
         Self::BODY_MASS.check(at.key("body_mass"), self.body_mass)?;
         Self::BODY_PITCH_INERTIA.check(at.key("body_pitch_inertia"), self.body_pitch_inertia)?;
+        Self::TRAILERS.check_count(at.key("trailers"), self.trailers.len())?;
+        for (k, t) in self.trailers.iter().enumerate() {
+            let here = at.key("trailers").index(k);
+            t.validate(&here)?;
+            if self.body_index(&t.name) != Some(k + 1) {
+                return Err(ScenarioError::Inconsistent {
+                    field: here.key("name").into(),
+                    message: format!(
+                        "two bodies are named \"{}\"; each body needs a name of its own",
+                        t.name
+                    ),
+                });
+            }
+            if let Some(h) = &t.hitch {
+                self.hitched_ahead(&here.key("hitch").key("to"), &h.to, k + 1)?;
+                let towing = self.body_index(&h.to).unwrap_or(0);
+                if towing > 0 {
+                    self.trailers[towing - 1]
+                        .on_body(here.key("hitch").key("position"), h.position)?;
+                }
+            }
+        }
         Self::AXLES.check_count(at.key("axles"), self.axles.len())?;
         for (i, axle) in self.axles.iter().enumerate() {
             let here = at.key("axles").index(i);
             axle.validate(&here)?;
+            let body = self.named_body(&here.key("body"), &axle.body)?;
+            if body > 0 {
+                self.trailers[body - 1].on_body(here.key("position"), axle.position)?;
+            }
             if i > 0 && axle.position >= self.axles[i - 1].position - 1e-3 {
                 return Err(ScenarioError::Inconsistent {
                     field: here.key("position").into(),
@@ -143,6 +236,92 @@ impl VehicleParams {
                     ),
                 });
             }
+        }
+        self.held_up(&at)
+    }
+
+    /// The body `name` names, or an error naming `field` and the bodies there are.
+    pub(crate) fn named_body(&self, field: &FieldPath, name: &str) -> Result<usize, ScenarioError> {
+        self.body_index(name)
+            .ok_or_else(|| ScenarioError::Inconsistent {
+                field: field.clone().into(),
+                message: format!(
+                    "no body named \"{name}\": the vehicle has {}",
+                    self.body_names()
+                ),
+            })
+    }
+
+    /// That a hitch of body `towed` couples it to a body ahead of it in the list (so that no
+    /// chain of couplings closes on itself).
+    fn hitched_ahead(
+        &self,
+        field: &FieldPath,
+        name: &str,
+        towed: usize,
+    ) -> Result<(), ScenarioError> {
+        let towing = self.named_body(field, name)?;
+        if towing >= towed {
+            return Err(ScenarioError::Inconsistent {
+                field: field.clone().into(),
+                message: format!(
+                    "the {} must be coupled to a body listed before it ({}), not to \"{name}\"",
+                    self.body_name_of(towed),
+                    (0..towed)
+                        .map(|i| self.body_name_of(i))
+                        .collect::<Vec<_>>()
+                        .join(", ")
+                ),
+            });
+        }
+        Ok(())
+    }
+
+    /// That every body is held in bounce and pitch: each rests on two or more places apart (its
+    /// axles, its hitch, the hitches of the bodies it tows), and the vehicle has as many axles
+    /// as its bodies have motions the hitches do not fix (two per body, less one per hitch).
+    fn held_up(&self, at: &FieldPath) -> Result<(), ScenarioError> {
+        for body in 0..self.body_count() {
+            let mut places: Vec<f64> = (0..self.axles.len())
+                .filter(|&i| self.axle_body(i) == body)
+                .map(|i| self.axles[i].position)
+                .collect();
+            places.extend(
+                self.hitches()
+                    .filter(|(towed, towing, _)| *towed == body || *towing == body)
+                    .map(|(_, _, h)| h.position),
+            );
+            places.sort_by(f64::total_cmp);
+            let apart = places.windows(2).any(|w| w[1] - w[0] > 1e-3);
+            if !apart {
+                let field = if body == 0 {
+                    at.key("axles")
+                } else {
+                    at.key("trailers").index(body - 1)
+                };
+                return Err(ScenarioError::Inconsistent {
+                    field: field.into(),
+                    message: format!(
+                        "the {} rests on {} place(s) only; give it two axles, or an axle and a \
+                         hitch, so it cannot pitch freely",
+                        self.body_name_of(body),
+                        places.len()
+                    ),
+                });
+            }
+        }
+        let free = 2 * self.body_count() - self.hitches().count();
+        if self.axles.len() < free {
+            return Err(ScenarioError::Inconsistent {
+                field: at.key("axles").into(),
+                message: format!(
+                    "{} bodies coupled by {} hitch(es) need at least {free} axles to stand; the \
+                     vehicle has {}",
+                    self.body_count(),
+                    self.hitches().count(),
+                    self.axles.len()
+                ),
+            });
         }
         Ok(())
     }
@@ -365,10 +544,10 @@ impl Scenario {
         if let Some(curve) = &self.fatigue {
             check(curve.validate());
         }
-        if beam {
-            check(self.braces.validate(&self.beam));
+        let vehicle = check(self.vehicle.validate());
+        if beam && vehicle {
+            check(self.braces.validate(&self.beam, &self.vehicle));
         }
-        check(self.vehicle.validate());
         check(self.contact.validate());
         let road = check(self.road.validate());
         if beam && check(Self::STRAPS.check_count("straps", self.straps.len())) {

@@ -1,0 +1,507 @@
+//! Vehicles of more than one body: the presets (`VehiclePreset`), their matrices against an
+//! assembly from the energies written out by hand, their statics, the tractor-semitrailer's
+//! modes against VBI-2D's constrained model, and both solvers on it.
+#![allow(clippy::unwrap_used)]
+
+use beamride::physics::{
+    GRAVITY, Model, RoadProfile, Scenario, ScenarioError, SpectralSolver, Statics, Structure,
+    VehiclePreset, newmark_report_on, spectral_report,
+};
+use nalgebra::{DMatrix, DVector, SymmetricEigen};
+
+fn preset(p: VehiclePreset) -> Scenario {
+    let mut s = Scenario::default();
+    s.set_vehicle(p);
+    s
+}
+
+#[test]
+fn every_preset_is_valid_and_reads_back_by_name_and_in_full() {
+    for p in VehiclePreset::ALL {
+        let s = preset(p);
+        s.validate().unwrap_or_else(|e| panic!("{p}: {e}"));
+        assert_eq!(VehiclePreset::from_name(p.name()), Ok(p));
+        assert_eq!(s.vehicle_preset(), Some(p));
+        // In full, and by name with a field laid over it.
+        assert_eq!(Scenario::from_toml(&s.to_toml()).unwrap(), s, "{p}");
+        let by_name = format!(
+            "[vehicle]\npreset = \"{}\"\n[run]\nspeed = 15.0\n",
+            p.name()
+        );
+        let read = Scenario::from_toml(&by_name).unwrap();
+        assert_eq!(read.vehicle, s.vehicle);
+        assert_eq!((read.braces, read.beam), (s.braces.clone(), s.beam.clone()));
+        assert_eq!(read.run.speed, 15.0);
+    }
+    assert_eq!(preset(VehiclePreset::Paper), Scenario::default());
+    let err = Scenario::from_toml("[vehicle]\npreset = \"bus\"\n").unwrap_err();
+    let text = err.to_string();
+    assert!(
+        text.contains("vehicle.preset") && text.contains("tractor-semitrailer"),
+        "{text}"
+    );
+}
+
+/// The paper's truck is one body; its layout and matrices are what they were, bit for bit
+/// (`tests/golden.rs` checks the outputs): the first body keeps `yv`, `θv` right after the beam.
+#[test]
+fn the_paper_truck_keeps_its_layout() {
+    let s = Structure::new(&Scenario::default()).unwrap();
+    assert_eq!((s.dofs.bodies, s.dofs.axles, s.dofs.total), (1, 2, 14));
+    let names = s.dofs.names();
+    assert_eq!(&names[10..], ["yv", "thetav", "y1", "y2"]);
+}
+
+/// The vehicle's part of `K` and `M` (its bodies and axles, with the braces' share) against the
+/// Hessian of the strain energy and of the kinetic energy written out for the layout, in the
+/// vehicle frame: every body point moves by `y_b + (x − c_b)·θ_b`.
+#[test]
+fn each_presets_matrices_are_the_energys_hessian() {
+    for p in VehiclePreset::ALL {
+        let s = preset(p);
+        let structure = Structure::new(&s).unwrap();
+        let d = structure.dofs;
+        let v = &s.vehicle;
+        let nv = d.total - d.beam;
+        // The vehicle's unknowns, in the order of `Z` after the beam: each body's bounce and
+        // pitch, then each axle.
+        let bodies = v.body_count();
+        let centre = |b: usize| {
+            if b == 0 {
+                0.0
+            } else {
+                v.trailers[b - 1].position
+            }
+        };
+        let body_of = |name: &str| -> usize {
+            if name.is_empty() {
+                0
+            } else {
+                (0..bodies)
+                    .find(|&b| {
+                        b > 0 && v.trailers[b - 1].name == name || b == 0 && v.body_name == name
+                    })
+                    .unwrap()
+            }
+        };
+        let point = |q: &[f64], b: usize, x: f64| q[2 * b] + (x - centre(b)) * q[2 * b + 1];
+        let strain = |q: &[f64]| -> f64 {
+            let mut e = 0.0;
+            for (i, a) in v.axles.iter().enumerate() {
+                let y = q[2 * bodies + i];
+                let stretch = point(q, body_of(&a.body), a.position) - y;
+                e += 0.5 * a.suspension_stiffness * stretch * stretch;
+                e += 0.5 * a.tyre_stiffness * y * y;
+            }
+            for t in &v.trailers {
+                if let Some(h) = &t.hitch {
+                    let gap = point(q, body_of(&t.name), h.position)
+                        - point(q, body_of(&h.to), h.position);
+                    e += 0.5 * h.stiffness * gap * gap;
+                }
+            }
+            // With the beam still, a brace stretches by its body point's motion.
+            for (brace, sign) in [(&s.braces.front, 1.0), (&s.braces.rear, -1.0)] {
+                let b = body_of(&brace.body);
+                let x = centre(b) + sign * brace.body_ratio * s.braces.body_length;
+                let stretch = point(q, b, x);
+                e += 0.5 * brace.stiffness * stretch * stretch;
+            }
+            for strap in &s.straps {
+                let _ = strap; // the presets have none
+            }
+            e
+        };
+        let kinetic = |q: &[f64]| -> f64 {
+            let mut e = 0.0;
+            for b in 0..bodies {
+                let (m, i) = if b == 0 {
+                    (v.body_mass, v.body_pitch_inertia)
+                } else {
+                    (v.trailers[b - 1].mass, v.trailers[b - 1].pitch_inertia)
+                };
+                e += 0.5 * m * q[2 * b] * q[2 * b] + 0.5 * i * q[2 * b + 1] * q[2 * b + 1];
+            }
+            for (i, a) in v.axles.iter().enumerate() {
+                e += 0.5 * a.mass * q[2 * bodies + i].powi(2);
+            }
+            e
+        };
+        assert_eq!(nv, 2 * bodies + v.axles.len(), "{p}");
+        // A quadratic form's Hessian from its values: `H_ij = E(e_i + e_j) − E(e_i) − E(e_j)`.
+        let hessian = |energy: &dyn Fn(&[f64]) -> f64| {
+            let unit = |i: usize| {
+                let mut q = vec![0.0; nv];
+                q[i] = 1.0;
+                q
+            };
+            DMatrix::from_fn(nv, nv, |i, j| {
+                let mut both = unit(i);
+                both[j] += 1.0;
+                if i == j {
+                    2.0 * energy(&unit(i))
+                } else {
+                    energy(&both) - energy(&unit(i)) - energy(&unit(j))
+                }
+            })
+        };
+        for (name, by_hand, model) in [
+            ("K", hessian(&strain), &structure.stiffness),
+            ("M", hessian(&kinetic), &structure.mass),
+        ] {
+            let block = model.view((d.beam, d.beam), (nv, nv));
+            for i in 0..nv {
+                for j in 0..nv {
+                    let scale = (by_hand[(i, i)] * by_hand[(j, j)]).sqrt();
+                    let diff = (block[(i, j)] - by_hand[(i, j)]).abs();
+                    assert!(
+                        diff <= 1e-12 * scale,
+                        "{p} {name}[{i},{j}]: model {} vs energy {}",
+                        block[(i, j)],
+                        by_hand[(i, j)]
+                    );
+                }
+            }
+        }
+    }
+}
+
+/// Statics of each preset: the tyres carry the whole weight, each axle carries its suspension
+/// and its own weight, and every body balances in force and in moment (about its centre of
+/// mass) under its weight, its suspensions, its braces and its hitches.
+#[test]
+fn every_preset_stands_in_balance() {
+    for p in VehiclePreset::ALL {
+        let s = preset(p);
+        let structure = Structure::new(&s).unwrap();
+        let st = Statics::solve(&structure).unwrap();
+        let total = structure.total_weight(GRAVITY);
+        let tyres: f64 = st.tyre_loads.iter().sum();
+        assert!(
+            (tyres / total - 1.0).abs() < 1e-9,
+            "{p}: {tyres} vs {total}"
+        );
+        assert!(
+            st.tyre_loads.iter().all(|&q| q > 0.0),
+            "{p}: {:?}",
+            st.tyre_loads
+        );
+        let v = &s.vehicle;
+        for (i, a) in v.axles.iter().enumerate() {
+            let balance = st.tyre_loads[i] - st.suspension_loads[i] - a.mass * GRAVITY;
+            assert!(balance.abs() < 1e-9 * total, "{p} axle {i}: {balance}");
+        }
+        let hitches: Vec<_> = v.hitches().collect();
+        assert_eq!(st.hitch_loads.len(), hitches.len());
+        for b in 0..v.body_count() {
+            let (mass, _, centre) = v.body_inertia(b);
+            // (force up, its position in the vehicle frame)
+            let mut forces = vec![(-mass * GRAVITY, centre)];
+            for (i, a) in v.axles.iter().enumerate() {
+                if v.axle_body(i) == b {
+                    forces.push((st.suspension_loads[i], a.position));
+                }
+            }
+            for (k, brace) in structure.braces.iter().enumerate() {
+                if brace.body.0 == b {
+                    forces.push((-st.brace_loads[k], centre + brace.body_offset));
+                }
+            }
+            for (k, (towed, towing, h)) in hitches.iter().enumerate() {
+                // A compressed hitch pushes the towed body up and the towing body down.
+                if *towed == b {
+                    forces.push((st.hitch_loads[k], h.position));
+                }
+                if *towing == b {
+                    forces.push((-st.hitch_loads[k], h.position));
+                }
+            }
+            let vertical: f64 = forces.iter().map(|f| f.0).sum();
+            let moment: f64 = forces.iter().map(|f| f.0 * (f.1 - centre)).sum();
+            assert!(
+                vertical.abs() < 1e-9 * total,
+                "{p} body {b}: vertical {vertical}"
+            );
+            assert!(moment.abs() < 1e-8 * total, "{p} body {b}: moment {moment}");
+        }
+        if p == VehiclePreset::TractorSemitrailer {
+            // The kingpin load of a loaded semitrailer: most of it rides on the tridem.
+            let kingpin = st.hitch_loads[0];
+            let trailer = (v.trailers[0].mass + s.beam.mass_per_length * s.beam.length) * GRAVITY;
+            assert!(
+                kingpin > 0.05 * trailer && kingpin < 0.5 * trailer,
+                "{kingpin} of {trailer}"
+            );
+        }
+    }
+}
+
+/// The girder on a tractor and a dolly: the girder is a beam on two supports, so each bolster
+/// carries its statically determinate reaction, and the dolly's tyres carry the dolly and the
+/// rear bolster, the tractor's the tractor and the front one.
+#[test]
+fn the_girders_bolsters_carry_its_reactions() {
+    let s = preset(VehiclePreset::TractorDolly);
+    let structure = Structure::new(&s).unwrap();
+    let st = Statics::solve(&structure).unwrap();
+    let (l, w) = (
+        s.beam.length,
+        s.beam.mass_per_length * s.beam.length * GRAVITY,
+    );
+    let (l1, l2) = (s.braces.front.beam_position, s.braces.rear.beam_position);
+    let front = w * (l / 2.0 - l2) / (l1 - l2);
+    let rear = w * (l1 - l / 2.0) / (l1 - l2);
+    assert!(
+        (st.brace_loads[0] / front - 1.0).abs() < 1e-9,
+        "{} vs {front}",
+        st.brace_loads[0]
+    );
+    assert!((st.brace_loads[1] / rear - 1.0).abs() < 1e-9);
+    let v = &s.vehicle;
+    let on = |b: usize| -> (f64, f64) {
+        let tyres: f64 = (0..v.axles.len())
+            .filter(|&i| v.axle_body(i) == b)
+            .map(|i| st.tyre_loads[i])
+            .sum();
+        let weight = (v.body_inertia(b).0
+            + (0..v.axles.len())
+                .filter(|&i| v.axle_body(i) == b)
+                .map(|i| v.axles[i].mass)
+                .sum::<f64>())
+            * GRAVITY;
+        (tyres, weight)
+    };
+    let (tractor, tractor_weight) = on(0);
+    let (dolly, dolly_weight) = on(1);
+    assert!((tractor - tractor_weight - front).abs() < 1e-9 * w);
+    assert!((dolly - dolly_weight - rear).abs() < 1e-9 * w);
+    // The girder is most of the load.
+    assert!(w > tractor_weight + dolly_weight);
+}
+
+/// VBI-2D's tractor-semitrailer (`Vehicle_2A3`) as VBI-2D writes it: eight unknowns, the
+/// semitrailer's bounce tied to the tractor's by the fifth wheel, `yB2 = yB1 + b1·θB1 + a2·θB2`
+/// with distances measured rearward. `(M, K)` from its energies.
+fn vbi_2a3() -> (DMatrix<f64>, DMatrix<f64>) {
+    let (mb, ib) = ([4500.0, 31450.0], [4604.0, 16302.0]);
+    let ks = [400e3, 1000e3, 750e3, 750e3, 750e3];
+    let mg = [700.0, 1100.0, 750.0, 750.0, 750.0];
+    let kt = [1750e3, 3500e3, 3500e3, 3500e3, 3500e3];
+    let (a2, b1) = (6.15, 2.15);
+    let dj = [-0.5, 2.5, 1.8, 2.9, 4.0];
+    // q = [yB1, θB1, θB2, yG1..yG5]
+    let body_point = |q: &[f64], j: usize| {
+        if j < 2 {
+            q[0] + dj[j] * q[1]
+        } else {
+            let yb2 = q[0] + b1 * q[1] + a2 * q[2];
+            yb2 + dj[j] * q[2]
+        }
+    };
+    let strain = |q: &[f64]| -> f64 {
+        (0..5)
+            .map(|j| {
+                let s = body_point(q, j) - q[3 + j];
+                0.5 * ks[j] * s * s + 0.5 * kt[j] * q[3 + j] * q[3 + j]
+            })
+            .sum()
+    };
+    let kinetic = |q: &[f64]| -> f64 {
+        let yb2 = q[0] + b1 * q[1] + a2 * q[2];
+        0.5 * mb[0] * q[0] * q[0]
+            + 0.5 * ib[0] * q[1] * q[1]
+            + 0.5 * mb[1] * yb2 * yb2
+            + 0.5 * ib[1] * q[2] * q[2]
+            + (0..5)
+                .map(|j| 0.5 * mg[j] * q[3 + j] * q[3 + j])
+                .sum::<f64>()
+    };
+    let hessian = |energy: &dyn Fn(&[f64]) -> f64| {
+        let unit = |i: usize| {
+            let mut q = vec![0.0; 8];
+            q[i] = 1.0;
+            q
+        };
+        DMatrix::from_fn(8, 8, |i, j| {
+            let mut both = unit(i);
+            both[j] += 1.0;
+            if i == j {
+                2.0 * energy(&unit(i))
+            } else {
+                energy(&both) - energy(&unit(i)) - energy(&unit(j))
+            }
+        })
+    };
+    (hessian(&kinetic), hessian(&strain))
+}
+
+/// Natural frequencies (Hz, ascending) and mass-normalised shapes of `(M, K)`, by the
+/// symmetric eigenproblem of `L⁻¹·K·L⁻ᵀ` with `M = L·Lᵀ`.
+fn modes(m: &DMatrix<f64>, k: &DMatrix<f64>) -> Vec<(f64, DVector<f64>)> {
+    let l = m.clone().cholesky().unwrap().l();
+    let li = l.clone().try_inverse().unwrap();
+    let a = &li * k * li.transpose();
+    let a = (&a + a.transpose()) * 0.5;
+    let eig = SymmetricEigen::new(a);
+    let mut out: Vec<_> = (0..eig.eigenvalues.len())
+        .map(|i| {
+            let shape = li.transpose() * eig.eigenvectors.column(i);
+            (
+                eig.eigenvalues[i].sqrt() / (2.0 * std::f64::consts::PI),
+                shape,
+            )
+        })
+        .collect();
+    out.sort_by(|a, b| a.0.total_cmp(&b.0));
+    out
+}
+
+/// The tractor-semitrailer without its load (the beam made a feather on soft braces): its eight
+/// vehicle modes against VBI-2D's constrained eight-unknown model, solved separately. The
+/// fifth wheel is a spring in beamride; made 1e12 N/m here, the two agree to 1e-6 in frequency
+/// and their shapes to a MAC of 1 − 1e-9; at the default 1e9 N/m the frequencies move by the
+/// coupling's compliance, under 1e-3.
+#[test]
+fn the_unloaded_tractor_semitrailer_has_vbi_2ds_modes() {
+    let (vm, vk) = vbi_2a3();
+    let reference = modes(&vm, &vk);
+    for (hitch, tolerance) in [(1e12, 1e-6), (1e9, 1e-3)] {
+        let mut s = preset(VehiclePreset::TractorSemitrailer);
+        s.beam.mass_per_length = 0.01;
+        s.beam.flexural_rigidity = 1e4;
+        s.set_brace_stiffness(1.0);
+        s.vehicle.trailers[0].hitch.as_mut().unwrap().stiffness = hitch;
+        let structure = Structure::new(&s).unwrap();
+        let d = structure.dofs;
+        let m = structure.modes().unwrap();
+        let frequencies = m.frequencies_hz();
+        // The vehicle's modes: those whose motion is mostly the vehicle's (the feather beam's
+        // own modes on its soft braces lie far apart).
+        let ours: Vec<(f64, DVector<f64>)> = (0..frequencies.len())
+            .filter_map(|i| {
+                let shape = m.shapes.column(i);
+                let vehicle: f64 = (d.beam..d.total).map(|j| shape[j] * shape[j]).sum();
+                let all: f64 = shape.iter().map(|x| x * x).sum();
+                (vehicle > 0.5 * all && frequencies[i] < 1e3).then(|| {
+                    (
+                        frequencies[i],
+                        DVector::from_iterator(
+                            d.total - d.beam,
+                            (d.beam..d.total).map(|j| shape[j]),
+                        ),
+                    )
+                })
+            })
+            .collect();
+        // Each of VBI-2D's eight modes has one of ours at its frequency; the shape compared in
+        // VBI-2D's unknowns (the vehicle frame measures ahead, so pitch changes sign).
+        for (f, shape) in &reference {
+            let (g, mine) = ours
+                .iter()
+                .min_by(|a, b| (a.0 - f).abs().total_cmp(&(b.0 - f).abs()))
+                .unwrap();
+            assert!(
+                (g / f - 1.0).abs() < tolerance,
+                "hitch {hitch:e}: {f} Hz vs {g} Hz"
+            );
+            if hitch > 1e11 {
+                let ours_in_vbi = DVector::from_vec(vec![
+                    mine[0], -mine[1], -mine[3], mine[4], mine[5], mine[6], mine[7], mine[8],
+                ]);
+                let mac = shape.dot(&ours_in_vbi).powi(2)
+                    / (shape.dot(shape) * ours_in_vbi.dot(&ours_in_vbi));
+                assert!(mac > 1.0 - 1e-9, "{f} Hz: MAC {mac}");
+            }
+        }
+        eprintln!(
+            "hitch {hitch:e} N/m: {:?}",
+            reference.iter().map(|r| r.0).collect::<Vec<_>>()
+        );
+    }
+}
+
+/// Both solvers on the tractor-semitrailer: the time run at 1 ms over 1000 s against its own
+/// spectral RMS, on the same periodic road, within 1 % on every channel.
+#[test]
+fn spectral_and_newmark_agree_on_the_tractor_semitrailer() {
+    let mut s = preset(VehiclePreset::TractorSemitrailer);
+    s.run.duration = 1000.0;
+    s.run.warm_up = 20.0;
+    s.run.time_step = Some(0.001);
+    let model = Model::new(&s).unwrap();
+    let spectral = spectral_report(&model).unwrap();
+    let road = RoadProfile::generate(&s.road, s.run.speed * s.run.duration);
+    let solver = SpectralSolver::new(&model.structure).unwrap();
+    let channels = model.channels();
+    let functionals: Vec<_> = channels.iter().map(|c| &c.functional).collect();
+    let discrete = solver.discrete_variances(&model.input, &functionals, road.harmonics());
+    let newmark = newmark_report_on(&model, &road).unwrap();
+    let mut worst = 0.0f64;
+    for (k, c) in channels.iter().enumerate() {
+        let (a, b) = (&spectral.channels[k], &newmark.channels[k]);
+        assert_eq!((&a.id, &b.id), (&c.id, &c.id));
+        if a.rms == 0.0 {
+            assert_eq!(b.rms, 0.0);
+            continue;
+        }
+        let d = discrete[k].sqrt();
+        assert!((d / a.rms - 1.0).abs() < 1e-4, "{}: grid", c.id);
+        let rel = (b.rms / a.rms - 1.0).abs();
+        worst = worst.max(rel);
+        assert!(
+            rel < 0.01,
+            "{}: spectral {} vs Newmark {}",
+            c.id,
+            a.rms,
+            b.rms
+        );
+    }
+    eprintln!("tractor-semitrailer, worst channel {worst:.2e}");
+}
+
+/// Bad vehicles are errors naming the field.
+#[test]
+fn bad_vehicles_are_named_errors() {
+    let named = |edit: &dyn Fn(&mut Scenario), field: &str, words: &str| {
+        let mut s = preset(VehiclePreset::TractorSemitrailer);
+        edit(&mut s);
+        let e: ScenarioError = s.validate().unwrap_err();
+        let text = e.to_string();
+        assert!(
+            text.contains(field) && text.contains(words),
+            "{field}: {text}"
+        );
+    };
+    named(
+        &|s| s.vehicle.axles[3].position = 5.0,
+        "vehicle.axles.3.position",
+        "on the semitrailer",
+    );
+    named(
+        &|s| s.vehicle.trailers[0].hitch.as_mut().unwrap().to = "cab".into(),
+        "vehicle.trailers.0.hitch.to",
+        "no body named \"cab\"",
+    );
+    named(
+        &|s| s.vehicle.trailers[0].hitch.as_mut().unwrap().position = 3.0,
+        "vehicle.trailers.0.hitch.position",
+        "on the semitrailer",
+    );
+    named(
+        &|s| s.braces.rear.body = "trailer".into(),
+        "braces.rear.body",
+        "tractor, semitrailer",
+    );
+    named(
+        &|s| s.vehicle.trailers[0].name = "tractor".into(),
+        "vehicle.trailers.0.name",
+        "two bodies",
+    );
+    let mut dolly = preset(VehiclePreset::TractorDolly);
+    dolly.vehicle.axles.truncate(2);
+    let text = dolly.validate().unwrap_err().to_string();
+    assert!(
+        text.contains("vehicle.trailers.0") && text.contains("dolly rests on 0 place"),
+        "{text}"
+    );
+}
