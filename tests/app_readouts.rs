@@ -45,7 +45,7 @@ fn assert_table_shows(h: &Harness<'_, BeamrideApp>, scenario: &Scenario) {
         );
     }
     // The forces carry their label and static load.
-    for c in report.channels.iter().filter(|c| !c.quantity.at_point()) {
+    for c in report.channels.iter().filter(|c| c.quantity.is_force()) {
         assert!(shows(h, &c.label), "no row {}", c.label);
         let load = format!("{:.0}", c.static_value.unwrap());
         assert!(shows(h, &load), "{}: static load {load}", c.id);

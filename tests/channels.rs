@@ -162,7 +162,11 @@ fn adding_channels_leaves_the_papers_bit_for_bit() {
         let model = Model::new(&s).unwrap();
         let solver = SpectralSolver::new(&model.structure).unwrap();
         let channels = model.channels();
-        assert!(channels.iter().all(|c| c.stage <= 2));
+        assert!(channels.iter().all(|c| c.stage <= 3));
+        // The vehicle's own channels (body motions, hitches) come after the stresses.
+        assert!(channels.iter().all(
+            |c| (c.stage == 3) == (c.quantity.of_body() || c.quantity == Quantity::HitchForce)
+        ));
         // The stresses come last, in a stage of their own.
         assert!(
             channels
@@ -184,7 +188,10 @@ fn adding_channels_leaves_the_papers_bit_for_bit() {
                 .filter(|c| c.stage == 1)
                 .all(|c| c.quantity == Quantity::RelativeDisplacement)
         );
-        assert_eq!(paper.len() + added.len() + stage(2).len(), channels.len());
+        assert_eq!(
+            paper.len() + added.len() + stage(2).len() + stage(3).len(),
+            channels.len()
+        );
         for tol in [DEFAULT_TOLERANCE, 1e-7] {
             let staged = solver.variances_in_stages(&model.input, &[&paper, &added], tol);
             let alone = solver.variances(&model.input, &paper, tol);
@@ -243,7 +250,7 @@ fn adding_channels_leaves_the_papers_bit_for_bit() {
             .map(|(v, _)| v.rms)
             .collect();
         assert_eq!(bits(&in_report), bits(&roots));
-        assert_eq!(report.stage_errors.len(), 3);
+        assert_eq!(report.stage_errors.len(), 4);
         assert_eq!(report.relative_error(), Some(report.stage_errors[0]));
     }
 }
@@ -262,7 +269,9 @@ fn channel_ids_are_unique_and_every_channel_has_a_label_and_a_unit() {
     });
     let mut points = Scenario::default();
     points.add_points(&[1.0, 2.0, 3.0]);
-    for s in [Scenario::default(), tandem, points] {
+    let mut semitrailer = Scenario::default();
+    semitrailer.set_vehicle(beamride::physics::VehiclePreset::TractorSemitrailer);
+    for s in [Scenario::default(), tandem, points, semitrailer] {
         let model = Model::new(&s).unwrap();
         let channels = model.channels();
         assert_eq!(
@@ -270,8 +279,10 @@ fn channel_ids_are_unique_and_every_channel_has_a_label_and_a_unit() {
             standard_channels(&model.channel_basis(), &model.points)
         );
         let (np, na) = (model.points.len(), s.vehicle.axles.len());
-        // Per point 6 quantities; two braces, the tyres; the stress at the critical section.
-        assert_eq!(channels.len(), 6 * np + 2 + na + 1);
+        let (nb, nh) = (s.vehicle.body_count(), s.vehicle.hitches().count());
+        // Per point 6 quantities; two braces, the tyres; the stress at the critical section;
+        // the hitches; each body's bounce and pitch.
+        assert_eq!(channels.len(), 6 * np + 2 + na + 1 + nh + 2 * nb);
         let ids: HashSet<&str> = channels.iter().map(|c| c.id.as_str()).collect();
         assert_eq!(ids.len(), channels.len(), "duplicate ids");
         let locations: HashSet<_> = channels.iter().map(|c| (c.quantity, c.location)).collect();
@@ -290,6 +301,15 @@ fn channel_ids_are_unique_and_every_channel_has_a_label_and_a_unit() {
                 Location::Axle(i) => assert!(c.quantity == Quantity::TyreForce && i < na),
                 Location::CriticalSection => assert_eq!(c.quantity, Quantity::BendingStress),
                 Location::Strap(_) => assert_eq!(c.quantity, Quantity::StrapForce),
+                Location::Hitch(i) => assert!(c.quantity == Quantity::HitchForce && i < nh),
+                Location::Body(i) => {
+                    assert!(c.quantity.of_body() && i < nb);
+                    assert!(
+                        c.label.starts_with(s.vehicle.body_name_of(i)),
+                        "{}",
+                        c.label
+                    );
+                }
             }
         }
         for q in Quantity::ALL {
@@ -301,6 +321,10 @@ fn channel_ids_are_unique_and_every_channel_has_a_label_and_a_unit() {
                 2
             } else if q == Quantity::StrapForce {
                 s.straps.len()
+            } else if q == Quantity::HitchForce {
+                nh
+            } else if q.of_body() {
+                nb
             } else {
                 na
             };
@@ -326,6 +350,7 @@ fn channel_ids_are_unique_and_every_channel_has_a_label_and_a_unit() {
                 v.quantity,
                 Quantity::BraceForce
                     | Quantity::TyreForce
+                    | Quantity::HitchForce
                     | Quantity::BendingMoment
                     | Quantity::BendingStress
             );

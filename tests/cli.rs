@@ -316,6 +316,51 @@ fn bad_input_is_refused_with_the_field_named() {
     std::fs::remove_dir_all(&dir).ok();
 }
 
+/// `--vehicle NAME` picks a preset: the tractor-semitrailer's report has its five tyres, the
+/// fifth wheel's static and dynamic load, and each body's motion; the tyres carry the weight of
+/// everything; a flag after it still applies; a wrong name lists the right ones.
+#[test]
+fn a_vehicle_is_picked_by_name() {
+    let r = json(&[
+        "rms",
+        "--json",
+        "--vehicle",
+        "tractor-semitrailer",
+        "--speed",
+        "15",
+    ]);
+    let channels = r["channels"].as_array().unwrap();
+    let by_id = |id: &str| {
+        channels
+            .iter()
+            .find(|c| c["id"] == id)
+            .unwrap_or_else(|| panic!("{id}"))
+    };
+    let tyres: f64 = (1..=5)
+        .map(|i| {
+            by_id(&format!("tyre{i}.force"))["static_value"]
+                .as_f64()
+                .unwrap()
+        })
+        .sum();
+    let mass = 4500.0 + 31450.0 + 700.0 + 1100.0 + 3.0 * 750.0 + 230.95 * 8.66;
+    assert!((tyres / (mass * 9.81) - 1.0).abs() < 1e-9, "{tyres}");
+    assert!(channels.iter().all(|c| c["id"] != "tyre6.force"));
+    let hitch = by_id("hitch1.force");
+    assert!(hitch["static_value"].as_f64().unwrap() > 0.0 && hitch["rms"].as_f64().unwrap() > 0.0);
+    for id in ["body1.bounce", "body1.pitch", "body2.bounce", "body2.pitch"] {
+        assert!(by_id(id)["rms"].as_f64().unwrap() > 0.0, "{id}");
+    }
+    assert_eq!(r["scenario"]["run"]["speed"], 15.0);
+    let out = beamride(&["rms", "--vehicle", "tractor-semitrailer"]);
+    let table = String::from_utf8_lossy(&out.stdout);
+    assert!(
+        table.contains("5 axles under tractor, semitrailer"),
+        "{table}"
+    );
+    fails_naming(&["rms", "--vehicle", "bus"], "tractor-dolly");
+}
+
 #[test]
 fn a_scenario_file_is_overridden_by_flags() {
     let dir = std::env::temp_dir().join(format!("beamride-toml-{}", std::process::id()));

@@ -6,7 +6,7 @@
 
 use egui::{Color32, RichText, Ui};
 
-use crate::physics::{Location, Quantity};
+use crate::physics::{Location, Quantity, Report};
 
 use super::draw::point_colour;
 use super::live::Live;
@@ -111,7 +111,8 @@ impl Readouts {
                         Location::CriticalSection,
                         format!("largest static moment ({:.2} m)", report.critical_section),
                         ui.visuals().text_color(),
-                    )));
+                    )))
+                    .chain(bodies(report, ui.visuals().text_color()));
                 for (at, title, colour) in sections {
                     ui.label(RichText::new(title).color(colour).strong());
                     ui.end_row();
@@ -161,7 +162,7 @@ impl Readouts {
                 .channels
                 .iter()
                 .zip(running)
-                .filter(|(c, _)| !c.quantity.at_point());
+                .filter(|(c, _)| c.quantity.is_force());
             for (c, run) in forces {
                 ui.label(&c.label);
                 ui.label(
@@ -268,6 +269,20 @@ fn separations_ui(ui: &mut Ui, live: &Live) {
             ui.end_row();
         }
     });
+}
+
+/// The vehicle's bodies as sections of the RMS table: `(location, title, colour)`, titled by
+/// the name of each (from its bounce channel's label).
+fn bodies(report: &Report, colour: Color32) -> Vec<(Location, String, Color32)> {
+    report
+        .channels
+        .iter()
+        .filter(|c| c.quantity == Quantity::BodyBounce)
+        .map(|c| {
+            let name = c.label.trim_end_matches(" bounce");
+            (c.location, format!("{name} (vehicle body)"), colour)
+        })
+        .collect()
 }
 
 #[cfg(test)]

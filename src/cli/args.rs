@@ -7,7 +7,9 @@ use std::path::{Path, PathBuf};
 use anyhow::Context as _;
 use clap::{Args, ValueEnum};
 
-use crate::physics::{ContactModel, Method, RoadClass, Scenario, SnCurve, Strap, Study, Threshold};
+use crate::physics::{
+    ContactModel, Method, RoadClass, Scenario, SnCurve, Strap, Study, Threshold, VehiclePreset,
+};
 
 /// Contact model on the command line.
 #[derive(Clone, Copy, Debug, ValueEnum)]
@@ -51,6 +53,12 @@ pub struct ScenarioArgs {
     /// Scenario file (TOML, the format `beamride` and the web app save); flags override it.
     #[arg(long, value_name = "FILE.toml")]
     pub scenario: Option<PathBuf>,
+    /// The vehicle and its load arrangement, by name: `paper` (the paper's truck, default),
+    /// `rigid-tandem`, `tractor-semitrailer`, `tractor-dolly` (a 30 m girder on a tractor and a
+    /// dolly). Replaces the file's vehicle, braces and beam; the other flags apply after it.
+    /// TOML: `[vehicle] preset = …`.
+    #[arg(long, value_name = "NAME", value_parser = VehiclePreset::from_name)]
+    vehicle: Option<VehiclePreset>,
     /// Vehicle speed, m/s (default 10).
     #[arg(long, value_name = "M_S")]
     speed: Option<f64>,
@@ -207,6 +215,12 @@ pub struct StructureArgs {
     /// Scenario file (TOML); flags override it.
     #[arg(long, value_name = "FILE.toml")]
     scenario: Option<PathBuf>,
+    /// The vehicle and its load arrangement, by name: `paper` (the paper's truck, default),
+    /// `rigid-tandem`, `tractor-semitrailer`, `tractor-dolly` (a 30 m girder on a tractor and a
+    /// dolly). Replaces the file's vehicle, braces and beam; the other flags apply after it.
+    /// TOML: `[vehicle] preset = …`.
+    #[arg(long, value_name = "NAME", value_parser = VehiclePreset::from_name)]
+    vehicle: Option<VehiclePreset>,
     /// Number of beam elements (default 4).
     #[arg(long, value_name = "N")]
     elements: Option<usize>,
@@ -219,6 +233,9 @@ impl StructureArgs {
     /// The scenario: defaults, then the file, then the flags; validated.
     pub fn build(&self) -> anyhow::Result<Scenario> {
         let mut s = read_scenario(self.scenario.as_deref())?;
+        if let Some(p) = self.vehicle {
+            s.set_vehicle(p);
+        }
         if let Some(n) = self.elements {
             s.beam.elements = n;
         }
@@ -315,6 +332,9 @@ impl ScenarioArgs {
     /// The scenario: defaults, then the file, then the flags; validated.
     pub fn build(&self) -> anyhow::Result<Scenario> {
         let mut s = read_scenario(self.scenario.as_deref())?;
+        if let Some(p) = self.vehicle {
+            s.set_vehicle(p);
+        }
         if let Some(v) = self.speed {
             s.run.speed = v;
         }

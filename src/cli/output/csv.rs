@@ -50,7 +50,7 @@ fn channel_columns(c: &ChannelValue, timed: bool) -> Vec<Column> {
     let unit = c.quantity.unit_key();
     let mut out = Vec::new();
     match c.location {
-        Location::Point(_) | Location::CriticalSection => {
+        Location::Point(_) | Location::CriticalSection | Location::Body(_) => {
             out.push(Column {
                 header: format!("{loc}_{}_rms_{unit}", c.quantity.key()),
                 cell: pick(|c| Some(c.rms)),
@@ -99,9 +99,9 @@ fn channel_columns(c: &ChannelValue, timed: bool) -> Vec<Column> {
                 }
             }
         }
-        Location::Brace(_) | Location::Axle(_) | Location::Strap(_) => {
+        Location::Brace(_) | Location::Axle(_) | Location::Strap(_) | Location::Hitch(_) => {
             let probability = match c.quantity {
-                Quantity::TyreForce => "p_contact_loss",
+                Quantity::TyreForce | Quantity::HitchForce => "p_contact_loss",
                 Quantity::StrapForce => "p_slack",
                 _ => "p_tension",
             };
@@ -123,7 +123,7 @@ fn channel_columns(c: &ChannelValue, timed: bool) -> Vec<Column> {
                 header: format!("{loc}_{probability}"),
                 cell: pick(ChannelValue::sign_change_probability),
             });
-            let event = if c.quantity == Quantity::TyreForce {
+            let event = if matches!(c.quantity, Quantity::TyreForce | Quantity::HitchForce) {
                 "lift_off"
             } else {
                 "slack"

@@ -43,7 +43,7 @@ pub fn report_table(s: &Scenario, r: &Report) -> String {
     }
     line!(
         "{} RMS, {} m/s, grade {}, {} contact (footprint {:.3} m), braces {:.3e} / {:.3e} N/m, \
-         {} axles",
+         {}",
         match r.method {
             Method::Spectral => "stationary (spectral)",
             Method::Newmark => "Newmark",
@@ -54,7 +54,7 @@ pub fn report_table(s: &Scenario, r: &Report) -> String {
         r.contact_length,
         s.braces.front.stiffness,
         s.braces.rear.stiffness,
-        s.vehicle.axles.len()
+        s.vehicle.summary()
     );
     let timed = r.method == Method::Newmark;
     // One column per point quantity the report carries, in the order of `Quantity::ALL`.
@@ -79,7 +79,11 @@ pub fn report_table(s: &Scenario, r: &Report) -> String {
             None => line!(),
         }
     }
-    for f in r.of(Quantity::BraceForce).chain(r.of(Quantity::TyreForce)) {
+    for f in r
+        .of(Quantity::BraceForce)
+        .chain(r.of(Quantity::TyreForce))
+        .chain(r.of(Quantity::HitchForce))
+    {
         part!(
             "{:<8} static {:>10.1} N   RMS {:>10.1} N   P(sign change) {:.2e}",
             f.label.trim_end_matches(" force"),
@@ -91,6 +95,15 @@ pub fn report_table(s: &Scenario, r: &Report) -> String {
             Some(p) => line!("   peak {p:>10.1} N"),
             None => line!(),
         }
+    }
+    // The bodies: one line each, bounce and pitch.
+    for (bounce, pitch) in r.of(Quantity::BodyBounce).zip(r.of(Quantity::BodyPitch)) {
+        line!(
+            "{:<20} RMS bounce {:>9} mm   pitch {:>9} mrad",
+            bounce.label.trim_end_matches(" bounce"),
+            Quantity::BodyBounce.format(bounce.rms),
+            Quantity::BodyPitch.format(pitch.rms)
+        );
     }
     if let Some(c) = r.channel(Quantity::BendingStress, Location::CriticalSection) {
         part!(

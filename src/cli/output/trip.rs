@@ -316,13 +316,13 @@ pub fn trip_page(s: &Scenario, r: &Report) -> String {
         s.road.band_max
     );
     line!(
-        "- **Set-up**: {} m beam of {} elements, braces {:.3e} / {:.3e} N/m, {} axles, {} \
+        "- **Set-up**: {} m beam of {} elements, braces {:.3e} / {:.3e} N/m, {}, {} \
          contact (footprint {:.3} m)",
         s.beam.length,
         s.beam.elements,
         s.braces.front.stiffness,
         s.braces.rear.stiffness,
-        s.vehicle.axles.len(),
+        s.vehicle.summary(),
         s.contact.model,
         r.contact_length
     );

@@ -27,12 +27,25 @@ impl Structure {
     }
 
     /// Beam deflection relative to the truck bed, `w(x) − (yv + d(x)·θv)` with `d(x)` the
-    /// [`Structure::bed_offset`], m: the bending a viewer riding on the truck sees.
+    /// [`Structure::bed_offset`], m: the bending a viewer riding on the truck sees. When the
+    /// braces stand on two bodies (a girder on a tractor and a dolly) the "bed" is the chord
+    /// between the two braces' body points, interpolated along the beam: the deflection
+    /// relative to the girder's supports.
     pub fn relative_deflection(&self, x: f64) -> Functional {
         let mut f = self.beam_deflection(x);
-        let (body, offset) = super::braces::bed_offset(&self.braces, x);
-        f.displacement
-            .extend(self.dofs.body(body).point(offset, -1.0));
+        let (front, rear) = (&self.braces[0], &self.braces[self.braces.len() - 1]);
+        if front.body == rear.body {
+            let (body, offset) = super::braces::bed_offset(&self.braces, x);
+            f.displacement
+                .extend(self.dofs.body(body).point(offset, -1.0));
+        } else {
+            let (l1, l2) = (front.brace.beam_position, rear.brace.beam_position);
+            let t = (x - l2) / (l1 - l2);
+            for (brace, share) in [(front, t), (rear, 1.0 - t)] {
+                f.displacement
+                    .extend(self.dofs.body(brace.body).point(brace.body_offset, -share));
+            }
+        }
         f
     }
 

@@ -35,11 +35,18 @@ pub enum Quantity {
     BendingStress,
     /// Dynamic tension of a tie-down strap, N (positive: it pulls harder).
     StrapForce,
+    /// Dynamic compression of a hitch (a fifth wheel, a drawbar), N (positive: the towed body
+    /// presses down harder).
+    HitchForce,
+    /// Bounce of a vehicle body at its centre of mass, m (up positive).
+    BodyBounce,
+    /// Pitch of a vehicle body, rad (nose up positive).
+    BodyPitch,
 }
 
 impl Quantity {
     /// Every quantity, in report order.
-    pub const ALL: [Self; 9] = [
+    pub const ALL: [Self; 12] = [
         Self::Displacement,
         Self::Velocity,
         Self::Acceleration,
@@ -49,6 +56,9 @@ impl Quantity {
         Self::TyreForce,
         Self::BendingStress,
         Self::StrapForce,
+        Self::HitchForce,
+        Self::BodyBounce,
+        Self::BodyPitch,
     ];
 
     /// Short key, used in channel ids and CSV columns.
@@ -59,8 +69,10 @@ impl Quantity {
             Self::Acceleration => "acc",
             Self::BendingMoment => "moment",
             Self::RelativeDisplacement => "rel_disp",
-            Self::BraceForce | Self::TyreForce | Self::StrapForce => "force",
+            Self::BraceForce | Self::TyreForce | Self::StrapForce | Self::HitchForce => "force",
             Self::BendingStress => "stress",
+            Self::BodyBounce => "bounce",
+            Self::BodyPitch => "pitch",
         }
     }
 
@@ -76,38 +88,44 @@ impl Quantity {
             Self::TyreForce => "tyre force",
             Self::BendingStress => "bending stress",
             Self::StrapForce => "strap force",
+            Self::HitchForce => "hitch force",
+            Self::BodyBounce => "bounce",
+            Self::BodyPitch => "pitch",
         }
     }
 
     /// SI unit.
     pub fn unit(self) -> &'static str {
         match self {
-            Self::Displacement | Self::RelativeDisplacement => "m",
+            Self::Displacement | Self::RelativeDisplacement | Self::BodyBounce => "m",
             Self::Velocity => "m/s",
             Self::Acceleration => "m/s²",
             Self::BendingMoment => "N·m",
-            Self::BraceForce | Self::TyreForce | Self::StrapForce => "N",
+            Self::BraceForce | Self::TyreForce | Self::StrapForce | Self::HitchForce => "N",
             Self::BendingStress => "Pa",
+            Self::BodyPitch => "rad",
         }
     }
 
     /// The unit as it appears in CSV column names (`m_s2` for m/s²).
     pub fn unit_key(self) -> &'static str {
         match self {
-            Self::Displacement | Self::RelativeDisplacement => "m",
+            Self::Displacement | Self::RelativeDisplacement | Self::BodyBounce => "m",
             Self::Velocity => "m_s",
             Self::Acceleration => "m_s2",
             Self::BendingMoment => "n_m",
-            Self::BraceForce | Self::TyreForce | Self::StrapForce => "n",
+            Self::BraceForce | Self::TyreForce | Self::StrapForce | Self::HitchForce => "n",
             Self::BendingStress => "pa",
+            Self::BodyPitch => "rad",
         }
     }
 
     /// The factor and unit a reader is shown (mm for displacements).
     pub fn display(self) -> (f64, &'static str) {
         match self {
-            Self::Displacement | Self::RelativeDisplacement => (1e3, "mm"),
+            Self::Displacement | Self::RelativeDisplacement | Self::BodyBounce => (1e3, "mm"),
             Self::BendingStress => (1e-6, "MPa"),
+            Self::BodyPitch => (1e3, "mrad"),
             other => (1.0, other.unit()),
         }
     }
@@ -116,10 +134,18 @@ impl Quantity {
     /// 0.1 mm/s², 1 N·m, 1 N, 1 kPa).
     pub fn decimals(self) -> usize {
         match self {
-            Self::Displacement | Self::RelativeDisplacement | Self::Acceleration => 4,
+            Self::Displacement
+            | Self::RelativeDisplacement
+            | Self::Acceleration
+            | Self::BodyBounce
+            | Self::BodyPitch => 4,
             Self::BendingStress => 3,
             Self::Velocity => 5,
-            Self::BendingMoment | Self::BraceForce | Self::TyreForce | Self::StrapForce => 0,
+            Self::BendingMoment
+            | Self::BraceForce
+            | Self::TyreForce
+            | Self::StrapForce
+            | Self::HitchForce => 0,
         }
     }
 
@@ -157,12 +183,32 @@ impl Quantity {
                 "The dynamic tension of a tie-down strap (positive: pulls harder); its static \
                  value is the pretension"
             }
+            Self::HitchForce => {
+                "The dynamic compression of a hitch, the fifth wheel a semitrailer rests on \
+                 (positive: the trailer presses down harder); its static value is the \
+                 trailer's load on it"
+            }
+            Self::BodyBounce => "The vertical motion of a vehicle body's centre of mass",
+            Self::BodyPitch => "The pitch of a vehicle body (nose up positive)",
         }
     }
 
-    /// Whether it is a quantity of a beam point (else of a brace or an axle).
+    /// Whether it is a quantity of a beam point (else of a contact or a body).
     pub fn at_point(self) -> bool {
-        !matches!(self, Self::BraceForce | Self::TyreForce | Self::StrapForce)
+        !self.is_force() && !self.of_body()
+    }
+
+    /// Whether it is the force of a contact: a brace, a tyre, a strap or a hitch.
+    pub fn is_force(self) -> bool {
+        matches!(
+            self,
+            Self::BraceForce | Self::TyreForce | Self::StrapForce | Self::HitchForce
+        )
+    }
+
+    /// Whether it is the motion of a vehicle body.
+    pub fn of_body(self) -> bool {
+        matches!(self, Self::BodyBounce | Self::BodyPitch)
     }
 }
 
@@ -181,6 +227,10 @@ pub enum Location {
     CriticalSection,
     /// Tie-down strap `i`.
     Strap(usize),
+    /// Hitch `i`, in the order of the trailers that have one.
+    Hitch(usize),
+    /// Vehicle body `i` (0 the first).
+    Body(usize),
 }
 
 impl Location {
@@ -192,6 +242,8 @@ impl Location {
             Self::Axle(i) => format!("tyre{}", i + 1),
             Self::CriticalSection => "crit".to_owned(),
             Self::Strap(i) => format!("strap{}", i + 1),
+            Self::Hitch(i) => format!("hitch{}", i + 1),
+            Self::Body(i) => format!("body{}", i + 1),
         }
     }
 }
@@ -235,10 +287,10 @@ impl Channel {
         stage: usize,
         static_value: Option<f64>,
     ) -> Self {
-        let label = if quantity.at_point() {
-            format!("{name} {}", quantity.name())
-        } else {
+        let label = if quantity.is_force() {
             format!("{name} force")
+        } else {
+            format!("{name} {}", quantity.name())
         };
         Self {
             id: format!("{}.{}", location.key(), quantity.key()),
@@ -262,6 +314,7 @@ impl Channel {
 const PAPER_STAGE: usize = 0;
 const ADDED_STAGE: usize = 1;
 const STRESS_STAGE: usize = 2;
+const VEHICLE_STAGE: usize = 3;
 
 /// `f` scaled by `a`: every coefficient of every form times `a`.
 fn scaled(f: &Functional, a: f64) -> Functional {
@@ -294,7 +347,7 @@ pub struct ChannelBasis<'a> {
 /// Every channel reported for `points`, in report order: per point displacement, velocity,
 /// acceleration; per point the bending moment; each brace; each tyre; per point the
 /// displacement relative to the truck bed; per point, then at the critical section, the
-/// bending stress.
+/// bending stress; each hitch; each body's bounce and pitch.
 pub fn standard_channels(basis: &ChannelBasis, points: &[ObservationPoint]) -> Vec<Channel> {
     let structure = basis.structure;
     let statics = basis.statics;
@@ -384,6 +437,33 @@ pub fn standard_channels(basis: &ChannelBasis, points: &[ObservationPoint]) -> V
             STRESS_STAGE,
             Some(statics.bending_moment(structure, x) / w),
         ));
+    }
+    for k in 0..statics.hitch_loads.len() {
+        out.push(Channel::new(
+            Quantity::HitchForce,
+            Location::Hitch(k),
+            &format!("hitch {}", k + 1),
+            structure.hitch_force(k),
+            VEHICLE_STAGE,
+            statics.hitch_loads.get(k).copied(),
+        ));
+    }
+    let vehicle = &structure.vehicle.params;
+    for body in structure.dofs.body_ids() {
+        let name = vehicle.body_name_of(body.0);
+        for (q, f) in [
+            (Quantity::BodyBounce, structure.body_bounce(body)),
+            (Quantity::BodyPitch, structure.body_pitch(body)),
+        ] {
+            out.push(Channel::new(
+                q,
+                Location::Body(body.0),
+                name,
+                f,
+                VEHICLE_STAGE,
+                None,
+            ));
+        }
     }
     out
 }

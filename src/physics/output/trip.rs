@@ -208,7 +208,7 @@ impl TripReport {
 fn critical_event(quantity: Quantity, tensile_strength: Option<f64>) -> Option<&'static str> {
     match quantity {
         Quantity::BraceForce | Quantity::StrapForce => Some("slack"),
-        Quantity::TyreForce => Some("lift-off"),
+        Quantity::TyreForce | Quantity::HitchForce => Some("lift-off"),
         Quantity::BendingStress if tensile_strength.is_some() => Some("over limit"),
         _ => None,
     }

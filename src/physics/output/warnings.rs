@@ -209,7 +209,7 @@ pub fn load_warnings(
     for ((c, &rms), &static_value) in channels.iter().zip(rms).zip(static_values) {
         if !matches!(
             c.location,
-            Location::Brace(_) | Location::Axle(_) | Location::Strap(_)
+            Location::Brace(_) | Location::Axle(_) | Location::Strap(_) | Location::Hitch(_)
         ) {
             continue;
         }
@@ -224,6 +224,10 @@ pub fn load_warnings(
             Location::Strap(_) => (
                 "goes slack",
                 "the strap would have to push the beam up, which a strap cannot",
+            ),
+            Location::Hitch(_) => (
+                "lifts off",
+                "the trailer would have to pull its coupling down",
             ),
             _ => ("leaves the road", "the tyre would have to pull the road"),
         };

@@ -132,6 +132,10 @@ fn rigid_tandem() -> VehicleParams {
 /// VBI-2D's tractor (`Vehicle_2A3` in its example input): 4500 kg, 4604 kg·m², its front axle
 /// 0.5 m ahead of its centre of mass and its drive axle 2.5 m behind, the fifth wheel 2.15 m
 /// behind. VBI-2D measures these rearward; the vehicle frame measures ahead.
+///
+/// The suspension dampers are assumed, not VBI-2D's: its example's 1 kN·s/m on every axle is
+/// under 1 % of critical on these springs, where a truck's dampers give 10–30 %; 9 and
+/// 20 kN·s/m give some 10 % on each axle's share of the loaded tractor.
 fn vbi_tractor() -> (VehicleParams, f64) {
     let fifth_wheel = -2.15;
     let vehicle = VehicleParams {
@@ -139,17 +143,18 @@ fn vbi_tractor() -> (VehicleParams, f64) {
         body_mass: 4500.0,
         body_pitch_inertia: 4604.0,
         axles: vec![
-            axle("tractor", 0.5, 700.0, (400e3, 1e3), (1750e3, 1e4)),
-            axle("tractor", -2.5, 1100.0, (1000e3, 1e3), (3500e3, 1e4)),
+            axle("tractor", 0.5, 700.0, (400e3, 9e3), (1750e3, 1e4)),
+            axle("tractor", -2.5, 1100.0, (1000e3, 20e3), (3500e3, 1e4)),
         ],
         trailers: Vec::new(),
     };
     (vehicle, fifth_wheel)
 }
 
-/// One of VBI-2D's semitrailer axles: 750 kg, 750 kN/m suspension, 3500 kN/m tyre.
+/// One of VBI-2D's semitrailer axles: 750 kg, 750 kN/m suspension, 3500 kN/m tyre; its damper
+/// assumed, 15 kN·s/m (some 10 % of critical on its share of the semitrailer, as above).
 fn vbi_trailer_axle(body: &str, position: f64) -> Axle {
-    axle(body, position, 750.0, (750e3, 1e3), (3500e3, 1e4))
+    axle(body, position, 750.0, (750e3, 15e3), (3500e3, 1e4))
 }
 
 /// VBI-2D's five-axle tractor-semitrailer: the semitrailer (31 450 kg, 16 302 kg·m²) on the

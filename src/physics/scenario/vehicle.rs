@@ -186,6 +186,16 @@ impl VehicleParams {
             .join(", ")
     }
 
+    /// The vehicle in a few words for report headers: `2 axles`, or `5 axles under tractor,
+    /// semitrailer`.
+    pub fn summary(&self) -> String {
+        if self.trailers.is_empty() {
+            format!("{} axles", self.axles.len())
+        } else {
+            format!("{} axles under {}", self.axles.len(), self.body_names())
+        }
+    }
+
     /// Body `i`'s mass, kg, pitch inertia, kg·m², and centre of mass in the vehicle frame, m.
     pub fn body_inertia(&self, i: usize) -> (f64, f64, f64) {
         match i {
