@@ -437,3 +437,49 @@ fn a_link_carries_the_charts_quantity() {
     };
     assert!(e.to_string().contains("bending_moment"), "{e}");
 }
+
+/// A link carries a vehicle preset and whatever was changed on it.
+#[test]
+fn a_vehicle_travels_in_the_link() {
+    for p in beamride::physics::VehiclePreset::ALL {
+        let mut state = State::default();
+        state.scenario.set_vehicle(p);
+        state.scenario.run.speed = 17.0;
+        let frag = to_fragment(&state);
+        let back = from_fragment(&frag).unwrap();
+        assert_eq!(back.scenario, state.scenario, "{p}: {frag}");
+        // By name: the preset and the one change, whatever the order.
+        if p != beamride::physics::VehiclePreset::Paper {
+            assert_eq!(frag, format!("vehicle={}&speed=17", p.name()));
+            let reversed = format!("speed=17&vehicle={}", p.name());
+            assert_eq!(from_fragment(&reversed).unwrap().scenario, state.scenario);
+        }
+        // A change to the preset's own vehicle travels too (in full: it is no longer the
+        // preset's).
+        state.scenario.vehicle.axles[1].mass *= 1.5;
+        let frag = to_fragment(&state);
+        assert_eq!(
+            from_fragment(&frag).unwrap().scenario,
+            state.scenario,
+            "{frag}"
+        );
+    }
+    // A change to a preset's beam rides on its name.
+    let mut state = State::default();
+    state
+        .scenario
+        .set_vehicle(beamride::physics::VehiclePreset::TractorDolly);
+    state.scenario.beam.length = 32.0;
+    state.scenario.braces.front.beam_position = 29.0;
+    let frag = to_fragment(&state);
+    assert!(frag.starts_with("vehicle=tractor-dolly&"), "{frag}");
+    assert_eq!(from_fragment(&frag).unwrap().scenario, state.scenario);
+    // A name that is none is refused, naming the choices, and the lenient reading keeps the rest.
+    let err = from_fragment("vehicle=bus&speed=12")
+        .unwrap_err()
+        .to_string();
+    assert!(err.contains("tractor-semitrailer"), "{err}");
+    let reading = read_fragment("vehicle=bus&speed=12");
+    assert_eq!(reading.state.scenario.run.speed, 12.0);
+    assert_eq!(reading.state.scenario.vehicle, Scenario::default().vehicle);
+}

@@ -199,7 +199,7 @@ fn the_readmes_scenario_examples_are_valid() {
 
 /// Keys a link may hold (short ones, dotted fields, list entries, playback and presentation),
 /// some misspelt, for the fragment parser's property test.
-const LINK_KEYS: [&str; 22] = [
+const LINK_KEYS: [&str; 25] = [
     "speed",
     "grade",
     "contact",
@@ -222,6 +222,9 @@ const LINK_KEYS: [&str; 22] = [
     "vehicle.axles.2.mass",
     "points.1.x",
     "beam.sectionx",
+    "vehicle",
+    "vehicle.trailers.0.mass",
+    "braces.rear.body",
 ];
 
 fn link_value() -> impl Strategy<Value = String> {
@@ -231,6 +234,13 @@ fn link_value() -> impl Strategy<Value = String> {
         "[A-Za-z]{1,6}",
         "[%&=#.0-9a-z]{0,8}",
         "\\PC{0,12}",
+        prop::sample::select(vec![
+            "tractor-semitrailer",
+            "tractor-dolly",
+            "rigid-tandem",
+            "dolly"
+        ])
+        .prop_map(str::to_owned),
     ]
 }
 

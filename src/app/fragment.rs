@@ -16,7 +16,7 @@
 //! The presentation travels too (`theme=light`, `scale=1.5`, `full=1`); a link without those
 //! keys leaves the presentation of the app that opens it as it is ([`sets_presentation`]).
 
-use crate::physics::{MAX_AXLES, MAX_POINTS, Quantity, Scenario, ScenarioError};
+use crate::physics::{MAX_AXLES, MAX_POINTS, Quantity, Scenario, ScenarioError, VehiclePreset};
 
 use super::bending::BENDING_RANGE;
 use super::state::{
@@ -54,6 +54,9 @@ const TAB: &str = "tab";
 const QUANTITY: &str = "q";
 /// Both brace stiffnesses at once.
 const BOTH_BRACES: &str = "k";
+/// The vehicle preset the link's scenario starts from (`vehicle=tractor-semitrailer`); the
+/// link's other entries are laid over it.
+const VEHICLE: &str = "vehicle";
 /// The panels' theme (`theme=light`; absent: dark).
 const THEME: &str = "theme";
 /// The UI scale (`scale=1.5`; absent: 1).
@@ -183,9 +186,13 @@ fn decode(s: &str) -> Result<String, String> {
 /// The fragment (without the leading `#`) of a state.
 pub fn to_fragment(state: &State) -> String {
     let s = &state.scenario;
+    let preset = base_preset(s);
     let defaults: std::collections::HashMap<String, toml::Value> =
-        leaves(&Scenario::default()).into_iter().collect();
+        leaves(&base_scenario(preset)).into_iter().collect();
     let mut parts: Vec<String> = Vec::new();
+    if let Some(p) = preset {
+        parts.push(format!("{VEHICLE}={}", p.name()));
+    }
     let both = s.braces.front.stiffness == s.braces.rear.stiffness;
     for (key, value) in leaves(s) {
         if defaults.get(&key) == Some(&value) {
@@ -566,6 +573,13 @@ fn read_entry(
                 _ => return Err(bad("expected 1 or 0")),
             };
         }
+        VEHICLE => {
+            let preset = VehiclePreset::from_name(&text).map_err(|why| bad(&why))?;
+            return Ok(vec![(
+                "vehicle.preset".to_owned(),
+                toml::Value::String(preset.name().to_owned()),
+            )]);
+        }
         BOTH_BRACES => {
             let v = value_of(&text);
             return Ok(vec![
@@ -583,6 +597,7 @@ fn read_entry(
                         .map(|(short, _)| *short)
                         .chain([
                             BOTH_BRACES,
+                            VEHICLE,
                             RATE,
                             EXAGGERATION,
                             BENDING,
@@ -671,12 +686,45 @@ fn read_entries(
     (state, entries, bad)
 }
 
+/// The preset a link's scenario is written over: the one whose vehicle it has, unless that is
+/// the paper's (whose scenario is the default anyway).
+fn base_preset(s: &Scenario) -> Option<VehiclePreset> {
+    VehiclePreset::ALL
+        .into_iter()
+        .find(|p| p.parts().0 == s.vehicle)
+        .filter(|&p| p != VehiclePreset::Paper)
+}
+
+/// The default scenario, with `preset`'s vehicle, braces and beam when there is one.
+fn base_scenario(preset: Option<VehiclePreset>) -> Scenario {
+    let mut s = Scenario::default();
+    if let Some(p) = preset {
+        s.set_vehicle(p);
+    }
+    s
+}
+
+/// The preset a link names by its `vehicle=` entry, if it names a known one.
+fn link_preset(fragment: &str) -> Option<VehiclePreset> {
+    fragment
+        .split('&')
+        .filter_map(|e| e.split_once('='))
+        .find(|(k, _)| *k == VEHICLE)
+        .and_then(|(_, v)| VehiclePreset::from_name(&decode(v).ok()?).ok())
+}
+
+/// The table a link's entries are read over: the default scenario's, or that of the preset
+/// its `vehicle=` entry names.
+fn defaults_of(fragment: &str) -> toml::Table {
+    toml::Table::try_from(base_scenario(link_preset(fragment))).unwrap_or_default()
+}
+
 /// Reads a fragment (with or without the leading `#`) over the defaults. An empty fragment
 /// gives the default state; any bad entry makes the whole link an error (see
 /// [`read_fragment`] for the reading that keeps the good entries).
 pub fn from_fragment(fragment: &str) -> Result<State, FragmentError> {
     let fragment = fragment.strip_prefix('#').unwrap_or(fragment);
-    let defaults = toml::Table::try_from(Scenario::default()).unwrap_or_default();
+    let defaults = defaults_of(fragment);
     let (mut state, entries, bad) = read_entries(fragment, &defaults);
     if let Some(first) = bad.into_iter().next() {
         return Err(first);
@@ -738,14 +786,14 @@ impl FragmentError {
 /// several entries, each incomplete alone).
 pub fn read_fragment(fragment: &str) -> Reading {
     let fragment = fragment.strip_prefix('#').unwrap_or(fragment);
-    let defaults = toml::Table::try_from(Scenario::default()).unwrap_or_default();
+    let defaults = defaults_of(fragment);
     let (mut state, entries, mut left_out) = read_entries(fragment, &defaults);
     let all: Vec<&ScenarioEntry> = entries.iter().collect();
     let scenario = match scenario_of(&all, &defaults, fragment) {
         Ok(s) => s,
         Err(_) => {
             // The scenario of the entries kept so far (none: the defaults).
-            let mut scenario = Scenario::default();
+            let mut scenario = base_scenario(link_preset(fragment));
             let mut kept: Vec<&ScenarioEntry> = Vec::new();
             let mut deferred = Vec::new();
             for e in &entries {

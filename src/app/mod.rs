@@ -28,6 +28,7 @@ pub mod controls;
 pub mod design_chart;
 pub mod display;
 pub mod draw;
+pub mod draw_vehicle;
 pub mod exports;
 pub mod field_labels;
 pub mod fragment;

@@ -93,7 +93,8 @@ impl View for ModesView {
         let (response, painter) = ui.allocate_painter(size, Sense::hover());
         let rect = response.rect;
         painter.rect_filled(rect, 0.0, Color32::from_rgb(240, 242, 246));
-        let screen_from_world = draw::screen_from_world(rect);
+        let screen_from_world =
+            draw::screen_from_world(rect, super::draw_vehicle::world_of(live.model()));
         let to = |x: f64, y: f64| screen_from_world.transform_pos(draw::world(x, y));
         painter.line_segment(
             [to(-20.0, 0.0), to(20.0, 0.0)],
@@ -101,7 +102,7 @@ impl View for ModesView {
         );
         let pose = Pose::at_rest(&self.shape);
         let mut labels = draw::Labels::default();
-        draw::vehicle(
+        super::draw_vehicle::vehicle(
             &painter,
             &screen_from_world,
             live.model(),

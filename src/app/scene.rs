@@ -15,6 +15,7 @@ use egui::{Color32, FontId, Galley, Painter, Rect, Sense, Shape, Stroke, pos2, v
 
 use super::bending::nice;
 use super::draw::{self, Drawn, Look, MomentColours, Pose, Reference, Viewpoint, WORLD};
+use super::draw_vehicle;
 use super::live::Live;
 use super::state::Playback;
 use crate::physics::separation_summary;
@@ -413,10 +414,11 @@ impl Scene {
                 pos2(rect.right(), bottom),
             )
         };
+        let window = draw_vehicle::world_of(live.model());
         let mut rows = 1;
         let (world_rect, footer) = loop {
             let world_rect = world_band(rows);
-            let px_per_m = draw::screen_from_world(world_rect).scale().x.abs();
+            let px_per_m = draw::screen_from_world(world_rect, window).scale().x.abs();
             let footer = flow(legends(&painter, live, playback, px_per_m, ink), width);
             if footer.len() <= rows || rows >= MAX_FOOTER_ROWS {
                 break (world_rect, footer);
@@ -425,7 +427,7 @@ impl Scene {
         };
         self.world = Some(world_rect);
         let world_painter = painter.with_clip_rect(world_rect.intersect(painter.clip_rect()));
-        let screen_from_world = draw::screen_from_world(world_rect);
+        let screen_from_world = draw::screen_from_world(world_rect, window);
         self.world_ui(&world_painter, &screen_from_world, live, playback);
 
         // The footer: its legends row by row.
@@ -592,7 +594,8 @@ impl Scene {
             viewpoint: playback.viewpoint,
         };
         let mut labels = draw::Labels::default();
-        let drawn = draw::vehicle(painter, screen_from_world, model, &pose, &look, &mut labels);
+        let drawn =
+            draw_vehicle::vehicle(painter, screen_from_world, model, &pose, &look, &mut labels);
         for label in road_labels {
             labels.push(label);
         }
