@@ -344,3 +344,44 @@ fn slow_frames_show_the_rate_the_animation_really_runs_at() {
         "{smooth}"
     );
 }
+
+/// The vehicle picker sets a preset: the live model follows (five axles, two bodies), the scene
+/// draws every wheel inside its band, and the picker then names the vehicle; back to the
+/// paper's truck, the paper's scenario.
+#[test]
+fn the_vehicle_picker_sets_a_preset_and_the_scene_draws_it() {
+    use beamride::physics::VehiclePreset;
+    let mut h = harness(BeamrideApp::new(State::default()));
+    h.get_by(|n| {
+        n.role() == Role::ComboBox && n.value().as_deref() == Some(VehiclePreset::Paper.label())
+    })
+    .click();
+    h.run_steps(2);
+    h.get_by_label(VehiclePreset::TractorSemitrailer.label()).click();
+    h.run_steps(4);
+    let app = h.state();
+    assert_eq!(app.live.model().structure.dofs.bodies, 2);
+    assert_eq!(app.live.scenario().vehicle.axles.len(), 5);
+    let drawn = app.scene().drawn();
+    assert_eq!(drawn.wheels.len(), 5);
+    let band = app.scene().world_rect().unwrap();
+    for (centre, radius, _) in &drawn.wheels {
+        assert!(
+            band.contains(*centre) && centre.y + radius <= band.bottom() + 1.0,
+            "a wheel at {centre:?} outside {band:?}"
+        );
+    }
+    // The beam rides over the semitrailer's axles, behind the tractor's.
+    let beam_front = drawn.beam.last().unwrap().x;
+    let drive_axle = drawn.wheels[1].0.x;
+    assert!(beam_front < drive_axle, "{beam_front} vs {drive_axle}");
+    h.get_by(|n| {
+        n.role() == Role::ComboBox
+            && n.value().as_deref() == Some(VehiclePreset::TractorSemitrailer.label())
+    })
+    .click();
+    h.run_steps(2);
+    h.get_by_label(VehiclePreset::Paper.label()).click();
+    h.run_steps(2);
+    assert_eq!(h.state().state.scenario, Scenario::default());
+}

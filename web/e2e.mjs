@@ -431,9 +431,11 @@ async function fileCase(browser, base) {
   // A file with a mistake is not loaded: the scenario stays the one shown (the message listing
   // each problem is the app's, checked in `tests/app_fragment.rs`).
   const bad = other.replace(/^speed = .*$/m, "speed = 999.0");
+  // The button is found again: loading a file may move it (a note appears under the panel).
+  const loadAgain = await widget(page, "load toml", { x: 150, y: 500 });
   const [badChooser] = await Promise.all([
     page.waitForEvent("filechooser", { timeout: 10000 }),
-    clickOn(page, load),
+    clickOn(page, loadAgain),
   ]);
   await badChooser.setFiles({ name: "bad.toml", mimeType: "text/plain", buffer: Buffer.from(bad) });
   await page.waitForTimeout(1500);

@@ -3,7 +3,9 @@
 
 use egui::{Slider, Ui};
 
-use crate::physics::{ContactModel, MAX_ELEMENTS, Obstacle, RoadClass, Scenario, studies};
+use crate::physics::{
+    ContactModel, MAX_ELEMENTS, Obstacle, RoadClass, Scenario, VehiclePreset, studies,
+};
 
 use super::bending::{BENDING_RANGE, BENDING_TARGET};
 use super::live::Live;
@@ -214,7 +216,33 @@ fn playback_ui(
     });
 }
 
+/// The vehicle picker: a preset sets the vehicle, its braces and (for the girder) the beam.
+fn vehicle_ui(ui: &mut Ui, s: &mut Scenario) {
+    ui.horizontal(|ui| {
+        let label = ui.label("vehicle").on_hover_text(
+            "The vehicle and how the load rides on it: the paper's truck, a rigid truck with a \
+             tandem rear axle, a five-axle tractor-semitrailer with the beam on its deck, or a \
+             30 m girder on a tractor and a rear dolly, the girder their only link",
+        );
+        let current = VehiclePreset::of_vehicle(&s.vehicle);
+        let mut chosen = current;
+        egui::ComboBox::from_id_salt("vehicle")
+            .selected_text(current.map_or("edited vehicle", VehiclePreset::label))
+            .show_ui(ui, |ui| {
+                for p in VehiclePreset::ALL {
+                    ui.selectable_value(&mut chosen, Some(p), p.label());
+                }
+            })
+            .response
+            .labelled_by(label.id);
+        if let Some(p) = chosen.filter(|_| chosen != current) {
+            s.set_vehicle(p);
+        }
+    });
+}
+
 fn drive_ui(ui: &mut Ui, s: &mut Scenario, typing: &Typing) {
+    vehicle_ui(ui, s);
     let speed = ui
         .add(
             typing

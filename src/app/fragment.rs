@@ -689,10 +689,7 @@ fn read_entries(
 /// The preset a link's scenario is written over: the one whose vehicle it has, unless that is
 /// the paper's (whose scenario is the default anyway).
 fn base_preset(s: &Scenario) -> Option<VehiclePreset> {
-    VehiclePreset::ALL
-        .into_iter()
-        .find(|p| p.parts().0 == s.vehicle)
-        .filter(|&p| p != VehiclePreset::Paper)
+    VehiclePreset::of_vehicle(&s.vehicle).filter(|&p| p != VehiclePreset::Paper)
 }
 
 /// The default scenario, with `preset`'s vehicle, braces and beam when there is one.

@@ -13,7 +13,7 @@
 //! the largest gap seen since the last change is also drawn at most [`GAP_LIMIT`].
 
 use super::bending::nice_at_most;
-use crate::physics::{BodyId, Functional, RoadInput, Scenario, SpectralSolver, Structure};
+use crate::physics::{Functional, RoadInput, Scenario, SpectralSolver, Structure};
 
 /// Largest RMS of the body's drawn pitch, rad (5°).
 pub const PITCH_LIMIT: f64 = 5.0 * std::f64::consts::PI / 180.0;
@@ -30,7 +30,7 @@ const RMS_TOLERANCE: f64 = 1e-2;
 /// The exact RMS that set the automatic motion exaggeration, and the factor.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct MotionScale {
-    /// RMS of the body's pitch, rad.
+    /// Largest RMS of the bodies' pitch, rad.
     pub pitch_rms: f64,
     /// Largest RMS of the vertical rigid motions, m.
     pub vertical_rms: f64,
@@ -48,10 +48,16 @@ impl MotionScale {
     ) -> Self {
         let dofs = &structure.dofs;
         let of = |form: Vec<(usize, f64)>| Functional::of_displacement(form);
-        let body = dofs.body(BodyId::TRUCK);
-        let mut functionals = vec![of(vec![(body.pitch, 1.0)])];
-        for (i, axle) in structure.vehicle.params.axles.iter().enumerate() {
-            functionals.push(of(body.point(axle.position, 1.0).into()));
+        // Every body's pitch, then each axle's body point and the axle itself.
+        let mut functionals: Vec<Functional> = dofs
+            .body_ids()
+            .map(|b| of(vec![(dofs.body(b).pitch, 1.0)]))
+            .collect();
+        let bodies = functionals.len();
+        let vehicle = &structure.vehicle;
+        for (i, axle) in vehicle.params.axles.iter().enumerate() {
+            let body = vehicle.axle_body(i);
+            functionals.push(of(vehicle.point(body, axle.position, 1.0).into()));
             functionals.push(of(vec![(dofs.axle(i), 1.0)]));
         }
         for b in &structure.braces {
@@ -65,13 +71,17 @@ impl MotionScale {
                 0.0
             }
         };
-        let pitch_rms = result.variances.first().copied().map_or(0.0, rms);
+        let pitch_rms = result.variances[..bodies]
+            .iter()
+            .copied()
+            .map(rms)
+            .fold(0.0, f64::max);
         let road = &scenario.road;
         let road_rms = rms(road.grade.band_variance(road.band_min, road.band_max));
         let vertical_rms = result
             .variances
             .iter()
-            .skip(1)
+            .skip(bodies)
             .copied()
             .map(rms)
             .fold(road_rms, f64::max);

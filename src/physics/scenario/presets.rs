@@ -67,6 +67,11 @@ impl VehiclePreset {
             })
     }
 
+    /// The preset whose vehicle `vehicle` is, if any (its braces and beam may differ).
+    pub fn of_vehicle(vehicle: &VehicleParams) -> Option<Self> {
+        Self::ALL.into_iter().find(|p| p.parts().0 == *vehicle)
+    }
+
     /// Its vehicle, its braces and the beam it carries: the paper's beam but for the girder.
     pub fn parts(self) -> (VehicleParams, BraceParams, BeamParams) {
         let (paper_braces, paper_beam) = (BraceParams::default(), BeamParams::default());
