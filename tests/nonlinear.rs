@@ -425,15 +425,8 @@ fn the_strap_pretension_study_shows_tighter_straps_hold_better() {
 /// work. (Switching at step ends as the linear force would, the drift was 3 % at 1 ms.)
 #[test]
 fn undamped_the_truck_keeps_the_energy_the_road_gives_it() {
-    use beamride::physics::{ConnectionKind, Strap};
+    use beamride::physics::Strap;
     let mut s = rough();
-    s.run.duration = 60.0;
-    s.run.warm_up = 0.0;
-    s.run.time_step = Some(1e-3);
-    for axle in &mut s.vehicle.axles {
-        axle.suspension_damping = 0.0;
-        axle.tyre_damping = 0.0;
-    }
     let strap = |x| Strap {
         beam_position: x,
         stiffness: 5e5,
@@ -441,6 +434,36 @@ fn undamped_the_truck_keeps_the_energy_the_road_gives_it() {
         pretension: 2e3,
     };
     s.straps = vec![strap(1.0), strap(7.66)];
+    let (drift, largest, opened) = undamped_energy_balance(s);
+    assert_eq!(opened.len(), 6);
+    assert!(opened.iter().all(|&k| k > 50), "contacts open: {opened:?}");
+    assert!(
+        drift < 1e-9 * largest,
+        "energy drift {drift:e} J against {largest:e} J"
+    );
+}
+
+/// Runs `s` for 60 s at 1 ms with every damper off and its contacts free to open, and returns
+/// the largest departure of the energy from the road's work on the tyres (J), the largest energy
+/// (J), and each contact's lift-off count. The energy: kinetic, the strain energy of every
+/// spring that is not a contact, and each contact's, whose spring stores energy only while
+/// closed (its static force taken as the load it carries at equilibrium).
+pub fn undamped_energy_balance(mut s: Scenario) -> (f64, f64, Vec<u64>) {
+    use beamride::physics::ConnectionKind;
+    s.run.duration = 60.0;
+    s.run.warm_up = 0.0;
+    s.run.time_step = Some(1e-3);
+    for axle in &mut s.vehicle.axles {
+        axle.suspension_damping = 0.0;
+        axle.tyre_damping = 0.0;
+    }
+    for t in &mut s.vehicle.trailers {
+        if let Some(h) = &mut t.hitch {
+            h.damping = 0.0;
+        }
+    }
+    s.braces.front.damping = 0.0;
+    s.braces.rear.damping = 0.0;
     let mut model = Model::new(&s).unwrap();
     // The beam's Rayleigh damping off: the scenario insists on a positive ratio, so zero the
     // assembled matrix (every other damper is zero already).
@@ -472,7 +495,6 @@ fn undamped_the_truck_keeps_the_energy_the_road_gives_it() {
         }
         contacts.push((form, c.stiffness, f_s, axle));
     }
-    assert_eq!(contacts.len(), 6);
     let dot = |form: &[(usize, f64)], x: &[f64]| form.iter().map(|&(i, a)| a * x[i]).sum::<f64>();
     let quad = |m: &nalgebra::DMatrix<f64>, x: &[f64]| {
         let x = nalgebra::DVector::from_column_slice(x);
@@ -502,11 +524,7 @@ fn undamped_the_truck_keeps_the_energy_the_road_gives_it() {
         .iter()
         .map(|e| e.lift_offs)
         .collect();
-    assert!(opened.iter().all(|&k| k > 50), "contacts open: {opened:?}");
-    assert!(
-        drift < 1e-9 * largest,
-        "energy drift {drift:e} J against {largest:e} J"
-    );
+    (drift, largest, opened)
 }
 
 /// Where separations are rare the nonlinear run keeps them rare. On the paper's scenario (grade

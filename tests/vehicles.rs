@@ -505,3 +505,57 @@ fn bad_vehicles_are_named_errors() {
         "{text}"
     );
 }
+
+/// Separating contacts on the tractor-semitrailer: on a smooth road at walking pace nothing
+/// opens and the run is the linear one (to 1e-12); on a rough one the beam and the tyres lift
+/// off, and with every damper off the energy stays the road's work on the tyres (as
+/// `tests/nonlinear.rs` checks it on the paper's truck).
+#[test]
+fn separating_contacts_on_the_semitrailer() {
+    use beamride::physics::{RoadClass, newmark_report};
+    let mut s = preset(VehiclePreset::TractorSemitrailer);
+    s.road.grade = RoadClass::A;
+    s.run.speed = 3.0;
+    s.run.duration = 30.0;
+    s.run.time_step = Some(1e-3);
+    let linear = newmark_report(&Model::new(&s).unwrap()).unwrap();
+    s.run.nonlinear = true;
+    let nonlinear = newmark_report(&Model::new(&s).unwrap()).unwrap();
+    let contacts = nonlinear.contacts.as_ref().unwrap();
+    assert_eq!(contacts.len(), 5 + 2);
+    assert!(
+        contacts.iter().all(|c| c.events.lift_offs == 0),
+        "{contacts:?}"
+    );
+    for (a, b) in linear.channels.iter().zip(&nonlinear.channels) {
+        let tol = 1e-12 * a.rms.abs().max(b.rms.abs()).max(f64::MIN_POSITIVE);
+        assert!(
+            (a.rms - b.rms).abs() <= tol,
+            "{}: {} vs {}",
+            a.id,
+            a.rms,
+            b.rms
+        );
+    }
+
+    let mut rough = preset(VehiclePreset::TractorSemitrailer);
+    rough.road.grade = RoadClass::E;
+    rough.run.speed = 20.0;
+    rough.set_brace_stiffness(3e7);
+    rough.contact.model = beamride::physics::ContactModel::Point;
+    let (drift, largest, opened) = crate::nonlinear::undamped_energy_balance(rough);
+    assert_eq!(opened.len(), 7);
+    eprintln!("semitrailer lift-offs {opened:?}, drift {drift:e} J of {largest:e} J");
+    assert!(
+        opened[5] > 20 && opened[6] > 20,
+        "the braces open: {opened:?}"
+    );
+    assert!(
+        opened[..5].iter().all(|&k| k > 100),
+        "tyres leave the road: {opened:?}"
+    );
+    assert!(
+        drift < 1e-9 * largest,
+        "energy drift {drift:e} J against {largest:e} J"
+    );
+}
