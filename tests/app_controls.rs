@@ -357,7 +357,8 @@ fn the_vehicle_picker_sets_a_preset_and_the_scene_draws_it() {
     })
     .click();
     h.run_steps(2);
-    h.get_by_label(VehiclePreset::TractorSemitrailer.label()).click();
+    h.get_by_label(VehiclePreset::TractorSemitrailer.label())
+        .click();
     h.run_steps(4);
     let app = h.state();
     assert_eq!(app.live.model().structure.dofs.bodies, 2);
