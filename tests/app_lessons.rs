@@ -35,7 +35,7 @@ fn choose(h: &mut Harness<'static, BeamrideApp>, menu: &str, entry: &str) {
 
 #[test]
 fn every_lesson_link_reads_and_opens_without_a_message() {
-    assert_eq!(LESSONS.len(), 8);
+    assert_eq!(LESSONS.len(), 9);
     for (i, lesson) in LESSONS.iter().enumerate() {
         let state = from_fragment(lesson.link).unwrap_or_else(|e| panic!("{}: {e}", lesson.title));
         assert_ne!(state, State::default(), "{} changes nothing", lesson.title);
@@ -439,4 +439,32 @@ fn the_ui_scale_can_be_typed_in_the_present_menu() {
         ((scale / 0.25) - (scale / 0.25).round()).abs() < 1e-9,
         "{scale}"
     );
+}
+
+/// The girder lesson's numbers are the model's: its weight puts 4.5 MPa of tension at the bottom
+/// of mid-span, where the paper's beam hogs over its rear brace, and its dynamic stress is some
+/// 7 % of the static one against the paper's 30 %.
+#[test]
+fn the_girder_lesson_says_what_the_model_gives() {
+    use beamride::physics::{Location, Model, Quantity, spectral_report};
+    let lesson = LESSONS.iter().find(|l| l.title.contains("girder")).unwrap();
+    let critical = |s: &beamride::physics::Scenario| {
+        let r = spectral_report(&Model::new(s).unwrap()).unwrap();
+        let c = r
+            .channel(Quantity::BendingStress, Location::CriticalSection)
+            .unwrap()
+            .clone();
+        (r.critical_section, c.static_value.unwrap(), c.rms)
+    };
+    let girder = from_fragment(lesson.link).unwrap().scenario;
+    let (x, statics, rms) = critical(&girder);
+    assert!((x - girder.beam.length / 2.0).abs() < 0.1, "{x}");
+    assert!((statics / 4.5e6 - 1.0).abs() < 0.02, "{statics}");
+    let ratio = rms / statics;
+    assert!((0.06..0.08).contains(&ratio), "{ratio}");
+    let (_, paper_static, paper_rms) = critical(&beamride::physics::Scenario::default());
+    assert!(paper_static < 0.0);
+    let paper_ratio = paper_rms / paper_static.abs();
+    assert!((0.27..0.33).contains(&paper_ratio), "{paper_ratio}");
+    assert!(lesson.text.contains("4.5 MPa") && lesson.text.contains("7 %"));
 }

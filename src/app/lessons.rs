@@ -13,7 +13,7 @@ pub struct Lesson {
 }
 
 /// Every lesson, in the order of the menu.
-pub const LESSONS: [Lesson; 8] = [
+pub const LESSONS: [Lesson; 9] = [
     Lesson {
         title: "Pitch and bounce against the road's wavelength",
         text: "The speed chart sweeps the truck's speed and plots the beam's RMS motion. The \
@@ -83,6 +83,17 @@ pub const LESSONS: [Lesson; 8] = [
                against the paper's brace positions, and the two braces carry the weight about \
                equally. The bending is drawn at the paper's scale (×200) so the two compare.",
         link: "braces.front.beam_position=6.75&braces.rear.beam_position=1.9&view=truck&bend=200",
+    },
+    Lesson {
+        title: "A girder on a tractor and a dolly",
+        text: "A 30 m precast girder rests on a bolster over the tractor's fifth wheel and on a \
+               dolly 24 m behind it: the girder is the only link between the two. Its weight makes \
+               it sag between its supports (the readouts give 4.5 MPa of tension at the bottom of \
+               mid-span), where the paper's beam on a deck hogs over a brace. The road moves the \
+               two supports separately, the dolly meeting each bump 2.4 s after the tractor, so \
+               the girder rocks as a bar on them far more than it bends: its dynamic stress is \
+               some 7 % of the static one, against 30 % for the paper's beam.",
+        link: "vehicle=tractor-dolly",
     },
 ];
 
