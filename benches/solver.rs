@@ -134,5 +134,43 @@ fn road(c: &mut Criterion) {
     group.finish();
 }
 
-criterion_group!(benches, spectral, newmark, sweep, road);
+/// The tractor-semitrailer (two bodies, five axles) with an eight-element beam: the spectral RMS
+/// from the scenario, and Newmark steps with linear contacts and with contacts that may
+/// separate (on the paper's road they stay closed).
+fn vehicles(c: &mut Criterion) {
+    let mut s = Scenario::default();
+    s.set_vehicle(beamride::physics::VehiclePreset::TractorSemitrailer);
+    s.beam.elements = 8;
+    let mut group = c.benchmark_group("tractor-semitrailer, nel 8");
+    group.bench_function("spectral rms, 3 points, from scenario", |b| {
+        b.iter(|| {
+            let model = Model::new(black_box(&s)).unwrap();
+            let solver = SpectralSolver::new(&model.structure).unwrap();
+            black_box(three_point_rms(&model, &solver))
+        })
+    });
+    let steps = 10_000u64;
+    group.throughput(Throughput::Elements(steps));
+    for (name, unilateral) in [
+        ("newmark steps, linear", false),
+        ("newmark steps, contacts may separate", true),
+    ] {
+        let model = Model::new(&s).unwrap();
+        let road = RoadProfile::generate(&s.road, 4000.0);
+        let mut sim =
+            Simulation::new(&model.structure, &model.input, s.time_step(), &road, 0.0).unwrap();
+        sim.set_unilateral(&model.structure, unilateral);
+        group.bench_function(name, |b| {
+            b.iter(|| {
+                for _ in 0..steps {
+                    sim.step(&road);
+                }
+                black_box(sim.displacement()[0])
+            })
+        });
+    }
+    group.finish();
+}
+
+criterion_group!(benches, spectral, newmark, sweep, road, vehicles);
 criterion_main!(benches);

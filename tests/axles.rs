@@ -37,6 +37,7 @@ fn tandem_toml() -> String {
     let (front, rear) = (&paper.vehicle.axles[0], &paper.vehicle.axles[1]);
     let half = |offset: f64| Axle {
         body: String::new(),
+        group: String::new(),
         position: paper_rear_position() + offset,
         mass: rear.mass / 2.0,
         suspension_stiffness: rear.suspension_stiffness / 2.0,

@@ -264,6 +264,7 @@ fn channel_ids_are_unique_and_every_channel_has_a_label_and_a_unit() {
     tandem.vehicle.axles[1].position += 0.65;
     tandem.vehicle.axles.push(Axle {
         body: String::new(),
+        group: String::new(),
         position: rear.position - 0.65,
         ..rear
     });

@@ -479,7 +479,9 @@ pub fn undamped_energy_balance(mut s: Scenario) -> (f64, f64, Vec<u64>) {
     let mut k0 = st.stiffness.clone();
     for c in &st.connections {
         let (form, f_s, axle) = match c.kind {
-            ConnectionKind::Suspension(_) | ConnectionKind::Hitch(_) => continue,
+            ConnectionKind::Suspension(_)
+            | ConnectionKind::GroupSuspension(_)
+            | ConnectionKind::Hitch(_) => continue,
             ConnectionKind::Tyre(w) => (c.elongation.clone(), statics.tyre_loads[w], Some(w)),
             ConnectionKind::Brace(b) => (c.elongation.clone(), statics.brace_loads[b], None),
             ConnectionKind::Strap(j) => (

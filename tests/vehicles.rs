@@ -15,6 +15,44 @@ fn preset(p: VehiclePreset) -> Scenario {
     s
 }
 
+/// The paper's truck on a walking-beam tandem: its rear axle replaced by a group pivoted where
+/// the axle was, on the rear axle's suspension, with two axles 0.65 m either side on stiff end
+/// bushings, each with half the rear axle's mass and tyre.
+fn walking_beam() -> Scenario {
+    let mut s = Scenario::default();
+    let rear = s.vehicle.axles[1].clone();
+    s.vehicle.groups.push(beamride::physics::AxleGroup {
+        name: "tandem".into(),
+        body: String::new(),
+        position: rear.position,
+        mass: 200.0,
+        pitch_inertia: 100.0,
+        suspension_stiffness: rear.suspension_stiffness,
+        suspension_damping: rear.suspension_damping,
+    });
+    let end = |offset: f64| beamride::physics::Axle {
+        group: "tandem".into(),
+        position: rear.position + offset,
+        mass: rear.mass / 2.0,
+        suspension_stiffness: 5e7,
+        suspension_damping: 0.0,
+        tyre_stiffness: rear.tyre_stiffness / 2.0,
+        tyre_damping: rear.tyre_damping / 2.0,
+        ..rear.clone()
+    };
+    s.vehicle.axles = vec![s.vehicle.axles[0].clone(), end(0.65), end(-0.65)];
+    s
+}
+
+/// Every preset, and the walking-beam tandem.
+fn every_vehicle() -> Vec<(String, Scenario)> {
+    VehiclePreset::ALL
+        .into_iter()
+        .map(|p| (p.name().to_owned(), preset(p)))
+        .chain(std::iter::once(("walking beam".to_owned(), walking_beam())))
+        .collect()
+}
+
 #[test]
 fn every_preset_is_valid_and_reads_back_by_name_and_in_full() {
     for p in VehiclePreset::ALL {
@@ -57,8 +95,7 @@ fn the_paper_truck_keeps_its_layout() {
 /// vehicle frame: every body point moves by `y_b + (x − c_b)·θ_b`.
 #[test]
 fn each_presets_matrices_are_the_energys_hessian() {
-    for p in VehiclePreset::ALL {
-        let s = preset(p);
+    for (p, s) in every_vehicle() {
         let structure = Structure::new(&s).unwrap();
         let d = structure.dofs;
         let v = &s.vehicle;
@@ -85,13 +122,30 @@ fn each_presets_matrices_are_the_energys_hessian() {
             }
         };
         let point = |q: &[f64], b: usize, x: f64| q[2 * b] + (x - centre(b)) * q[2 * b + 1];
+        // A group's unknowns follow the axles'; its beam moves by `y_g + (x − c_g)·θ_g`.
+        let na = v.axles.len();
+        let group_of = |name: &str| v.groups.iter().position(|g| g.name == name).unwrap();
+        let on_group = |q: &[f64], g: usize, x: f64| {
+            let k = 2 * bodies + na + 2 * g;
+            q[k] + (x - v.groups[g].position) * q[k + 1]
+        };
         let strain = |q: &[f64]| -> f64 {
             let mut e = 0.0;
             for (i, a) in v.axles.iter().enumerate() {
                 let y = q[2 * bodies + i];
-                let stretch = point(q, body_of(&a.body), a.position) - y;
+                let above = if a.group.is_empty() {
+                    point(q, body_of(&a.body), a.position)
+                } else {
+                    on_group(q, group_of(&a.group), a.position)
+                };
+                let stretch = above - y;
                 e += 0.5 * a.suspension_stiffness * stretch * stretch;
                 e += 0.5 * a.tyre_stiffness * y * y;
+            }
+            for (g, group) in v.groups.iter().enumerate() {
+                let stretch =
+                    point(q, body_of(&group.body), group.position) - on_group(q, g, group.position);
+                e += 0.5 * group.suspension_stiffness * stretch * stretch;
             }
             for t in &v.trailers {
                 if let Some(h) = &t.hitch {
@@ -125,9 +179,14 @@ fn each_presets_matrices_are_the_energys_hessian() {
             for (i, a) in v.axles.iter().enumerate() {
                 e += 0.5 * a.mass * q[2 * bodies + i].powi(2);
             }
+            for (g, group) in v.groups.iter().enumerate() {
+                let k = 2 * bodies + na + 2 * g;
+                e += 0.5 * group.mass * q[k] * q[k]
+                    + 0.5 * group.pitch_inertia * q[k + 1] * q[k + 1];
+            }
             e
         };
-        assert_eq!(nv, 2 * bodies + v.axles.len(), "{p}");
+        assert_eq!(nv, 2 * bodies + na + 2 * v.groups.len(), "{p}");
         // A quadratic form's Hessian from its values: `H_ij = E(e_i + e_j) − E(e_i) − E(e_j)`.
         let hessian = |energy: &dyn Fn(&[f64]) -> f64| {
             let unit = |i: usize| {
@@ -171,8 +230,7 @@ fn each_presets_matrices_are_the_energys_hessian() {
 /// mass) under its weight, its suspensions, its braces and its hitches.
 #[test]
 fn every_preset_stands_in_balance() {
-    for p in VehiclePreset::ALL {
-        let s = preset(p);
+    for (p, s) in every_vehicle() {
         let structure = Structure::new(&s).unwrap();
         let st = Statics::solve(&structure).unwrap();
         let total = structure.total_weight(GRAVITY);
@@ -191,6 +249,24 @@ fn every_preset_stands_in_balance() {
             let balance = st.tyre_loads[i] - st.suspension_loads[i] - a.mass * GRAVITY;
             assert!(balance.abs() < 1e-9 * total, "{p} axle {i}: {balance}");
         }
+        // Each group: its pivot spring carries its axles' suspensions and its own weight, and
+        // its beam balances in moment about the pivot.
+        for (g, group) in v.groups.iter().enumerate() {
+            let axles: Vec<usize> = (0..v.axles.len())
+                .filter(|&i| v.axle_group(i) == Some(g))
+                .collect();
+            let up: f64 = axles.iter().map(|&i| st.suspension_loads[i]).sum();
+            let balance = up - st.group_loads[g] - group.mass * GRAVITY;
+            assert!(balance.abs() < 1e-9 * total, "{p} group {g}: {balance}");
+            let moment: f64 = axles
+                .iter()
+                .map(|&i| st.suspension_loads[i] * (v.axles[i].position - group.position))
+                .sum();
+            assert!(
+                moment.abs() < 1e-8 * total,
+                "{p} group {g}: moment {moment}"
+            );
+        }
         let hitches: Vec<_> = v.hitches().collect();
         assert_eq!(st.hitch_loads.len(), hitches.len());
         for b in 0..v.body_count() {
@@ -198,8 +274,13 @@ fn every_preset_stands_in_balance() {
             // (force up, its position in the vehicle frame)
             let mut forces = vec![(-mass * GRAVITY, centre)];
             for (i, a) in v.axles.iter().enumerate() {
-                if v.axle_body(i) == b {
+                if v.axle_body(i) == b && v.axle_group(i).is_none() {
                     forces.push((st.suspension_loads[i], a.position));
+                }
+            }
+            for (g, group) in v.groups.iter().enumerate() {
+                if v.group_body(g) == b {
+                    forces.push((st.group_loads[g], group.position));
                 }
             }
             for (k, brace) in structure.braces.iter().enumerate() {
@@ -224,7 +305,7 @@ fn every_preset_stands_in_balance() {
             );
             assert!(moment.abs() < 1e-8 * total, "{p} body {b}: moment {moment}");
         }
-        if p == VehiclePreset::TractorSemitrailer {
+        if p == "tractor-semitrailer" {
             // The kingpin load of a loaded semitrailer: most of it rides on the tridem.
             let kingpin = st.hitch_loads[0];
             let trailer = (v.trailers[0].mass + s.beam.mass_per_length * s.beam.length) * GRAVITY;
@@ -557,5 +638,82 @@ fn separating_contacts_on_the_semitrailer() {
     assert!(
         drift < 1e-9 * largest,
         "energy drift {drift:e} J against {largest:e} J"
+    );
+}
+
+/// A walking beam shares its load equally between its axles, whatever the body does: with the
+/// pivot midway, the two tyres carry the same static load (to rounding), where the same two
+/// axles on suspensions of their own (`rigid-tandem`) do not; and both solvers agree on it.
+#[test]
+fn a_walking_beam_shares_its_load_equally() {
+    let s = walking_beam();
+    s.validate().unwrap();
+    let structure = Structure::new(&s).unwrap();
+    assert_eq!(
+        (structure.dofs.groups, structure.dofs.total),
+        (1, 10 + 2 + 3 + 2)
+    );
+    let st = Statics::solve(&structure).unwrap();
+    let (a, b) = (st.tyre_loads[1], st.tyre_loads[2]);
+    assert!((a / b - 1.0).abs() < 1e-9, "{a} vs {b}");
+    let own =
+        Statics::solve(&Structure::new(&preset(VehiclePreset::RigidTandem)).unwrap()).unwrap();
+    let (c, d) = (own.tyre_loads[1], own.tyre_loads[2]);
+    assert!(
+        (c / d - 1.0).abs() > 0.05,
+        "independent axles share unequally: {c} vs {d}"
+    );
+    // The time run against the spectral RMS on the same periodic road.
+    let mut s = s;
+    s.run.duration = 500.0;
+    s.run.time_step = Some(0.001);
+    let model = Model::new(&s).unwrap();
+    let spectral = spectral_report(&model).unwrap();
+    let road = RoadProfile::generate(&s.road, s.run.speed * s.run.duration);
+    let newmark = newmark_report_on(&model, &road).unwrap();
+    for (x, y) in spectral.channels.iter().zip(&newmark.channels) {
+        if x.rms > 0.0 {
+            assert!(
+                (y.rms / x.rms - 1.0).abs() < 0.02,
+                "{}: {} vs {}",
+                x.id,
+                x.rms,
+                y.rms
+            );
+        }
+    }
+}
+
+/// Bad axle groups are errors naming the field.
+#[test]
+fn bad_axle_groups_are_named_errors() {
+    let named = |edit: &dyn Fn(&mut Scenario), field: &str, words: &str| {
+        let mut s = walking_beam();
+        edit(&mut s);
+        let text = s.validate().unwrap_err().to_string();
+        assert!(
+            text.contains(field) && text.contains(words),
+            "{field}: {text}"
+        );
+    };
+    named(
+        &|s| s.vehicle.axles[2].group = String::new(),
+        "vehicle.groups.0",
+        "1 axle",
+    );
+    named(
+        &|s| s.vehicle.axles[2].group = "bogie".into(),
+        "vehicle.axles.2.group",
+        "tandem",
+    );
+    named(
+        &|s| s.vehicle.groups[0].body = "cab".into(),
+        "vehicle.groups.0.body",
+        "truck",
+    );
+    named(
+        &|s| s.vehicle.groups[0].mass = -1.0,
+        "vehicle.groups.0.mass",
+        "0.1",
     );
 }

@@ -34,6 +34,10 @@ const REAR_OVERHANG: f64 = 1.0;
 /// The cab: where it starts ahead of the first body's front axle, its length and its height,
 /// m (the paper's truck has its cab at 3.55 m, its front axle at 0.519 × 4.27 m).
 const CAB: (f64, f64, f64) = (3.55 - 0.519 * 4.27, 1.4, 2.9);
+/// Height of an axle group's walking beam at rest, m (between the wheels' tops and the deck).
+const GROUP_BEAM: f64 = 0.85;
+/// Depth of a drawn walking beam, m.
+const GROUP_DEPTH: f64 = 0.08;
 /// Room left around a long vehicle in its world window, m: behind and ahead.
 const MARGINS: (f64, f64) = (1.2, 0.65);
 
@@ -183,6 +187,7 @@ pub fn vehicle(
     };
     scene.bodies();
     let wheels = scene.wheels();
+    scene.groups();
     let mut drawn = scene.beam(wheels);
     let brace_labels = scene.braces(&mut drawn);
     scene.straps(&mut drawn);
@@ -253,6 +258,53 @@ impl Scene<'_> {
             self.reference.at(x + self.offset)
         };
         self.beam_bottom + self.look.rigid * (rigid - bed) + self.look.bending * (w - rigid)
+    }
+
+    /// The drawn vertical motion of axle group `g`'s walking beam at `x` (vehicle frame), m.
+    fn group_at(&self, g: usize, x: f64) -> f64 {
+        let d = self.model.structure.dofs.group(g);
+        let c = self.model.structure.vehicle.params.groups[g].position;
+        self.look.rigid * (self.z(d.bounce) + (x - c) * self.z(d.pitch) - self.reference.at(x))
+    }
+
+    /// Each axle group: its walking beam across its axles, and the spring from its pivot up to
+    /// its body's deck.
+    fn groups(&self) {
+        let v = &self.model.structure.vehicle.params;
+        for (g, group) in v.groups.iter().enumerate() {
+            let xs: Vec<f64> = (0..v.axles.len())
+                .filter(|&i| v.axle_group(i) == Some(g))
+                .map(|i| v.axles[i].position)
+                .collect();
+            let (x0, x1) = (
+                xs.iter().copied().fold(f64::INFINITY, f64::min) - 0.25,
+                xs.iter().copied().fold(f64::NEG_INFINITY, f64::max) + 0.25,
+            );
+            let corner = |x: f64, y: f64| self.to(x, y + self.group_at(g, x));
+            self.painter.add(Shape::convex_polygon(
+                vec![
+                    corner(x0, GROUP_BEAM),
+                    corner(x1, GROUP_BEAM),
+                    corner(x1, GROUP_BEAM + GROUP_DEPTH),
+                    corner(x0, GROUP_BEAM + GROUP_DEPTH),
+                ],
+                Color32::from_gray(90),
+                Stroke::new(1.0, INK),
+            ));
+            let body = BodyId(v.group_body(g));
+            let x = group.position;
+            let deck = self.decks[body.0].bottom + self.body_at(body, x);
+            let pivot = self.to(x, GROUP_BEAM + GROUP_DEPTH + self.group_at(g, x));
+            self.painter.circle_filled(pivot, 3.5, INK);
+            spring(
+                self.painter,
+                pivot,
+                self.to(x, deck),
+                0.08 * self.px_per_m,
+                4,
+                Stroke::new(1.8, INK),
+            );
+        }
     }
 
     /// A polygon of a body, its corners as (vehicle frame, height at rest).
@@ -382,8 +434,14 @@ impl Scene<'_> {
             } else {
                 p.circle_filled(self.to(x, road_y), 3.0, Color32::from_rgb(250, 200, 40));
             }
-            let body = vehicle.axle_body(w);
-            let top = self.decks[body.0].bottom + self.body_at(body, x);
+            // Up to the deck of its body, or to its group's walking beam.
+            let top = match vehicle.params.axle_group(w) {
+                Some(g) => GROUP_BEAM + self.group_at(g, x),
+                None => {
+                    let body = vehicle.axle_body(w);
+                    self.decks[body.0].bottom + self.body_at(body, x)
+                }
+            };
             spring(
                 p,
                 self.to(x - 0.18, centre_y + 0.12),

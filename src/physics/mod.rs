@@ -62,10 +62,10 @@ pub use output::warnings::{
 };
 pub use road_class::{REFERENCE_FREQUENCY, RoadClass};
 pub use scenario::{
-    Axle, BeamParams, Brace, BraceParams, ContactModel, ContactParams, DEFAULT_TRIP_DURATION,
-    GRAVITY, Hitch, MAX_AXLES, MAX_BODIES, MAX_ELEMENTS, MAX_POINTS, MAX_STRAPS, MAX_THRESHOLDS,
-    MAX_TRIP_DURATION, Obstacle, PointParams, RoadParams, RunParams, Scenario, Strap, Threshold,
-    Trailer, TripParams, TyreData, VehicleParams, VehiclePreset,
+    Axle, AxleGroup, BeamParams, Brace, BraceParams, ContactModel, ContactParams,
+    DEFAULT_TRIP_DURATION, GRAVITY, Hitch, MAX_AXLES, MAX_BODIES, MAX_ELEMENTS, MAX_POINTS,
+    MAX_STRAPS, MAX_THRESHOLDS, MAX_TRIP_DURATION, Obstacle, PointParams, RoadParams, RunParams,
+    Scenario, Strap, Threshold, Trailer, TripParams, TyreData, VehicleParams, VehiclePreset,
 };
 pub use section::{
     CONCRETE_DENSITY, CONCRETE_YOUNGS_MODULUS, MASS_TOLERANCE, STIFFNESS_TOLERANCE, Section,

@@ -50,20 +50,34 @@ pub struct Dofs {
     pub bodies: usize,
     /// Number of axles.
     pub axles: usize,
+    /// Number of axle groups; each has a bounce and a pitch after the axles.
+    pub groups: usize,
     /// Total number of DOFs.
     pub total: usize,
 }
 
 impl Dofs {
-    /// The layout for a beam of `elements` elements on a vehicle of `bodies` bodies and `axles`
-    /// axles.
-    pub fn new(elements: usize, bodies: usize, axles: usize) -> Self {
+    /// The layout for a beam of `elements` elements on a vehicle of `bodies` bodies, `axles`
+    /// axles and `groups` axle groups.
+    pub fn new(elements: usize, bodies: usize, axles: usize, groups: usize) -> Self {
         let beam = 2 * (elements + 1);
         Self {
             beam,
             bodies,
             axles,
-            total: beam + 2 * bodies + axles,
+            groups,
+            total: beam + 2 * bodies + axles + 2 * groups,
+        }
+    }
+
+    /// The bounce and pitch of axle group `g` (its pivot's motion and its walking beam's
+    /// rotation).
+    pub fn group(&self, g: usize) -> BodyDofs {
+        assert!(g < self.groups, "group {g} of {}", self.groups);
+        let first = self.beam + 2 * self.bodies + self.axles + 2 * g;
+        BodyDofs {
+            bounce: first,
+            pitch: first + 1,
         }
     }
 
@@ -106,6 +120,9 @@ impl Dofs {
             names.extend([format!("yv{k}"), format!("thetav{k}")]);
         }
         names.extend((1..=self.axles).map(|i| format!("y{i}")));
+        for g in 1..=self.groups {
+            names.extend([format!("yg{g}"), format!("thetag{g}")]);
+        }
         names
     }
 }
@@ -261,7 +278,7 @@ mod tests {
     /// the axles follow every body; each DOF is one body's or one axle's, once.
     #[test]
     fn each_body_has_its_own_bounce_and_pitch() {
-        let d = Dofs::new(4, 1, 3);
+        let d = Dofs::new(4, 1, 3, 0);
         let truck = d.body(BodyId::TRUCK);
         assert_eq!((truck.bounce, truck.pitch), (10, 11));
         assert_eq!(d.axle(0), 12);

@@ -43,6 +43,8 @@ pub enum ConnectionKind {
     /// The coupling of trailer `i` to the body ahead (its fifth wheel or drawbar), in the order
     /// of the trailers that have one.
     Hitch(usize),
+    /// The spring between axle group `g`'s pivot and its body.
+    GroupSuspension(usize),
 }
 
 /// One spring-damper of the system.
@@ -73,8 +75,8 @@ pub struct Structure {
     pub dofs: Dofs,
     /// The unilateral contacts (tyres, braces, straps) and the one order they are indexed in.
     pub contacts: ContactLayout,
-    /// Every spring-damper: the suspensions, the hitches, then the tyres (axle order), then
-    /// the braces, then the straps.
+    /// Every spring-damper: the suspensions, the groups' suspensions, the hitches, then the
+    /// tyres (axle order), then the braces, then the straps.
     pub connections: Vec<Connection>,
     /// Mass matrix `M`.
     pub mass: DMatrix<f64>,
@@ -104,6 +106,7 @@ impl Structure {
             scenario.beam.elements,
             scenario.vehicle.body_count(),
             scenario.vehicle.axles.len(),
+            scenario.vehicle.groups.len(),
         );
         let vehicle = Vehicle {
             params: scenario.vehicle.clone(),
@@ -119,6 +122,14 @@ impl Structure {
                 stiffness: a.suspension_stiffness,
                 damping: a.suspension_damping,
                 elongation: vehicle.suspension(i),
+            });
+        }
+        for (g, group) in scenario.vehicle.groups.iter().enumerate() {
+            connections.push(Connection {
+                kind: ConnectionKind::GroupSuspension(g),
+                stiffness: group.suspension_stiffness,
+                damping: group.suspension_damping,
+                elongation: vehicle.group_suspension(g),
             });
         }
         for (k, (towed, towing, hitch)) in vehicle.hitches().into_iter().enumerate() {
@@ -213,6 +224,9 @@ impl Structure {
         for (i, a) in v.axles.iter().enumerate() {
             f[self.dofs.axle(i)] = -a.mass * gravity;
         }
+        for (g, group) in v.groups.iter().enumerate() {
+            f[self.dofs.group(g).bounce] = -group.mass * gravity;
+        }
         f
     }
 
@@ -222,6 +236,9 @@ impl Structure {
         let mut mass = self.beam.mass() + v.body_mass;
         for t in &v.trailers {
             mass += t.mass;
+        }
+        for g in &v.groups {
+            mass += g.mass;
         }
         for a in &v.axles {
             mass += a.mass;

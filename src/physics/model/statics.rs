@@ -27,6 +27,8 @@ pub struct Statics {
     /// Compression of each hitch, in the trailers' order (positive: the towed body rests on the
     /// coupling), N.
     pub hitch_loads: Vec<f64>,
+    /// Compression of each axle group's pivot spring, N.
+    pub group_loads: Vec<f64>,
 }
 
 impl Statics {
@@ -58,6 +60,7 @@ impl Statics {
             suspension_loads: Vec::new(),
             strap_loads: Vec::new(),
             hitch_loads: Vec::new(),
+            group_loads: Vec::new(),
         };
         for c in &structure.connections {
             let force = -c.stiffness
@@ -68,6 +71,7 @@ impl Statics {
             match c.kind {
                 ConnectionKind::Suspension(_) => statics.suspension_loads.push(force),
                 ConnectionKind::Hitch(_) => statics.hitch_loads.push(force),
+                ConnectionKind::GroupSuspension(_) => statics.group_loads.push(force),
                 ConnectionKind::Tyre(_) => statics.tyre_loads.push(force),
                 ConnectionKind::Brace(_) => statics.brace_loads.push(force),
                 ConnectionKind::Strap(i) => statics

@@ -38,11 +38,28 @@ impl Vehicle {
     }
 
     /// Elongation of axle `i`'s suspension, `yv + p_i·θv − y_i` (`p_i` its position ahead of its
-    /// body's centre of mass).
+    /// body's centre of mass); for an axle of a group, the group's beam at the axle,
+    /// `y_g + (p_i − c_g)·θ_g − y_i`.
     pub fn suspension(&self, i: usize) -> LinearForm {
         let x = self.params.axles[i].position;
-        let mut form: LinearForm = self.point(self.axle_body(i), x, 1.0).into();
+        let mut form: LinearForm = match self.params.axle_group(i) {
+            Some(g) => {
+                let c = self.params.groups[g].position;
+                self.dofs.group(g).point(x - c, 1.0).into()
+            }
+            None => self.point(self.axle_body(i), x, 1.0).into(),
+        };
         form.push((self.dofs.axle(i), -1.0));
+        form
+    }
+
+    /// Elongation of axle group `g`'s suspension: its body's point over the pivot less the
+    /// pivot, `y_b + (c_g − c_b)·θ_b − y_g`.
+    pub fn group_suspension(&self, g: usize) -> LinearForm {
+        let group = &self.params.groups[g];
+        let body = BodyId(self.params.group_body(g));
+        let mut form: LinearForm = self.point(body, group.position, 1.0).into();
+        form.push((self.dofs.group(g).bounce, -1.0));
         form
     }
 
@@ -83,6 +100,11 @@ impl Vehicle {
                 .enumerate()
                 .map(|(i, a)| (self.dofs.axle(i), a.mass)),
         );
+        for (g, group) in self.params.groups.iter().enumerate() {
+            let d = self.dofs.group(g);
+            out.push((d.bounce, group.mass));
+            out.push((d.pitch, group.pitch_inertia));
+        }
         out
     }
 

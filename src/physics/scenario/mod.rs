@@ -15,7 +15,7 @@ mod vehicle;
 pub use beam::BeamParams;
 pub use braces::{Brace, BraceParams};
 pub use presets::VehiclePreset;
-pub use vehicle::{Axle, Hitch, Trailer, VehicleParams};
+pub use vehicle::{Axle, AxleGroup, Hitch, Trailer, VehicleParams};
 
 use super::bound::Bound;
 use super::error::{ScenarioError, plain_words};

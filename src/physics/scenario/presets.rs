@@ -104,6 +104,7 @@ impl fmt::Display for VehiclePreset {
 fn axle(body: &str, position: f64, mass: f64, suspension: (f64, f64), tyre: (f64, f64)) -> Axle {
     Axle {
         body: body.to_owned(),
+        group: String::new(),
         position,
         mass,
         suspension_stiffness: suspension.0,
@@ -152,6 +153,7 @@ fn vbi_tractor() -> (VehicleParams, f64) {
             axle("tractor", -2.5, 1100.0, (1000e3, 20e3), (3500e3, 1e4)),
         ],
         trailers: Vec::new(),
+        groups: Vec::new(),
     };
     (vehicle, fifth_wheel)
 }

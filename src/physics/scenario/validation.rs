@@ -7,7 +7,7 @@
 //! would name no field.
 
 use super::{
-    Axle, BeamParams, Brace, BraceParams, ContactParams, Hitch, MAX_AXLES, MAX_BODIES,
+    Axle, AxleGroup, BeamParams, Brace, BraceParams, ContactParams, Hitch, MAX_AXLES, MAX_BODIES,
     MAX_ELEMENTS, MAX_POINTS, MAX_STRAPS, MAX_THRESHOLDS, MAX_TRIP_DURATION, MIN_STEPS_PER_PERIOD,
     Obstacle, RoadParams, RunParams, Scenario, Strap, Trailer, TripParams, TyreData, VehicleParams,
 };
@@ -179,6 +179,28 @@ impl Trailer {
     }
 }
 
+impl AxleGroup {
+    /// Mass of a walking beam.
+    pub const MASS: Bound = Bound::closed(0.1, 1e6, "kg");
+    /// Its pitch inertia.
+    pub const PITCH_INERTIA: Bound = Bound::closed(1e-3, 1e8, "kg·m²");
+
+    fn validate(&self, at: &FieldPath) -> Result<(), ScenarioError> {
+        if self.name.trim().is_empty() {
+            return Err(ScenarioError::Inconsistent {
+                field: at.key("name").into(),
+                message: "name the group (\"tandem\"): its axles name the group they belong to"
+                    .into(),
+            });
+        }
+        Axle::POSITION.check(at.key("position"), self.position)?;
+        Self::MASS.check(at.key("mass"), self.mass)?;
+        Self::PITCH_INERTIA.check(at.key("pitch_inertia"), self.pitch_inertia)?;
+        Axle::STIFFNESS.check(at.key("suspension_stiffness"), self.suspension_stiffness)?;
+        Axle::DAMPING.check(at.key("suspension_damping"), self.suspension_damping)
+    }
+}
+
 impl VehicleParams {
     /// Sprung mass.
     pub const BODY_MASS: Bound = Bound::closed(1.0, 1e7, "kg");
@@ -216,11 +238,58 @@ impl VehicleParams {
                 }
             }
         }
+        for (g, group) in self.groups.iter().enumerate() {
+            let here = at.key("groups").index(g);
+            group.validate(&here)?;
+            if self.groups[..g].iter().any(|o| o.name == group.name) {
+                return Err(ScenarioError::Inconsistent {
+                    field: here.key("name").into(),
+                    message: format!(
+                        "two axle groups are named \"{}\"; each needs a name of its own",
+                        group.name
+                    ),
+                });
+            }
+            let body = self.named_body(&here.key("body"), &group.body)?;
+            if body > 0 {
+                self.trailers[body - 1].on_body(here.key("position"), group.position)?;
+            }
+        }
         Self::AXLES.check_count(at.key("axles"), self.axles.len())?;
         for (i, axle) in self.axles.iter().enumerate() {
             let here = at.key("axles").index(i);
             axle.validate(&here)?;
-            let body = self.named_body(&here.key("body"), &axle.body)?;
+            let mut body = self.named_body(&here.key("body"), &axle.body)?;
+            if !axle.group.is_empty() {
+                let Some(g) = self.axle_group(i) else {
+                    let names: Vec<&str> = self.groups.iter().map(|g| g.name.as_str()).collect();
+                    return Err(ScenarioError::Inconsistent {
+                        field: here.key("group").into(),
+                        message: format!(
+                            "no axle group named \"{}\": the vehicle has {}",
+                            axle.group,
+                            if names.is_empty() {
+                                "none".to_owned()
+                            } else {
+                                names.join(", ")
+                            }
+                        ),
+                    });
+                };
+                let group_body = self.group_body(g);
+                if !axle.body.is_empty() && body != group_body {
+                    return Err(ScenarioError::Inconsistent {
+                        field: here.key("body").into(),
+                        message: format!(
+                            "an axle of the group \"{}\" stands under the group's body, the {}; \
+                             leave its body out or name that one",
+                            axle.group,
+                            self.body_name_of(group_body)
+                        ),
+                    });
+                }
+                body = group_body;
+            }
             if body > 0 {
                 self.trailers[body - 1].on_body(here.key("position"), axle.position)?;
             }
@@ -233,6 +302,25 @@ impl VehicleParams {
                         axle.position,
                         i - 1,
                         self.axles[i - 1].position
+                    ),
+                });
+            }
+        }
+        for (g, group) in self.groups.iter().enumerate() {
+            let axles: Vec<f64> = (0..self.axles.len())
+                .filter(|&i| self.axle_group(i) == Some(g))
+                .map(|i| self.axles[i].position)
+                .collect();
+            let spread = axles.iter().fold(f64::NEG_INFINITY, |a, &b| a.max(b))
+                - axles.iter().fold(f64::INFINITY, |a, &b| a.min(b));
+            if axles.len() < 2 || spread < 1e-3 {
+                return Err(ScenarioError::Inconsistent {
+                    field: at.key("groups").index(g).into(),
+                    message: format!(
+                        "the axle group \"{}\" has {} axle(s) apart; a walking beam needs two or \
+                         more, or it pitches freely",
+                        group.name,
+                        axles.len()
                     ),
                 });
             }
@@ -278,14 +366,21 @@ impl VehicleParams {
     }
 
     /// That every body is held in bounce and pitch: each rests on two or more places apart (its
-    /// axles, its hitch, the hitches of the bodies it tows), and the vehicle has as many axles
-    /// as its bodies have motions the hitches do not fix (two per body, less one per hitch).
+    /// axles, its groups' pivots, its hitch, the hitches of the bodies it tows), and the
+    /// vehicle has as many supports (axles, a group counting once) as its bodies have motions
+    /// the hitches do not fix (two per body, less one per hitch).
     fn held_up(&self, at: &FieldPath) -> Result<(), ScenarioError> {
+        let ungrouped = || (0..self.axles.len()).filter(|&i| self.axle_group(i).is_none());
         for body in 0..self.body_count() {
-            let mut places: Vec<f64> = (0..self.axles.len())
+            let mut places: Vec<f64> = ungrouped()
                 .filter(|&i| self.axle_body(i) == body)
                 .map(|i| self.axles[i].position)
                 .collect();
+            places.extend(
+                (0..self.groups.len())
+                    .filter(|&g| self.group_body(g) == body)
+                    .map(|g| self.groups[g].position),
+            );
             places.extend(
                 self.hitches()
                     .filter(|(towed, towing, _)| *towed == body || *towing == body)
@@ -311,15 +406,15 @@ impl VehicleParams {
             }
         }
         let free = 2 * self.body_count() - self.hitches().count();
-        if self.axles.len() < free {
+        let supports = ungrouped().count() + self.groups.len();
+        if supports < free {
             return Err(ScenarioError::Inconsistent {
                 field: at.key("axles").into(),
                 message: format!(
-                    "{} bodies coupled by {} hitch(es) need at least {free} axles to stand; the \
-                     vehicle has {}",
+                    "{} bodies coupled by {} hitch(es) need at least {free} axles (an axle group \
+                     counting as one) to stand; the vehicle has {supports}",
                     self.body_count(),
                     self.hitches().count(),
-                    self.axles.len()
                 ),
             });
         }

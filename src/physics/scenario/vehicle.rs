@@ -22,6 +22,10 @@ pub struct Axle {
     /// The body its suspension holds up, by name; empty: the first body.
     #[serde(default, skip_serializing_if = "String::is_empty")]
     pub body: String,
+    /// The axle group it belongs to, by name (empty: none). Its suspension then links it to the
+    /// group's beam at its position (a walking beam's end bushing), not to the body.
+    #[serde(default, skip_serializing_if = "String::is_empty")]
+    pub group: String,
     /// Position of the axle in the vehicle frame, m ahead of the first body's centre of mass
     /// (negative behind). The paper's `a1·S` for the front axle and `−a2·S` for the rear one.
     pub position: f64,
@@ -90,6 +94,29 @@ pub struct Trailer {
     pub hitch: Option<Hitch>,
 }
 
+/// An axle group: a walking beam (or an equalising linkage) pivoted under a body, with the
+/// group's axles at its ends. It has its own bounce and pitch, so it shares the load between its
+/// axles whatever the road does under them.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct AxleGroup {
+    /// Its name, for the axles that belong to it: `tandem`.
+    pub name: String,
+    /// The body it hangs from, by name; empty: the first body.
+    #[serde(default, skip_serializing_if = "String::is_empty")]
+    pub body: String,
+    /// Its pivot, in the vehicle frame, m (its centre of mass too).
+    pub position: f64,
+    /// The walking beam's own mass, kg (its axles keep theirs).
+    pub mass: f64,
+    /// Its pitch inertia about the pivot, kg·m².
+    pub pitch_inertia: f64,
+    /// Stiffness of the spring between the body and the pivot, N/m.
+    pub suspension_stiffness: f64,
+    /// Damping of that spring, N·s/m.
+    pub suspension_damping: f64,
+}
+
 /// The vehicle: a first rigid body (bounce and pitch) and any bodies behind it, on axles listed
 /// front to rear. The paper's half-car is one body on two axles.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
@@ -107,12 +134,16 @@ pub struct VehicleParams {
     /// The bodies behind the first, each after any body it is coupled to.
     #[serde(skip_serializing_if = "Vec::is_empty")]
     pub trailers: Vec<Trailer>,
+    /// Axle groups (walking beams), each under a body.
+    #[serde(skip_serializing_if = "Vec::is_empty")]
+    pub groups: Vec<AxleGroup>,
 }
 
 impl Default for VehicleParams {
     fn default() -> Self {
         let axle = |position, mass, ks, cs, kt, ct| Axle {
             body: String::new(),
+            group: String::new(),
             position,
             mass,
             suspension_stiffness: ks,
@@ -143,6 +174,7 @@ impl Default for VehicleParams {
                 ),
             ],
             trailers: Vec::new(),
+            groups: Vec::new(),
         }
     }
 }
@@ -207,9 +239,28 @@ impl VehicleParams {
         }
     }
 
-    /// The body axle `i` stands under (0 when its name is unknown, which validation refuses).
+    /// The body axle `i` stands under (0 when its name is unknown, which validation refuses);
+    /// a grouped axle stands under its group's body.
     pub fn axle_body(&self, i: usize) -> usize {
-        self.body_index(&self.axles[i].body).unwrap_or(0)
+        match self.axle_group(i) {
+            Some(g) => self.group_body(g),
+            None => self.body_index(&self.axles[i].body).unwrap_or(0),
+        }
+    }
+
+    /// The group axle `i` belongs to, if any (none when its name is unknown, which validation
+    /// refuses).
+    pub fn axle_group(&self, i: usize) -> Option<usize> {
+        let name = &self.axles[i].group;
+        if name.is_empty() {
+            return None;
+        }
+        self.groups.iter().position(|g| g.name == *name)
+    }
+
+    /// The body group `g` hangs from.
+    pub fn group_body(&self, g: usize) -> usize {
+        self.body_index(&self.groups[g].body).unwrap_or(0)
     }
 
     /// The couplings, as `(towed body, towing body, hitch)`, in the trailers' order.
