@@ -422,56 +422,26 @@ fn pad_lists(user: &mut toml::Table, defaults: &toml::Table) {
     }
 }
 
-/// For a TOML message about a field inside a list of tables (`… in `points.x``), the field
-/// as a link names it, with the index of the entry at fault (`points.1.x`): the first entry
-/// that, the list cut after it, makes the scenario unreadable.
-fn list_entry_at_fault(table: &toml::Table, message: &str) -> Option<String> {
-    let path = message.rsplit_once("in `")?.1.split('`').next()?;
-    let parts: Vec<&str> = path.split('.').collect();
-    // The list: the first prefix of the path that is a list in the link's table.
-    let mut t = table;
-    let mut depth = None;
-    for (k, part) in parts.iter().enumerate() {
-        match t.get(*part)? {
-            toml::Value::Table(sub) => t = sub,
-            toml::Value::Array(items) => {
-                depth = Some((k, items.len()));
-                break;
-            }
-            _ => return None,
-        }
-    }
-    let (k, len) = depth?;
-    let readable = |entries: usize| {
-        let mut cut = table.clone();
-        cut_list(&mut cut, &parts[..=k], entries);
-        toml::to_string(&cut).is_ok_and(|text| Scenario::parse_toml(&text).is_ok())
-    };
-    let i = (0..len).find(|&i| !readable(i + 1))?;
-    let mut named = parts[..=k].join(".");
-    named.push_str(&format!(".{i}"));
-    for part in &parts[k + 1..] {
-        named.push('.');
-        named.push_str(part);
-    }
-    Some(named)
-}
-
-/// Keeps the first `entries` entries of the list at `path` of `table`.
-fn cut_list(table: &mut toml::Table, path: &[&str], entries: usize) {
-    let Some((last, init)) = path.split_last() else {
-        return;
-    };
-    let mut t = table;
-    for part in init {
-        match t.get_mut(*part) {
+/// Whether the field path `field` (`vehicle.axles.2`, `points.0.x`) lies in an entry of a list
+/// past the end of that list in `defaults`.
+fn past_the_defaults(defaults: &toml::Table, field: &str) -> bool {
+    let mut t = defaults;
+    let mut parts = field.split('.');
+    while let Some(part) = parts.next() {
+        match t.get(part) {
             Some(toml::Value::Table(sub)) => t = sub,
-            _ => return,
+            Some(toml::Value::Array(items)) => {
+                return parts
+                    .next()
+                    .and_then(|i| i.parse::<usize>().ok())
+                    .is_some_and(|i| i >= items.len());
+            }
+            // A list the defaults leave empty (points, straps) is not a key of theirs.
+            None => return parts.next().is_some_and(|i| i.parse::<usize>().is_ok()),
+            Some(_) => return false,
         }
     }
-    if let Some(toml::Value::Array(items)) = t.get_mut(*last) {
-        items.truncate(entries);
-    }
+    false
 }
 
 fn playback_value(key: &str, text: &str, lo: f64, hi: f64) -> Result<f64, FragmentError> {
@@ -640,23 +610,14 @@ fn scenario_of(
     let invalid = |e: ScenarioError| FragmentError::Scenario(link.to_owned(), e);
     pad_lists(&mut table, defaults);
     let text = toml::to_string(&table).map_err(|e| invalid(ScenarioError::Parse(e.to_string())))?;
-    // TOML's messages quote the offending line; one line is enough here. Inside a list they
-    // name the list but not the entry: that is added.
+    // The reader names the field at fault by its path, entry index and all; a list entry past
+    // the defaults' gets a word on why it cannot be read.
     let scenario = Scenario::parse_toml(&text).map_err(|e| match e {
-        ScenarioError::Parse(m) => {
-            let mut m = m
-                .lines()
-                .filter(|l| !l.trim().is_empty() && !l.contains('|'))
-                .collect::<Vec<_>>()
-                .join(" ");
-            if let Some(entry) = list_entry_at_fault(&table, &m) {
-                m.push_str(&format!(" (at {entry}"));
-                if m.contains("missing field") {
-                    m.push_str("; an entry past the default ones must be given in full");
-                }
-                m.push(')');
+        ScenarioError::Unreadable { field, mut message } => {
+            if past_the_defaults(defaults, &field) {
+                message.push_str(" (an entry past the default ones must be given in full)");
             }
-            invalid(ScenarioError::Parse(m))
+            invalid(ScenarioError::Unreadable { field, message })
         }
         other => invalid(other),
     })?;
@@ -929,9 +890,10 @@ mod tests {
     #[test]
     fn bad_list_entries_are_named() {
         for (bad, named) in [
-            ("#vehicle.axles.2.mass=1", "at vehicle.axles.2"),
-            ("#points.1.x=2", "at points.0"),
-            ("#points.0.x=abc", "at points.0.x"),
+            ("#vehicle.axles.2.mass=1", "vehicle.axles.2: missing field"),
+            ("#vehicle.axles.2.mass=1", "must be given in full"),
+            ("#points.1.x=2", "points.0: missing field"),
+            ("#points.0.x=abc", "points.0.x: \"abc\" is not a number"),
             ("#vehicle.axles.x.mass=1", "'vehicle.axles' is a list"),
             ("#braces.0.stiffness=1", "'braces' is not a list"),
             ("#vehicle.axles.0=1", "whole list entry"),

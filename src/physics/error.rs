@@ -25,6 +25,16 @@ pub enum ScenarioError {
     /// A scenario file or link that cannot be read.
     #[error("cannot read the scenario: {0}")]
     Parse(String),
+    /// A field of a scenario file or link that cannot be read (a text where a number goes, a
+    /// name that is none, a field that does not exist), named by the reader's path to it.
+    #[error("cannot read {field}: {message}")]
+    Unreadable {
+        /// The field's [`crate::physics::FieldPath`] (`vehicle.axles.1.mass`), or the section
+        /// holding an unknown or missing field (`beam`).
+        field: String,
+        /// What is wrong, in plain words.
+        message: String,
+    },
     /// The model was built but a numerical step failed (a bug or a degenerate scenario).
     #[error("numerical failure: {0}")]
     Numerical(String),

@@ -17,7 +17,7 @@ pub use braces::{Brace, BraceParams};
 pub use presets::VehiclePreset;
 pub use vehicle::{Axle, AxleGroup, Hitch, Trailer, VehicleParams};
 
-use super::bound::Bound;
+use super::bound::{Bound, FieldPath};
 use super::error::{ScenarioError, plain_words};
 use super::road_class::RoadClass;
 use super::section::{SectionParams, SnCurve};
@@ -346,9 +346,12 @@ impl Scenario {
         let mut merged =
             toml::Table::try_from(base).map_err(|e| ScenarioError::Parse(e.to_string()))?;
         overlay(&mut merged, user);
-        merged
-            .try_into()
-            .map_err(|e: toml::de::Error| ScenarioError::Parse(plain_words(&e.to_string())))
+        serde_path_to_error::deserialize(toml::Value::Table(merged)).map_err(
+            |e: serde_path_to_error::Error<toml::de::Error>| ScenarioError::Unreadable {
+                field: field_path(e.path()),
+                message: plain_words(e.inner().message()),
+            },
+        )
     }
 
     /// The scenario as TOML text (what [`Scenario::from_toml`] reads back).
@@ -511,6 +514,27 @@ fn overlay(base: &mut toml::Table, top: toml::Table) {
             }
         }
     }
+}
+
+/// A deserialiser's path as a [`FieldPath`] (`vehicle.axles.1.mass`; `scenario` for the top).
+fn field_path(path: &serde_path_to_error::Path) -> String {
+    use serde_path_to_error::Segment;
+    let mut out: Option<FieldPath> = None;
+    for segment in path.iter() {
+        let key = match segment {
+            Segment::Seq { index } => {
+                out = out.map(|p| p.index(*index));
+                continue;
+            }
+            Segment::Map { key } | Segment::Enum { variant: key } => key.as_str(),
+            Segment::Unknown => "?",
+        };
+        out = Some(match out {
+            None => FieldPath::new(key),
+            Some(p) => p.key(key),
+        });
+    }
+    out.map_or_else(|| "scenario".to_owned(), |p| p.as_str().to_owned())
 }
 
 /// Removes `vehicle.preset` from a user's table and reads it.
