@@ -88,21 +88,32 @@ fn newmark(c: &mut Criterion) {
                 });
             }
         }
-        let model = Model::new(&s).unwrap();
-        let road = RoadProfile::generate(&s.road, 4000.0);
-        let mut sim =
-            Simulation::new(&model.structure, &model.input, s.time_step(), &road, 0.0).unwrap();
-        sim.set_unilateral(&model.structure, true);
-        group.bench_function(name, |b| {
-            b.iter(|| {
-                for _ in 0..steps {
-                    sim.step(&road);
-                }
-                black_box(sim.displacement()[0])
-            })
-        });
+        bench_steps(&mut group, name, &s, true, steps);
     }
     group.finish();
+}
+
+/// Benchmarks `steps` Newmark steps of `s` on a 4 km road, its contacts unilateral or not.
+fn bench_steps(
+    group: &mut criterion::BenchmarkGroup<'_, criterion::measurement::WallTime>,
+    name: &str,
+    s: &Scenario,
+    unilateral: bool,
+    steps: u64,
+) {
+    let model = Model::new(s).unwrap();
+    let road = RoadProfile::generate(&s.road, 4000.0);
+    let mut sim =
+        Simulation::new(&model.structure, &model.input, s.time_step(), &road, 0.0).unwrap();
+    sim.set_unilateral(&model.structure, unilateral);
+    group.bench_function(name, |b| {
+        b.iter(|| {
+            for _ in 0..steps {
+                sim.step(&road);
+            }
+            black_box(sim.displacement()[0])
+        })
+    });
 }
 
 fn sweep(c: &mut Criterion) {
@@ -155,19 +166,7 @@ fn vehicles(c: &mut Criterion) {
         ("newmark steps, linear", false),
         ("newmark steps, contacts may separate", true),
     ] {
-        let model = Model::new(&s).unwrap();
-        let road = RoadProfile::generate(&s.road, 4000.0);
-        let mut sim =
-            Simulation::new(&model.structure, &model.input, s.time_step(), &road, 0.0).unwrap();
-        sim.set_unilateral(&model.structure, unilateral);
-        group.bench_function(name, |b| {
-            b.iter(|| {
-                for _ in 0..steps {
-                    sim.step(&road);
-                }
-                black_box(sim.displacement()[0])
-            })
-        });
+        bench_steps(&mut group, name, &s, unilateral, steps);
     }
     group.finish();
 }

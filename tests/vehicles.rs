@@ -53,6 +53,25 @@ fn every_vehicle() -> Vec<(String, Scenario)> {
         .collect()
 }
 
+/// The Hessian of a quadratic form of `n` unknowns from its values:
+/// `H_ij = E(e_i + e_j) − E(e_i) − E(e_j)`, `H_ii = 2·E(e_i)`.
+fn hessian(n: usize, energy: &dyn Fn(&[f64]) -> f64) -> DMatrix<f64> {
+    let unit = |i: usize| {
+        let mut q = vec![0.0; n];
+        q[i] = 1.0;
+        q
+    };
+    DMatrix::from_fn(n, n, |i, j| {
+        let mut both = unit(i);
+        both[j] += 1.0;
+        if i == j {
+            2.0 * energy(&unit(i))
+        } else {
+            energy(&both) - energy(&unit(i)) - energy(&unit(j))
+        }
+    })
+}
+
 #[test]
 fn every_preset_is_valid_and_reads_back_by_name_and_in_full() {
     for p in VehiclePreset::ALL {
@@ -187,26 +206,9 @@ fn each_presets_matrices_are_the_energys_hessian() {
             e
         };
         assert_eq!(nv, 2 * bodies + na + 2 * v.groups.len(), "{p}");
-        // A quadratic form's Hessian from its values: `H_ij = E(e_i + e_j) − E(e_i) − E(e_j)`.
-        let hessian = |energy: &dyn Fn(&[f64]) -> f64| {
-            let unit = |i: usize| {
-                let mut q = vec![0.0; nv];
-                q[i] = 1.0;
-                q
-            };
-            DMatrix::from_fn(nv, nv, |i, j| {
-                let mut both = unit(i);
-                both[j] += 1.0;
-                if i == j {
-                    2.0 * energy(&unit(i))
-                } else {
-                    energy(&both) - energy(&unit(i)) - energy(&unit(j))
-                }
-            })
-        };
         for (name, by_hand, model) in [
-            ("K", hessian(&strain), &structure.stiffness),
-            ("M", hessian(&kinetic), &structure.mass),
+            ("K", hessian(nv, &strain), &structure.stiffness),
+            ("M", hessian(nv, &kinetic), &structure.mass),
         ] {
             let block = model.view((d.beam, d.beam), (nv, nv));
             for i in 0..nv {
@@ -397,23 +399,7 @@ fn vbi_2a3() -> (DMatrix<f64>, DMatrix<f64>) {
                 .map(|j| 0.5 * mg[j] * q[3 + j] * q[3 + j])
                 .sum::<f64>()
     };
-    let hessian = |energy: &dyn Fn(&[f64]) -> f64| {
-        let unit = |i: usize| {
-            let mut q = vec![0.0; 8];
-            q[i] = 1.0;
-            q
-        };
-        DMatrix::from_fn(8, 8, |i, j| {
-            let mut both = unit(i);
-            both[j] += 1.0;
-            if i == j {
-                2.0 * energy(&unit(i))
-            } else {
-                energy(&both) - energy(&unit(i)) - energy(&unit(j))
-            }
-        })
-    };
-    (hessian(&kinetic), hessian(&strain))
+    (hessian(8, &kinetic), hessian(8, &strain))
 }
 
 /// Natural frequencies (Hz, ascending) and mass-normalised shapes of `(M, K)`, by the
