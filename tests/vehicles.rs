@@ -703,3 +703,31 @@ fn bad_axle_groups_are_named_errors() {
         "0.1",
     );
 }
+
+/// The paper's truck written in the multi-body form (its body named, every axle and brace
+/// naming it) is the paper's truck bit for bit: the same matrices and the same report.
+#[test]
+fn the_paper_truck_in_the_multi_body_form_is_bit_for_bit_the_paper() {
+    let text = "[vehicle]\nbody_name = \"lorry\"\n[[vehicle.axles]]\nbody = \"lorry\"\n\
+                [[vehicle.axles]]\nbody = \"lorry\"\n[braces.front]\nbody = \"lorry\"\n\
+                [braces.rear]\nbody = \"lorry\"\n";
+    let named = Scenario::from_toml(text).unwrap();
+    assert_eq!(named.vehicle.body_name, "lorry");
+    assert_eq!(named.vehicle.axles[1].body, "lorry");
+    let paper = Scenario::default();
+    let (a, b) = (
+        Structure::new(&paper).unwrap(),
+        Structure::new(&named).unwrap(),
+    );
+    let bits = |m: &DMatrix<f64>| m.iter().map(|x| x.to_bits()).collect::<Vec<_>>();
+    assert_eq!(bits(&a.mass), bits(&b.mass));
+    assert_eq!(bits(&a.stiffness), bits(&b.stiffness));
+    assert_eq!(bits(&a.damping), bits(&b.damping));
+    let (ra, rb) = (
+        spectral_report(&Model::new(&paper).unwrap()).unwrap(),
+        spectral_report(&Model::new(&named).unwrap()).unwrap(),
+    );
+    for (x, y) in ra.channels.iter().zip(&rb.channels) {
+        assert_eq!(x.rms.to_bits(), y.rms.to_bits(), "{}", x.id);
+    }
+}
