@@ -153,6 +153,11 @@ fn vehicles(c: &mut Criterion) {
     s.set_vehicle(beamride::physics::VehiclePreset::TractorSemitrailer);
     s.beam.elements = 8;
     let mut group = c.benchmark_group("tractor-semitrailer, nel 8");
+    let model = Model::new(&s).unwrap();
+    let solver = SpectralSolver::new(&model.structure).unwrap();
+    group.bench_function("spectral rms, 3 points, solver built", |b| {
+        b.iter(|| black_box(three_point_rms(&model, &solver)))
+    });
     group.bench_function("spectral rms, 3 points, from scenario", |b| {
         b.iter(|| {
             let model = Model::new(black_box(&s)).unwrap();
