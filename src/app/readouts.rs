@@ -55,7 +55,7 @@ impl Readouts {
     pub fn ui(&mut self, ui: &mut Ui, live: &Live) {
         let report = live.report();
         let running = live.running_stats();
-        ui.heading("RMS at the beam points");
+        ui.heading("RMS on the beam and the vehicle");
         ui.label(format!(
             "time run: Newmark over the last {:.1} s (since the last change); exact: \
              stationary value from the spectral solver",
