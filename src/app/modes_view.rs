@@ -93,11 +93,13 @@ impl View for ModesView {
         let (response, painter) = ui.allocate_painter(size, Sense::hover());
         let rect = response.rect;
         painter.rect_filled(rect, 0.0, Color32::from_rgb(240, 242, 246));
-        let screen_from_world =
-            draw::screen_from_world(rect, super::draw_vehicle::world_of(live.model()));
+        let window = super::draw_vehicle::world_of(live.model());
+        let screen_from_world = draw::screen_from_world(rect, window);
         let to = |x: f64, y: f64| screen_from_world.transform_pos(draw::world(x, y));
+        // The ground across the whole window (wider than the vehicle's, as it is fitted).
+        let margin = window[1] - window[0];
         painter.line_segment(
-            [to(-20.0, 0.0), to(20.0, 0.0)],
+            [to(window[0] - margin, 0.0), to(window[1] + margin, 0.0)],
             egui::Stroke::new(2.0, Color32::from_gray(90)),
         );
         let pose = Pose::at_rest(&self.shape);
