@@ -281,9 +281,10 @@ fn channel_ids_are_unique_and_every_channel_has_a_label_and_a_unit() {
         );
         let (np, na) = (model.points.len(), s.vehicle.axles.len());
         let (nb, nh) = (s.vehicle.body_count(), s.vehicle.hitches().count());
+        let ng = s.vehicle.groups.len();
         // Per point 6 quantities; two braces, the tyres; the stress at the critical section;
         // the hitches; each body's bounce and pitch.
-        assert_eq!(channels.len(), 6 * np + 2 + na + 1 + nh + 2 * nb);
+        assert_eq!(channels.len(), 6 * np + 2 + na + 1 + nh + 2 * nb + ng);
         let ids: HashSet<&str> = channels.iter().map(|c| c.id.as_str()).collect();
         assert_eq!(ids.len(), channels.len(), "duplicate ids");
         let locations: HashSet<_> = channels.iter().map(|c| (c.quantity, c.location)).collect();
@@ -303,6 +304,9 @@ fn channel_ids_are_unique_and_every_channel_has_a_label_and_a_unit() {
                 Location::CriticalSection => assert_eq!(c.quantity, Quantity::BendingStress),
                 Location::Strap(_) => assert_eq!(c.quantity, Quantity::StrapForce),
                 Location::Hitch(i) => assert!(c.quantity == Quantity::HitchForce && i < nh),
+                Location::Group(i) => {
+                    assert!(c.quantity == Quantity::LoadTransfer && i < ng)
+                }
                 Location::Body(i) => {
                     assert!(c.quantity.of_body() && i < nb);
                     assert!(
@@ -324,6 +328,8 @@ fn channel_ids_are_unique_and_every_channel_has_a_label_and_a_unit() {
                 s.straps.len()
             } else if q == Quantity::HitchForce {
                 nh
+            } else if q == Quantity::LoadTransfer {
+                ng
             } else if q.of_body() {
                 nb
             } else {

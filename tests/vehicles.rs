@@ -649,6 +649,17 @@ fn a_walking_beam_shares_its_load_equally() {
         (c / d - 1.0).abs() > 0.05,
         "independent axles share unequally: {c} vs {d}"
     );
+    // Its load transfer: none at rest, some on the road (the bar's pitch inertia and the
+    // bushings let the load move a little).
+    let report = spectral_report(&Model::new(&s).unwrap()).unwrap();
+    let transfer = report.by_id("group1.transfer").unwrap();
+    assert!(transfer.static_value.unwrap().abs() < 1e-9 * a);
+    let tyre = report.by_id("tyre2.force").unwrap().rms;
+    assert!(
+        transfer.rms > 0.0 && transfer.rms < tyre,
+        "{} vs {tyre}",
+        transfer.rms
+    );
     // The time run against the spectral RMS on the same periodic road.
     let mut s = s;
     s.run.duration = 500.0;

@@ -271,16 +271,20 @@ fn separations_ui(ui: &mut Ui, live: &Live) {
     });
 }
 
-/// The vehicle's bodies as sections of the RMS table: `(location, title, colour)`, titled by
-/// the name of each (from its bounce channel's label).
+/// The vehicle's bodies and axle groups as sections of the RMS table: `(location, title,
+/// colour)`, titled by the name of each (from its bounce or load-transfer channel's label).
 fn bodies(report: &Report, colour: Color32) -> Vec<(Location, String, Color32)> {
     report
         .channels
         .iter()
-        .filter(|c| c.quantity == Quantity::BodyBounce)
-        .map(|c| {
-            let name = c.label.trim_end_matches(" bounce");
-            (c.location, format!("{name} (vehicle body)"), colour)
+        .filter_map(|c| {
+            let (suffix, what) = match c.quantity {
+                Quantity::BodyBounce => (" bounce", "vehicle body"),
+                Quantity::LoadTransfer => (" load transfer", "axle group"),
+                _ => return None,
+            };
+            let name = c.label.trim_end_matches(suffix);
+            Some((c.location, format!("{name} ({what})"), colour))
         })
         .collect()
 }

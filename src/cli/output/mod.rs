@@ -105,6 +105,14 @@ pub fn report_table(s: &Scenario, r: &Report) -> String {
             Quantity::BodyPitch.format(pitch.rms)
         );
     }
+    for t in r.of(Quantity::LoadTransfer) {
+        line!(
+            "{:<20} load transfer: static {:.1} N   RMS {:.1} N",
+            t.label.trim_end_matches(" load transfer"),
+            t.static_value.unwrap_or(f64::NAN),
+            t.rms
+        );
+    }
     if let Some(c) = r.channel(Quantity::BendingStress, Location::CriticalSection) {
         part!(
             "stress at x = {:.3} m (largest static moment): static {:.3} MPa   RMS {:.4} MPa",

@@ -201,6 +201,33 @@ impl Functional {
         Self { weighting, ..self }
     }
 
+    /// `a·self + b·other`, term by term (the forms concatenated, the road and contact terms
+    /// added entry by entry); both unweighted.
+    pub fn combined(&self, other: &Self, a: f64, b: f64) -> Self {
+        assert!(self.weighting == Weighting::None && other.weighting == Weighting::None);
+        let join = |x: &LinearForm, y: &LinearForm| -> LinearForm {
+            x.iter()
+                .map(|&(j, c)| (j, a * c))
+                .chain(y.iter().map(|&(j, c)| (j, b * c)))
+                .collect()
+        };
+        let n = self.road.len().max(other.road.len());
+        let at = |r: &[(f64, f64)], i: usize| r.get(i).copied().unwrap_or((0.0, 0.0));
+        Self {
+            displacement: join(&self.displacement, &other.displacement),
+            velocity: join(&self.velocity, &other.velocity),
+            acceleration: join(&self.acceleration, &other.acceleration),
+            road: (0..n)
+                .map(|i| {
+                    let (x, y) = (at(&self.road, i), at(&other.road, i));
+                    (a * x.0 + b * y.0, a * x.1 + b * y.1)
+                })
+                .collect(),
+            weighting: Weighting::None,
+            contacts: join(&self.contacts, &other.contacts),
+        }
+    }
+
     /// Whether `self` and `other` have the same coefficients (whatever their weightings): then
     /// one transfer function serves both.
     pub(crate) fn same_coefficients(&self, other: &Self) -> bool {

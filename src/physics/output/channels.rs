@@ -42,11 +42,14 @@ pub enum Quantity {
     BodyBounce,
     /// Pitch of a vehicle body, rad (nose up positive).
     BodyPitch,
+    /// Load an axle group moves between its axles: half its first axle's dynamic tyre force
+    /// less its last's, N (positive: onto the first).
+    LoadTransfer,
 }
 
 impl Quantity {
     /// Every quantity, in report order.
-    pub const ALL: [Self; 12] = [
+    pub const ALL: [Self; 13] = [
         Self::Displacement,
         Self::Velocity,
         Self::Acceleration,
@@ -59,6 +62,7 @@ impl Quantity {
         Self::HitchForce,
         Self::BodyBounce,
         Self::BodyPitch,
+        Self::LoadTransfer,
     ];
 
     /// Short key, used in channel ids and CSV columns.
@@ -73,6 +77,7 @@ impl Quantity {
             Self::BendingStress => "stress",
             Self::BodyBounce => "bounce",
             Self::BodyPitch => "pitch",
+            Self::LoadTransfer => "transfer",
         }
     }
 
@@ -91,6 +96,7 @@ impl Quantity {
             Self::HitchForce => "hitch force",
             Self::BodyBounce => "bounce",
             Self::BodyPitch => "pitch",
+            Self::LoadTransfer => "load transfer",
         }
     }
 
@@ -101,7 +107,11 @@ impl Quantity {
             Self::Velocity => "m/s",
             Self::Acceleration => "m/s²",
             Self::BendingMoment => "N·m",
-            Self::BraceForce | Self::TyreForce | Self::StrapForce | Self::HitchForce => "N",
+            Self::BraceForce
+            | Self::TyreForce
+            | Self::StrapForce
+            | Self::HitchForce
+            | Self::LoadTransfer => "N",
             Self::BendingStress => "Pa",
             Self::BodyPitch => "rad",
         }
@@ -114,7 +124,11 @@ impl Quantity {
             Self::Velocity => "m_s",
             Self::Acceleration => "m_s2",
             Self::BendingMoment => "n_m",
-            Self::BraceForce | Self::TyreForce | Self::StrapForce | Self::HitchForce => "n",
+            Self::BraceForce
+            | Self::TyreForce
+            | Self::StrapForce
+            | Self::HitchForce
+            | Self::LoadTransfer => "n",
             Self::BendingStress => "pa",
             Self::BodyPitch => "rad",
         }
@@ -145,7 +159,8 @@ impl Quantity {
             | Self::BraceForce
             | Self::TyreForce
             | Self::StrapForce
-            | Self::HitchForce => 0,
+            | Self::HitchForce
+            | Self::LoadTransfer => 0,
         }
     }
 
@@ -190,6 +205,11 @@ impl Quantity {
             }
             Self::BodyBounce => "The vertical motion of a vehicle body's centre of mass",
             Self::BodyPitch => "The pitch of a vehicle body (nose up positive)",
+            Self::LoadTransfer => {
+                "How much load an axle group moves between its axles: half its first axle's \
+                 tyre force less its last's (0 for a group that shares its load perfectly); its \
+                 static value is that of the weight"
+            }
         }
     }
 
@@ -206,9 +226,13 @@ impl Quantity {
         )
     }
 
-    /// Whether it is the motion of a vehicle body.
+    /// Whether it is a quantity of the vehicle itself: a body's motion, a group's load
+    /// transfer.
     pub fn of_body(self) -> bool {
-        matches!(self, Self::BodyBounce | Self::BodyPitch)
+        matches!(
+            self,
+            Self::BodyBounce | Self::BodyPitch | Self::LoadTransfer
+        )
     }
 }
 
@@ -231,6 +255,8 @@ pub enum Location {
     Hitch(usize),
     /// Vehicle body `i` (0 the first).
     Body(usize),
+    /// Axle group `i`.
+    Group(usize),
 }
 
 impl Location {
@@ -244,6 +270,7 @@ impl Location {
             Self::Strap(i) => format!("strap{}", i + 1),
             Self::Hitch(i) => format!("hitch{}", i + 1),
             Self::Body(i) => format!("body{}", i + 1),
+            Self::Group(i) => format!("group{}", i + 1),
         }
     }
 }
@@ -347,7 +374,7 @@ pub struct ChannelBasis<'a> {
 /// Every channel reported for `points`, in report order: per point displacement, velocity,
 /// acceleration; per point the bending moment; each brace; each tyre; per point the
 /// displacement relative to the truck bed; per point, then at the critical section, the
-/// bending stress; each hitch; each body's bounce and pitch.
+/// bending stress; each hitch; each body's bounce and pitch; each axle group's load transfer.
 pub fn standard_channels(basis: &ChannelBasis, points: &[ObservationPoint]) -> Vec<Channel> {
     let structure = basis.structure;
     let statics = basis.statics;
@@ -449,6 +476,26 @@ pub fn standard_channels(basis: &ChannelBasis, points: &[ObservationPoint]) -> V
         ));
     }
     let vehicle = &structure.vehicle.params;
+    for (g, group) in vehicle.groups.iter().enumerate() {
+        let axles: Vec<usize> = (0..vehicle.axles.len())
+            .filter(|&i| vehicle.axle_group(i) == Some(g))
+            .collect();
+        let (Some(&first), Some(&last)) = (axles.first(), axles.last()) else {
+            continue;
+        };
+        let transfer = structure
+            .tyre_force(first)
+            .combined(&structure.tyre_force(last), 0.5, -0.5);
+        let statics = basis.statics;
+        out.push(Channel::new(
+            Quantity::LoadTransfer,
+            Location::Group(g),
+            &group.name,
+            transfer,
+            VEHICLE_STAGE,
+            Some(0.5 * (statics.tyre_loads[first] - statics.tyre_loads[last])),
+        ));
+    }
     for body in structure.dofs.body_ids() {
         let name = vehicle.body_name_of(body.0);
         for (q, f) in [
