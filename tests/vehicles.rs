@@ -254,9 +254,7 @@ fn every_preset_stands_in_balance() {
         // Each group: its pivot spring carries its axles' suspensions and its own weight, and
         // its beam balances in moment about the pivot.
         for (g, group) in v.groups.iter().enumerate() {
-            let axles: Vec<usize> = (0..v.axles.len())
-                .filter(|&i| v.axle_group(i) == Some(g))
-                .collect();
+            let axles: Vec<usize> = v.group_axles(g).collect();
             let up: f64 = axles.iter().map(|&i| st.suspension_loads[i]).sum();
             let balance = up - st.group_loads[g] - group.mass * GRAVITY;
             assert!(balance.abs() < 1e-9 * total, "{p} group {g}: {balance}");

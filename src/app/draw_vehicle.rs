@@ -272,10 +272,7 @@ impl Scene<'_> {
     fn groups(&self) {
         let v = &self.model.structure.vehicle.params;
         for (g, group) in v.groups.iter().enumerate() {
-            let xs: Vec<f64> = (0..v.axles.len())
-                .filter(|&i| v.axle_group(i) == Some(g))
-                .map(|i| v.axles[i].position)
-                .collect();
+            let xs: Vec<f64> = v.group_axles(g).map(|i| v.axles[i].position).collect();
             let (x0, x1) = (
                 xs.iter().copied().fold(f64::INFINITY, f64::min) - 0.25,
                 xs.iter().copied().fold(f64::NEG_INFINITY, f64::max) + 0.25,

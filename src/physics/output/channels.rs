@@ -477,16 +477,13 @@ pub fn standard_channels(basis: &ChannelBasis, points: &[ObservationPoint]) -> V
     }
     let vehicle = &structure.vehicle.params;
     for (g, group) in vehicle.groups.iter().enumerate() {
-        let axles: Vec<usize> = (0..vehicle.axles.len())
-            .filter(|&i| vehicle.axle_group(i) == Some(g))
-            .collect();
+        let axles: Vec<usize> = vehicle.group_axles(g).collect();
         let (Some(&first), Some(&last)) = (axles.first(), axles.last()) else {
             continue;
         };
         let transfer = structure
             .tyre_force(first)
             .combined(&structure.tyre_force(last), 0.5, -0.5);
-        let statics = basis.statics;
         out.push(Channel::new(
             Quantity::LoadTransfer,
             Location::Group(g),

@@ -307,8 +307,8 @@ impl VehicleParams {
             }
         }
         for (g, group) in self.groups.iter().enumerate() {
-            let axles: Vec<f64> = (0..self.axles.len())
-                .filter(|&i| self.axle_group(i) == Some(g))
+            let axles: Vec<f64> = self
+                .group_axles(g)
                 .map(|i| self.axles[i].position)
                 .collect();
             let spread = axles.iter().fold(f64::NEG_INFINITY, |a, &b| a.max(b))

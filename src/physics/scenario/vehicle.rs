@@ -258,6 +258,11 @@ impl VehicleParams {
         self.groups.iter().position(|g| g.name == *name)
     }
 
+    /// The axles of group `g`, front first.
+    pub fn group_axles(&self, g: usize) -> impl Iterator<Item = usize> + '_ {
+        (0..self.axles.len()).filter(move |&i| self.axle_group(i) == Some(g))
+    }
+
     /// The body group `g` hangs from.
     pub fn group_body(&self, g: usize) -> usize {
         self.body_index(&self.groups[g].body).unwrap_or(0)
