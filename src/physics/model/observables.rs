@@ -68,17 +68,7 @@ impl Structure {
             .filter(|c| matches!(c.kind, super::ConnectionKind::Hitch(_)))
             .nth(k)
             .expect("a hitch of the structure");
-        let scaled =
-            |s: f64| -> LinearForm { c.elongation.iter().map(|&(j, a)| (j, -s * a)).collect() };
-        Functional {
-            displacement: scaled(c.stiffness),
-            velocity: if c.damping > 0.0 {
-                scaled(c.damping)
-            } else {
-                Vec::new()
-            },
-            ..Functional::default()
-        }
+        spring_force(&c.elongation, -c.stiffness, -c.damping)
     }
 
     /// Bending moment at `x` (sagging positive, as `EI·w''`), N·m, from the dynamic equilibrium
@@ -163,34 +153,18 @@ impl Structure {
     /// Dynamic compression of brace `i` (0 front, 1 rear), N.
     pub fn brace_force(&self, i: usize) -> Functional {
         let b = &self.braces[i];
-        let scaled =
-            |k: f64| -> LinearForm { b.elongation.iter().map(|&(j, a)| (j, -k * a)).collect() };
         Functional {
-            displacement: scaled(b.brace.stiffness),
-            velocity: if b.brace.damping > 0.0 {
-                scaled(b.brace.damping)
-            } else {
-                Vec::new()
-            },
             contacts: vec![(self.contacts.index(Contact::Brace(i)), 1.0)],
-            ..Functional::default()
+            ..spring_force(&b.elongation, -b.brace.stiffness, -b.brace.damping)
         }
     }
 
     /// Dynamic tension of strap `i`, `k·e + c·ė`, N (positive: it pulls harder).
     pub fn strap_force(&self, i: usize) -> Functional {
         let s = &self.straps[i];
-        let scaled =
-            |k: f64| -> LinearForm { s.elongation.iter().map(|&(j, a)| (j, k * a)).collect() };
         Functional {
-            displacement: scaled(s.strap.stiffness),
-            velocity: if s.strap.damping > 0.0 {
-                scaled(s.strap.damping)
-            } else {
-                Vec::new()
-            },
             contacts: vec![(self.contacts.index(Contact::Strap(i)), 1.0)],
-            ..Functional::default()
+            ..spring_force(&s.elongation, s.strap.stiffness, s.strap.damping)
         }
     }
 
@@ -209,5 +183,16 @@ impl Structure {
             contacts: vec![(self.contacts.index(Contact::Tyre(i)), 1.0)],
             ..Functional::default()
         }
+    }
+}
+
+/// The force `k·e + c·ė` of a spring-damper of elongation `e` as a functional (no velocity
+/// terms for an undamped one): `k`, `c` negative give its compression.
+fn spring_force(elongation: &LinearForm, k: f64, c: f64) -> Functional {
+    let scaled = |f: f64| -> LinearForm { elongation.iter().map(|&(j, a)| (j, f * a)).collect() };
+    Functional {
+        displacement: scaled(k),
+        velocity: if c != 0.0 { scaled(c) } else { Vec::new() },
+        ..Functional::default()
     }
 }
