@@ -29,6 +29,13 @@ fn three_point_rms(model: &Model, solver: &SpectralSolver) -> f64 {
     r.variances.iter().skip(2).step_by(3).sum()
 }
 
+/// [`three_point_rms`] with the model and its solver built from `s`.
+fn rms_from_scenario(s: &Scenario) -> f64 {
+    let model = Model::new(s).unwrap();
+    let solver = SpectralSolver::new(&model.structure).unwrap();
+    three_point_rms(&model, &solver)
+}
+
 fn spectral(c: &mut Criterion) {
     let s = Scenario::default();
     let model = Model::new(&s).unwrap();
@@ -37,11 +44,7 @@ fn spectral(c: &mut Criterion) {
         b.iter(|| black_box(three_point_rms(&model, &solver)))
     });
     c.bench_function("spectral rms, 3 points, from scenario", |b| {
-        b.iter(|| {
-            let model = Model::new(black_box(&s)).unwrap();
-            let solver = SpectralSolver::new(&model.structure).unwrap();
-            black_box(three_point_rms(&model, &solver))
-        })
+        b.iter(|| black_box(rms_from_scenario(black_box(&s))))
     });
 }
 
@@ -159,11 +162,7 @@ fn vehicles(c: &mut Criterion) {
         b.iter(|| black_box(three_point_rms(&model, &solver)))
     });
     group.bench_function("spectral rms, 3 points, from scenario", |b| {
-        b.iter(|| {
-            let model = Model::new(black_box(&s)).unwrap();
-            let solver = SpectralSolver::new(&model.structure).unwrap();
-            black_box(three_point_rms(&model, &solver))
-        })
+        b.iter(|| black_box(rms_from_scenario(black_box(&s))))
     });
     let steps = 10_000u64;
     group.throughput(Throughput::Elements(steps));

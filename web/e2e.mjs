@@ -391,6 +391,17 @@ async function densityCase(browser, base, { label, viewport, options = {}, touch
   await page.close();
 }
 
+/** Clicks the button at `rect`, gives the file chooser it opens a file `name` of `text`, and
+ * lets the app read it. */
+async function chooseFile(page, rect, name, text) {
+  const [chooser] = await Promise.all([
+    page.waitForEvent("filechooser", { timeout: 10000 }),
+    clickOn(page, rect),
+  ]);
+  await chooser.setFiles({ name, mimeType: "text/plain", buffer: Buffer.from(text) });
+  await page.waitForTimeout(1500);
+}
+
 /** The scenario saved as TOML through the browser's download, and a TOML file loaded through
  * its file chooser, both by clicking the app's buttons. */
 async function fileCase(browser, base) {
@@ -417,12 +428,7 @@ async function fileCase(browser, base) {
 
   const other = saved.replace(/^speed = .*$/m, "speed = 23.5").replace(/^grade = .*$/m, 'grade = "E"');
   const load = await widget(page, "load toml", { x: 150, y: 500 });
-  const [chooser] = await Promise.all([
-    page.waitForEvent("filechooser", { timeout: 10000 }),
-    clickOn(page, load),
-  ]);
-  await chooser.setFiles({ name: "other.toml", mimeType: "text/plain", buffer: Buffer.from(other) });
-  await page.waitForTimeout(1500);
+  await chooseFile(page, load, "other.toml", other);
   const loaded = await scenarioOf(page);
   console.log(`     loaded other.toml: ${loaded.run.speed} m/s, grade ${loaded.road.grade}`);
   check(loaded.run.speed === 23.5 && loaded.road.grade === "E" &&
@@ -433,12 +439,7 @@ async function fileCase(browser, base) {
   const bad = other.replace(/^speed = .*$/m, "speed = 999.0");
   // The button is found again: loading a file may move it (a note appears under the panel).
   const loadAgain = await widget(page, "load toml", { x: 150, y: 500 });
-  const [badChooser] = await Promise.all([
-    page.waitForEvent("filechooser", { timeout: 10000 }),
-    clickOn(page, loadAgain),
-  ]);
-  await badChooser.setFiles({ name: "bad.toml", mimeType: "text/plain", buffer: Buffer.from(bad) });
-  await page.waitForTimeout(1500);
+  await chooseFile(page, loadAgain, "bad.toml", bad);
   const kept = await scenarioOf(page);
   console.log(`     loaded bad.toml (speed = 999): ${kept.run.speed} m/s`);
   check(kept.run.speed === 23.5 && kept.road.grade === "E",
