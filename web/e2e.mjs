@@ -391,15 +391,26 @@ async function densityCase(browser, base, { label, viewport, options = {}, touch
   await page.close();
 }
 
-/** Clicks the button at `rect`, gives the file chooser it opens a file `name` of `text`, and
- * lets the app read it. */
-async function chooseFile(page, rect, name, text) {
-  const [chooser] = await Promise.all([
-    page.waitForEvent("filechooser", { timeout: 10000 }),
-    clickOn(page, rect),
-  ]);
-  await chooser.setFiles({ name, mimeType: "text/plain", buffer: Buffer.from(text) });
-  await page.waitForTimeout(1500);
+/** Clicks the button `button` (a widget name), gives the file chooser it opens a file `name`
+ * of `text`, and lets the app read it. The button is found afresh before each click, and a
+ * click whose chooser does not open within 8 s is made again (up to three): the chooser needs
+ * the click's user activation still live when the app's next frame handles it, which a slow
+ * frame on this emulated GPU can miss (two clean-clone runs timed out at 10 s, one at each of
+ * the two files). */
+async function chooseFile(page, button, name, text) {
+  for (let attempt = 1; ; attempt++) {
+    const rect = await widget(page, button, { x: 150, y: 500 });
+    const opened = page.waitForEvent("filechooser", { timeout: 8000 }).catch(() => null);
+    await clickOn(page, rect);
+    const chooser = await opened;
+    if (chooser) {
+      await chooser.setFiles({ name, mimeType: "text/plain", buffer: Buffer.from(text) });
+      await page.waitForTimeout(1500);
+      return;
+    }
+    if (attempt >= 3) throw new Error(`'${button}' opened no file chooser in ${attempt} clicks`);
+    console.log(`     '${button}' opened no file chooser; clicking again`);
+  }
 }
 
 /** The scenario saved as TOML through the browser's download, and a TOML file loaded through
@@ -427,8 +438,7 @@ async function fileCase(browser, base) {
     "`beamride rms --scenario` of the saved file gives the page's numbers");
 
   const other = saved.replace(/^speed = .*$/m, "speed = 23.5").replace(/^grade = .*$/m, 'grade = "E"');
-  const load = await widget(page, "load toml", { x: 150, y: 500 });
-  await chooseFile(page, load, "other.toml", other);
+  await chooseFile(page, "load toml", "other.toml", other);
   const loaded = await scenarioOf(page);
   console.log(`     loaded other.toml: ${loaded.run.speed} m/s, grade ${loaded.road.grade}`);
   check(loaded.run.speed === 23.5 && loaded.road.grade === "E" &&
@@ -437,9 +447,8 @@ async function fileCase(browser, base) {
   // A file with a mistake is not loaded: the scenario stays the one shown (the message listing
   // each problem is the app's, checked in `tests/app_fragment.rs`).
   const bad = other.replace(/^speed = .*$/m, "speed = 999.0");
-  // The button is found again: loading a file may move it (a note appears under the panel).
-  const loadAgain = await widget(page, "load toml", { x: 150, y: 500 });
-  await chooseFile(page, loadAgain, "bad.toml", bad);
+  // (`chooseFile` finds the button again: loading a file may move it.)
+  await chooseFile(page, "load toml", "bad.toml", bad);
   const kept = await scenarioOf(page);
   console.log(`     loaded bad.toml (speed = 999): ${kept.run.speed} m/s`);
   check(kept.run.speed === 23.5 && kept.road.grade === "E",
