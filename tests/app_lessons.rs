@@ -8,6 +8,7 @@
 
 use beamride::app::fragment::{from_fragment, to_fragment};
 use beamride::app::lessons::LESSONS;
+use beamride::app::motion_scale::GAP_LIMIT;
 use beamride::app::state::{Presentation, Theme};
 use beamride::app::{BeamrideApp, State};
 use beamride::physics::Scenario;
@@ -305,7 +306,9 @@ fn on_a_phone_the_panels_start_hidden_and_open_from_the_top_bar() {
 /// Lessons 6 and 7 (grade D, 20 m/s): the automatic motion exaggeration keeps the truck upright
 /// and in frame. At the fixed ×20 the truck was drawn pitching 20–50°, the beam standing up like
 /// a pole and the wheels leaving the picture; now the beam's drawn chord stays within 15° of
-/// level and every wheel inside the scene over hundreds of frames.
+/// level (the body's pitch is drawn with an RMS of at most 5°, its peaks about three RMS) and
+/// every wheel inside the scene over hundreds of frames. Where the beam lifts off, its drawn gap
+/// (at most `GAP_LIMIT`) may tilt the chord by as much again as that gap over the beam.
 #[test]
 fn the_rough_road_lessons_keep_the_truck_in_frame() {
     for title in ["slack", "lifts off"] {
@@ -338,8 +341,14 @@ fn the_rough_road_lessons_keep_the_truck_in_frame() {
             frames += 1;
         }
         assert!(frames > 250, "{title}: the scene was drawn");
+        let scenario = h.state().live.scenario();
+        let gap_tilt = if scenario.run.nonlinear {
+            (GAP_LIMIT / scenario.beam.length).atan().to_degrees() as f32
+        } else {
+            0.0
+        };
         assert!(
-            steepest < 15.0,
+            steepest < 15.0 + gap_tilt,
             "{title}: the beam drawn at up to {steepest:.1}°"
         );
         let factor = h.state().live.motion_scale().auto();

@@ -117,7 +117,7 @@ fn dirlik_agrees_with_rainflow_counting_of_time_runs() {
             let mut s = s.clone();
             s.road.seed = seed;
             let road = RoadProfile::for_run(&s);
-            let grid = TimeGrid::of(&s);
+            let grid = TimeGrid::of(&s, &model.structure);
             let start = grid.start_position(s.run.speed);
             let mut sim =
                 Simulation::new(&model.structure, &model.input, grid.dt, &road, start).unwrap();

@@ -9,6 +9,7 @@ use crate::common;
 
 use beamride::physics::{
     Contact, Model, RoadClass, RoadProfile, Scenario, Simulation, TimeGrid, newmark_report,
+    run_time_step,
 };
 use common::rough;
 
@@ -17,7 +18,7 @@ use common::rough;
 fn at_the_start(s: &Scenario) -> (Model, RoadProfile, TimeGrid, Simulation) {
     let model = Model::new(s).unwrap();
     let road = RoadProfile::for_run(s);
-    let grid = TimeGrid::of(s);
+    let grid = TimeGrid::of(s, &model.structure);
     let sim = Simulation::new(
         &model.structure,
         &model.input,
@@ -38,7 +39,8 @@ fn close(a: f64, b: f64, tol: f64) -> bool {
 fn same_step_either_way(s: &mut Scenario) {
     let nonlinear = s.run.nonlinear;
     s.run.nonlinear = true;
-    s.run.time_step = Some(s.time_step());
+    let model = Model::new(s).unwrap();
+    s.run.time_step = Some(run_time_step(s, &model.structure));
     s.run.nonlinear = nonlinear;
 }
 
@@ -470,7 +472,7 @@ pub fn undamped_energy_balance(mut s: Scenario) -> (f64, f64, Vec<u64>) {
     model.structure.damping.fill(0.0);
     let st = &model.structure;
     let road = RoadProfile::for_run(&s);
-    let grid = TimeGrid::of(&s);
+    let grid = TimeGrid::of(&s, &model.structure);
     let mut sim = Simulation::new(st, &model.input, grid.dt, &road, 0.0).unwrap();
     sim.set_unilateral(st, true);
     // The contacts as the simulation sees them: (form, k, static force, axle).
@@ -568,7 +570,7 @@ fn rare_lift_offs_come_as_often_as_the_linear_model_predicts() {
         .map(|id| &channels.iter().find(|c| c.id == *id).unwrap().functional)
         .collect();
     let road = RoadProfile::for_run(&s);
-    let grid = TimeGrid::of(&s);
+    let grid = TimeGrid::of(&s, &model.structure);
     // (crossings or lift-offs, episodes) of each brace, and brace 2's episodes that start within
     // `AFTERSHOCK` of brace 1 landing (or, linear, coming back from slack).
     let count = |nonlinear: bool| {
@@ -695,5 +697,109 @@ fn the_scene_draws_the_straps_and_flashes_the_landings() {
     assert!(
         flashes > 0 && bright > 0.5,
         "landings flash: {flashes}, {bright}"
+    );
+}
+
+/// The impact frequency of each contact is `ω² = k·aᵀM⁻¹a`: for a tyre, whose elongation is its
+/// axle's height alone, exactly `√(kt/m_axle)`; for a brace or strap, the largest
+/// `k·(aᵀv)²/vᵀMv` over every motion `v` (the stiffest its spring can act on the masses it
+/// touches), reached at `v = M⁻¹a`.
+#[test]
+fn each_contact_rings_at_its_spring_on_the_masses_it_touches() {
+    let mut s = Scenario::default();
+    s.straps.push(strap(1.0, 5e3));
+    for preset in [
+        beamride::physics::VehiclePreset::Paper,
+        beamride::physics::VehiclePreset::TractorSemitrailer,
+    ] {
+        s.set_vehicle(preset);
+        let model = Model::new(&s).unwrap();
+        let st = &model.structure;
+        let omegas = st.impact_frequencies();
+        assert_eq!(omegas.len(), st.contacts.len());
+        let m = &st.mass;
+        let chol = m.clone().cholesky().unwrap();
+        for (i, contact) in st.contacts.iter().enumerate() {
+            let c = st.contact_connection(contact).unwrap();
+            if let Contact::Tyre(w) = contact {
+                let axle = &s.vehicle.axles[w];
+                let exact = (s.vehicle.axles[w].tyre_stiffness / axle.mass).sqrt();
+                assert!(
+                    close(omegas[i], exact, 1e-12),
+                    "{contact}: {} against {exact}",
+                    omegas[i]
+                );
+            }
+            let n = st.dofs.total;
+            let mut a = nalgebra::DVector::zeros(n);
+            for &(j, aj) in &c.elongation {
+                a[j] += aj;
+            }
+            let quotient =
+                |v: &nalgebra::DVector<f64>| c.stiffness * a.dot(v).powi(2) / v.dot(&(m * v));
+            let best = chol.solve(&a);
+            assert!(
+                close(quotient(&best).sqrt(), omegas[i], 1e-10),
+                "{contact} at M⁻¹a"
+            );
+            for trial in 0..40 {
+                let v = nalgebra::DVector::from_fn(n, |j, _| {
+                    ((j * 7 + trial * 13) as f64 * 0.61).sin()
+                });
+                assert!(
+                    quotient(&v).sqrt() <= omegas[i] * (1.0 + 1e-12),
+                    "{contact}, trial {trial}"
+                );
+            }
+        }
+    }
+}
+
+/// A run whose contacts may separate steps 40 times per period of its fastest contact's
+/// impact, within the road's step and the floor; a linear run and a user's step are left alone.
+#[test]
+fn a_separating_run_resolves_its_stiffest_contact() {
+    let mut s = Scenario::default();
+    s.run.nonlinear = true;
+    let model = Model::new(&s).unwrap();
+    let fastest = model
+        .structure
+        .impact_frequencies()
+        .into_iter()
+        .fold(0.0, f64::max);
+    let dt = run_time_step(&s, &model.structure);
+    let period = 2.0 * std::f64::consts::PI / fastest;
+    assert!(
+        close(
+            dt,
+            period / beamride::physics::IMPACT_STEPS_PER_PERIOD,
+            1e-12
+        ),
+        "{dt}"
+    );
+    assert!(dt < s.time_step(), "finer than the road's step");
+    assert!(close(TimeGrid::of(&s, &model.structure).dt, dt, 1e-3));
+    // Stiffer braces ring faster: the step shrinks as 1/√k down to the floor.
+    s.set_brace_stiffness(4e8);
+    let stiffer = run_time_step(&s, &Model::new(&s).unwrap().structure);
+    assert!(
+        stiffer < dt && stiffer > 0.45 * dt,
+        "{stiffer} against {dt}"
+    );
+    s.set_brace_stiffness(1e10);
+    let floor = run_time_step(&s, &Model::new(&s).unwrap().structure);
+    assert_eq!(floor, beamride::physics::MIN_AUTO_TIME_STEP);
+    // Soft contacts: the road's step stands.
+    s.set_brace_stiffness(1e5);
+    s.straps.clear();
+    let soft = Model::new(&s).unwrap();
+    assert_eq!(run_time_step(&s, &soft.structure), s.time_step());
+    s.run.time_step = Some(2e-3);
+    assert_eq!(run_time_step(&s, &soft.structure), 2e-3, "the user's step");
+    let mut linear = Scenario::default();
+    linear.set_brace_stiffness(1e10);
+    assert_eq!(
+        run_time_step(&linear, &Model::new(&linear).unwrap().structure),
+        linear.time_step()
     );
 }

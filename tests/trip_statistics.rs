@@ -46,7 +46,7 @@ fn run(s: &Scenario, model: &Model, seed: u64, idx: &[usize], mut sample: impl F
     let mut s = s.clone();
     s.road.seed = seed;
     let road = RoadProfile::for_run(&s);
-    let grid = TimeGrid::of(&s);
+    let grid = TimeGrid::of(&s, &model.structure);
     let channels = model.channels();
     let start = grid.start_position(s.run.speed);
     let mut sim = Simulation::new(&model.structure, &model.input, grid.dt, &road, start).unwrap();

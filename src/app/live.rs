@@ -18,7 +18,7 @@ use super::bending::BeamSamples;
 use super::motion_scale::MotionScale;
 use crate::physics::{
     Channel, Contact, ContactLayout, Location, Model, Modes, Quantity, Report, RoadProfile,
-    RoadSample, RunningStats, Scenario, ScenarioError, Simulation, SpectralSolver,
+    RoadSample, RunningStats, Scenario, ScenarioError, Simulation, SpectralSolver, run_time_step,
     spectral_report_with,
 };
 
@@ -283,7 +283,7 @@ impl Live {
         let modes = model.structure.modes()?;
         let damped = solver.modes().damped_frequencies();
         let road = RoadProfile::generate(&scenario.road, 0.0);
-        let dt = scenario.time_step();
+        let dt = run_time_step(scenario, &model.structure);
         let mut sim = Simulation::new(&model.structure, &model.input, dt, &road, 0.0)?;
         sim.set_unilateral(&model.structure, scenario.run.nonlinear);
         let psd = psd_curves(&model, &solver);
@@ -347,7 +347,7 @@ impl Live {
         };
         let new_road = (!self.road.matches(&scenario.road, 0.0))
             .then(|| RoadProfile::generate(&scenario.road, 0.0));
-        let dt = scenario.time_step();
+        let dt = run_time_step(scenario, &model.structure);
         let road = new_road.as_ref().unwrap_or(&self.road);
         // A new structure starts afresh, settled on the road where the truck is: its old motion
         // does not fit it (a brace made stiffer would be kicked by the old elongation and the

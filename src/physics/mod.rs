@@ -71,7 +71,10 @@ pub use section::{
     CONCRETE_DENSITY, CONCRETE_YOUNGS_MODULUS, MASS_TOLERANCE, STIFFNESS_TOLERANCE, Section,
     SectionParams, SectionShape, SnCurve,
 };
-pub use solve::integrator::{RunningStats, Separation, Simulation, TimeGrid};
+pub use solve::integrator::{
+    IMPACT_STEPS_PER_PERIOD, MIN_AUTO_TIME_STEP, RunningStats, Separation, Simulation, TimeGrid,
+    run_time_step,
+};
 pub use solve::spectral::{
     DEFAULT_TOLERANCE, SpectralMoments, SpectralResult, SpectralSolver, StagedMoments,
 };

@@ -29,7 +29,7 @@ pub fn run(a: &SimulateArgs) -> anyhow::Result<()> {
     let s = a.scenario.build()?;
     let model = Model::new(&s)?;
     let road = RoadProfile::for_run(&s);
-    let grid = TimeGrid::of(&s);
+    let grid = TimeGrid::of(&s, &model.structure);
     let mut sim = Simulation::new(
         &model.structure,
         &model.input,

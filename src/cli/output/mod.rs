@@ -57,6 +57,10 @@ pub fn report_table(s: &Scenario, r: &Report) -> String {
         s.vehicle.summary()
     );
     let timed = r.method == Method::Newmark;
+    if let Some(dt) = r.time_step {
+        // The step used: a run whose contacts may separate picks it from their stiffness.
+        line!("time step {:.4} ms", dt * 1e3);
+    }
     // One column per point quantity the report carries, in the order of `Quantity::ALL`.
     let columns: Vec<Quantity> = Quantity::ALL
         .into_iter()

@@ -230,6 +230,7 @@ impl RoadProfile {
     /// The grid cell holding `s` and the cubic Hermite basis there. The grid length is a power
     /// of two, so wrapping into the period is a mask (two's complement makes it right for
     /// negative `s` too) instead of a floating-point remainder.
+    #[inline(always)]
     fn locate(&self, s: f64) -> Cell {
         let u = s / self.dx;
         let f = u.floor();
@@ -251,12 +252,14 @@ impl RoadProfile {
 
     /// Channel `c` (0 = R, 1 = r, 2 = r') of the unit-roughness samples in `cell`, with channel
     /// `c + 1` as its derivative.
+    #[inline(always)]
     fn interpolate(&self, cell: &Cell, c: usize) -> f64 {
         let (a, b, h) = (&self.samples[cell.a], &self.samples[cell.b], &cell.basis);
         h[0] * a[c] + h[1] * a[c + 1] + h[2] * b[c] + h[3] * b[c + 1]
     }
 
     /// Road height and slope at road coordinate `s` (point contact), m and m/m.
+    #[inline(always)]
     pub fn point(&self, s: f64) -> RoadSample {
         let scale = self.scale;
         let cell = self.locate(s);
@@ -274,6 +277,7 @@ impl RoadProfile {
     /// Road height and slope averaged over a footprint of length `contact_length` centred on
     /// `s` (patch contact), m and m/m. The average of the slope is the height difference across
     /// the footprint over its length, exactly.
+    #[inline(always)]
     pub fn footprint(&self, s: f64, contact_length: f64) -> RoadSample {
         if contact_length < 1e-6 {
             return self.point(s);
@@ -298,6 +302,7 @@ impl RoadProfile {
     }
 
     /// The road under a tyre: point contact when `contact_length` is 0, else the footprint.
+    #[inline(always)]
     pub fn under_tyre(&self, s: f64, contact_length: f64) -> RoadSample {
         if contact_length > 0.0 {
             self.footprint(s, contact_length)

@@ -23,7 +23,7 @@ use crate::physics::error::ScenarioError;
 use crate::physics::scenario::Scenario;
 use beam::Beam;
 use braces::PlacedBrace;
-use contacts::ContactLayout;
+use contacts::{Contact, ContactLayout};
 use dofs::{Dofs, LinearForm};
 use rayleigh::Rayleigh;
 use straps::PlacedStrap;
@@ -244,5 +244,40 @@ impl Structure {
             mass += a.mass;
         }
         mass * gravity
+    }
+
+    /// The spring-damper of `contact` as assembled into `K` and `C` (a tyre's against the road).
+    pub fn contact_connection(&self, contact: Contact) -> Option<&Connection> {
+        let kind = match contact {
+            Contact::Tyre(w) => ConnectionKind::Tyre(w),
+            Contact::Brace(i) => ConnectionKind::Brace(i),
+            Contact::Strap(i) => ConnectionKind::Strap(i),
+        };
+        self.connections.iter().find(|c| c.kind == kind)
+    }
+
+    /// Each contact's impact frequency, rad/s, in the layout's order: `ω² = k·aᵀM⁻¹a` for its
+    /// stiffness `k` and elongation form `a`, the frequency its spring alone has on the masses
+    /// it touches (`aᵀM⁻¹a` is one over the mass a unit force along it meets first). A brace's
+    /// landing or a tyre's return lasts about half this period, so it sets the step a run
+    /// whose contacts may separate needs to resolve its impacts.
+    pub fn impact_frequencies(&self) -> Vec<f64> {
+        let Some(mass) = self.mass.clone().cholesky() else {
+            return Vec::new();
+        };
+        self.contacts
+            .iter()
+            .map(|contact| {
+                let Some(c) = self.contact_connection(contact) else {
+                    return 0.0;
+                };
+                let mut a = DVector::zeros(self.dofs.total);
+                for &(j, aj) in &c.elongation {
+                    a[j] += aj;
+                }
+                let compliance = a.dot(&mass.solve(&a));
+                (c.stiffness * compliance).max(0.0).sqrt()
+            })
+            .collect()
     }
 }

@@ -428,7 +428,7 @@ pub fn newmark_report(model: &Model) -> Result<Report, ScenarioError> {
 /// As [`newmark_report`] on a given road.
 pub fn newmark_report_on(model: &Model, road: &RoadProfile) -> Result<Report, ScenarioError> {
     let s = &model.scenario;
-    let grid = TimeGrid::of(s);
+    let grid = TimeGrid::of(s, &model.structure);
     let channels = model.channels();
     let start = grid.start_position(s.run.speed);
     let mut sim = Simulation::new(&model.structure, &model.input, grid.dt, road, start)?;

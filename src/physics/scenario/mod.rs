@@ -282,7 +282,8 @@ pub const PAPER_TIME_STEP: f64 = 1.0 / 200.0;
 /// Largest automatic time step of a run whose contacts may separate, s. A landing on a stiff
 /// brace lasts a few ms; at the road's 1/200 s its impacts are not resolved and the beam's
 /// acceleration RMS comes out twice the converged value (paper's truck, grade C: 58 m/s² at
-/// 5 ms, 32.5 at 2.5 ms, 29.1–29.6 from 1 ms to 0.25 ms; `docs/model.md` section 15).
+/// 5 ms, 32.5 at 2.5 ms, 29.1–29.6 from 1 ms to 0.25 ms; `docs/model.md` section 15). The run
+/// itself refines this from its contacts' stiffness and masses (`run_time_step`).
 pub const NONLINEAR_TIME_STEP: f64 = 1e-3;
 
 /// Fewest steps per period of the highest road frequency that [`Scenario::time_step`] picks.
@@ -365,8 +366,9 @@ impl Scenario {
         self.run.speed * self.road.band_max
     }
 
-    /// The Newmark time step in use, s: the user's, or the automatic choice (at most
-    /// [`NONLINEAR_TIME_STEP`] when contacts may separate).
+    /// The Newmark time step the scenario alone gives, s: the user's, or the automatic choice
+    /// from the road (at most [`NONLINEAR_TIME_STEP`] when contacts may separate; a run takes
+    /// `run_time_step`, which also resolves the contacts' impacts).
     pub fn time_step(&self) -> f64 {
         self.run.time_step.unwrap_or_else(|| {
             let road = PAPER_TIME_STEP.min(1.0 / (AUTO_STEPS_PER_PERIOD * self.top_frequency()));

@@ -3,21 +3,21 @@
 //!
 //! The effective stiffness `K̂ = K + a0·M + a1·C` is factored once per scenario; the step is then
 //! `u' = K̂⁻¹·(p' + M·m + C·c)` with `m = a0·u + a2·v + a3·a` and `c = a1·u + a4·v + a5·a`,
-//! which uses the precomputed gain `G = K̂⁻¹·[M | C | e_1 | … | e_na]` (`n × (2n + na)`): the
-//! road enters only at the axles. The step allocates nothing.
+//! which uses the precomputed gain `G = K̂⁻¹·[M | C | e_1 | … | e_na]` (`n × (2n + na)`, see
+//! `gain`): the road enters only at the axles. The step allocates nothing.
 
 use nalgebra::{DMatrix, DVector};
 
 use crate::physics::error::ScenarioError;
 use crate::physics::input::excitation::RoadInput;
 use crate::physics::input::road::{RoadProfile, RoadSample};
-use crate::physics::model::ConnectionKind;
 use crate::physics::model::Structure;
 use crate::physics::model::beam::ShapeFunctions;
 use crate::physics::model::contacts::{Contact, ContactLayout};
 use crate::physics::model::dofs::{Functional, LinearForm, apply};
 use crate::physics::model::statics::Statics;
 use crate::physics::scenario::{MAX_AXLES, Scenario};
+use crate::physics::solve::gain::GainBlocks;
 use crate::physics::solve::unilateral::{ContactEvents, ContactLaw, MAX_CONTACTS, Unilateral};
 
 const GAMMA: f64 = 0.5;
@@ -133,60 +133,20 @@ fn road_terms(road_now: &[RoadSample], speed: f64) -> [(f64, f64); MAX_AXLES] {
     road
 }
 
-/// Rows of a gain block: its outputs stay in registers while the columns stream past.
-const BLOCK: usize = 8;
-
-/// A dense `rows × cols` matrix stored for a fast product with a vector: rows in blocks of
-/// `BLOCK` (the last one zero-padded), each block column-major and contiguous. The product is
-/// then, per block, a stream of whole-column multiply-adds into `BLOCK` accumulators, with no
-/// load or store of the output inside the loop (a plain column-major product reloads and stores
-/// every output once per column, which costs more than the arithmetic at this size).
-#[derive(Clone, Debug)]
-struct GainBlocks {
-    rows: usize,
-    cols: usize,
-    /// Block `b`, column `j`, row `r` at `(b·cols + j)·BLOCK + r`.
-    data: Vec<f64>,
+/// One step, as an operation `pulp` runs with the processor's SIMD enabled: the step's loops
+/// and its dense product compiled again for that level (wider vectors, `floor` in one
+/// instruction), with the same operations in the same order, so the same bits.
+struct Step<'a> {
+    sim: &'a mut Simulation,
+    road: &'a RoadProfile,
 }
 
-impl GainBlocks {
-    fn new(m: &DMatrix<f64>) -> Self {
-        let (rows, cols) = m.shape();
-        let blocks = rows.div_ceil(BLOCK);
-        let mut data = vec![0.0; blocks * cols * BLOCK];
-        for b in 0..blocks {
-            for j in 0..cols {
-                for r in 0..BLOCK.min(rows - b * BLOCK) {
-                    data[(b * cols + j) * BLOCK + r] = m[(b * BLOCK + r, j)];
-                }
-            }
-        }
-        Self { rows, cols, data }
-    }
+impl pulp::WithSimd for Step<'_> {
+    type Output = ();
 
-    /// Rows rounded up to whole blocks: the length `apply` writes.
-    fn padded_rows(&self) -> usize {
-        self.rows.div_ceil(BLOCK) * BLOCK
-    }
-
-    /// `out = self · x`, with `x.len() == cols` and `out.len() == padded_rows()`; the padded
-    /// rows come out 0.
-    fn apply(&self, x: &[f64], out: &mut [f64]) {
-        assert_eq!(x.len(), self.cols);
-        assert_eq!(out.len(), self.padded_rows());
-        for (block, out) in self
-            .data
-            .chunks_exact(self.cols * BLOCK)
-            .zip(out.chunks_exact_mut(BLOCK))
-        {
-            let mut acc = [0.0; BLOCK];
-            for (column, &xj) in block.chunks_exact(BLOCK).zip(x) {
-                for r in 0..BLOCK {
-                    acc[r] += column[r] * xj;
-                }
-            }
-            out.copy_from_slice(&acc);
-        }
+    #[inline(always)]
+    fn with_simd<S: pulp::Simd>(self, simd: S) {
+        self.sim.step_in(simd, self.road);
     }
 }
 
@@ -260,10 +220,42 @@ pub struct TimeGrid {
     pub steps: u64,
 }
 
+/// Steps per period of the fastest contact's impact oscillation
+/// ([`Structure::impact_frequencies`]) that the automatic step of a run whose contacts may
+/// separate takes: a landing, half such a period, is then resolved in 20 steps, where the lift-off
+/// counts and the impact-driven acceleration RMS have converged (`docs/model.md` section 15).
+pub const IMPACT_STEPS_PER_PERIOD: f64 = 40.0;
+
+/// The smallest step the automatic choice goes down to, s: below it a stiffer contact is left
+/// less resolved rather than a run made endless (the report gives the step used).
+pub const MIN_AUTO_TIME_STEP: f64 = 1e-4;
+
+/// The time step a run of `s` on `structure` takes, s: the user's, or [`Scenario::time_step`]'s
+/// choice from the road, and for contacts that may separate, short enough to resolve the
+/// fastest contact's impacts ([`IMPACT_STEPS_PER_PERIOD`], no shorter than
+/// [`MIN_AUTO_TIME_STEP`]).
+pub fn run_time_step(s: &Scenario, structure: &Structure) -> f64 {
+    let road = s.time_step();
+    if s.run.time_step.is_some() || !s.run.nonlinear {
+        return road;
+    }
+    let fastest = structure
+        .impact_frequencies()
+        .into_iter()
+        .fold(0.0, f64::max);
+    if fastest <= 0.0 {
+        return road;
+    }
+    let impacts = 2.0 * std::f64::consts::PI / fastest / IMPACT_STEPS_PER_PERIOD;
+    road.min(impacts.max(MIN_AUTO_TIME_STEP))
+}
+
 impl TimeGrid {
-    /// The grid of a scenario's run.
-    pub fn of(s: &Scenario) -> Self {
-        let steps = (s.run.duration / s.time_step()).ceil().max(1.0) as u64;
+    /// The grid of a run of `s` on `structure` (its step [`run_time_step`]).
+    pub fn of(s: &Scenario, structure: &Structure) -> Self {
+        let steps = (s.run.duration / run_time_step(s, structure))
+            .ceil()
+            .max(1.0) as u64;
         let dt = s.run.duration / steps as f64;
         Self {
             dt,
@@ -434,7 +426,7 @@ impl Simulation {
 
     /// Writes the tyre loads `Kt·r̄ + Ct·v·r̄'` with the last axle at `rear` into the gain's
     /// load inputs (and remembers the road).
-    #[inline]
+    #[inline(always)]
     fn road_loads(&mut self, road: &RoadProfile, rear: f64) {
         let n = self.stepper.n;
         let loads = &mut self.input[2 * n..];
@@ -447,14 +439,24 @@ impl Simulation {
     }
 
     /// Advances one time step.
+    #[inline]
     pub fn step(&mut self, road: &RoadProfile) {
+        let arch = self.stepper.gain.arch();
+        arch.dispatch(Step { sim: self, road });
+    }
+
+    /// [`Simulation::step`], compiled for the SIMD level of `simd`.
+    #[inline(always)]
+    fn step_in<S: pulp::Simd>(&mut self, simd: S, road: &RoadProfile) {
         let n = self.stepper.n;
         let t_next = self.time + self.stepper.dt;
         let rear_next = self.rear_position + self.speed * self.stepper.dt;
         self.road_loads(road, rear_next);
         self.stepper
             .history(&self.u, &self.v, &self.a, &mut self.input);
-        self.stepper.gain.apply(&self.input, &mut self.u_next);
+        self.stepper
+            .gain
+            .apply_in(simd, &self.input, &mut self.u_next);
         if let Some(uni) = &mut self.unilateral {
             let road_terms = road_terms(&self.road_now, self.speed);
             uni.correct(
@@ -480,7 +482,7 @@ impl Simulation {
     /// acceleration keeps an undamped linear system's energy balance exactly; for a tyre that
     /// left or met the road within the step, `F'` is the virtual end force the step applied);
     /// or, with `add` false, only notes the forces and road now.
-    #[inline]
+    #[inline(always)]
     fn tally_road_work(&mut self, add: bool) {
         for w in 0..self.axles.len() {
             let force = self.static_tyre_loads[w] + self.tyre_forces[w];
@@ -546,11 +548,9 @@ impl Simulation {
             return;
         }
         // A brace's or strap's spring-damper as assembled into `K` and `C`.
-        let connection = |kind: ConnectionKind| {
+        let connection = |contact: Contact| {
             structure
-                .connections
-                .iter()
-                .find(|c| c.kind == kind)
+                .contact_connection(contact)
                 .map(|c| (c.elongation.clone(), c.stiffness, c.damping))
                 .unwrap_or_default()
         };
@@ -569,7 +569,7 @@ impl Simulation {
                     }
                 }
                 Contact::Brace(i) => {
-                    let (form, stiffness, damping) = connection(ConnectionKind::Brace(i));
+                    let (form, stiffness, damping) = connection(contact);
                     ContactLaw {
                         form,
                         stiffness,
@@ -581,7 +581,7 @@ impl Simulation {
                 // A strap is a contact whose "compression" is its tension: its form is minus
                 // its elongation, its static force the pretension.
                 Contact::Strap(i) => {
-                    let (form, stiffness, damping) = connection(ConnectionKind::Strap(i));
+                    let (form, stiffness, damping) = connection(contact);
                     ContactLaw {
                         form: form.iter().map(|&(j, a)| (j, -a)).collect(),
                         stiffness,
@@ -647,7 +647,7 @@ impl Simulation {
         self.unilateral.as_ref().map_or(0.0, |u| u.gap(i))
     }
 
-    #[inline]
+    #[inline(always)]
     fn update_forces(&mut self) {
         // Every per-axle slice cut to the axle count up front, so the loops index without bounds
         // checks (a two-axle loop is the step's hot path).
@@ -875,29 +875,5 @@ impl RunningStats {
         }
         let m = self.mean();
         (self.sum_sq / self.count as f64 - m * m).max(0.0).sqrt()
-    }
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    /// The blocked product equals nalgebra's for every row count around the block size,
-    /// with the padded rows left at zero.
-    #[test]
-    fn gain_blocks_multiply_like_the_dense_matrix() {
-        for rows in 1..=3 * BLOCK + 1 {
-            let cols = rows + 3;
-            let m = DMatrix::from_fn(rows, cols, |i, j| ((i * 7 + j * 13) % 11) as f64 - 5.0);
-            let x = DVector::from_fn(cols, |j, _| 0.5 + j as f64 * 0.25);
-            let g = GainBlocks::new(&m);
-            let mut out = vec![f64::NAN; g.padded_rows()];
-            g.apply(x.as_slice(), &mut out);
-            let expected = &m * &x;
-            for i in 0..rows {
-                assert!((out[i] - expected[i]).abs() <= 1e-12 * expected[i].abs().max(1.0));
-            }
-            assert!(out[rows..].iter().all(|&y| y == 0.0));
-        }
     }
 }
