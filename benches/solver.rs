@@ -6,6 +6,7 @@ use std::hint::black_box;
 
 use beamride::physics::{
     DEFAULT_TOLERANCE, Model, RoadProfile, Scenario, Simulation, SpectralSolver, Weighting,
+    newmark_report_on,
 };
 use criterion::{Criterion, Throughput, criterion_group, criterion_main};
 
@@ -119,6 +120,25 @@ fn bench_steps(
     });
 }
 
+/// The command's path: a whole Newmark report of the paper's scenario over 10⁵ measured steps
+/// with its default channels (every channel observed and its statistics kept each step, then
+/// the spectral trip statistics once, about 1 ms), beside the bare step above.
+fn newmark_report_path(c: &mut Criterion) {
+    let mut s = Scenario::default();
+    let steps = 100_000u64;
+    s.run.warm_up = 0.0;
+    s.run.duration = steps as f64 * s.time_step();
+    let model = Model::new(&s).unwrap();
+    let road = RoadProfile::for_run(&s);
+    let mut group = c.benchmark_group("newmark report");
+    group.sample_size(10);
+    group.throughput(Throughput::Elements(steps));
+    group.bench_function("paper, default channels, 1e5 steps", |b| {
+        b.iter(|| black_box(newmark_report_on(&model, &road).unwrap().channels.len()))
+    });
+    group.finish();
+}
+
 fn sweep(c: &mut Criterion) {
     let mut group = c.benchmark_group("sweep");
     group.sample_size(10);
@@ -175,5 +195,13 @@ fn vehicles(c: &mut Criterion) {
     group.finish();
 }
 
-criterion_group!(benches, spectral, newmark, sweep, road, vehicles);
+criterion_group!(
+    benches,
+    spectral,
+    newmark,
+    newmark_report_path,
+    sweep,
+    road,
+    vehicles
+);
 criterion_main!(benches);

@@ -2,8 +2,9 @@
 #![allow(clippy::unwrap_used, clippy::needless_range_loop)]
 
 use beamride::physics::{
-    BodyId, Location, Model, Quantity, RoadClass, RoadProfile, RunningStats, Scenario, Simulation,
-    SpectralSolver, Weighting, newmark_report, newmark_report_on, spectral_report,
+    BodyId, ChannelStats, Location, Model, Observer, Quantity, RoadClass, RoadProfile,
+    RunningStats, Scenario, Simulation, SpectralSolver, Weighting, newmark_report,
+    newmark_report_on, spectral_report,
 };
 
 /// A scenario whose measured run covers exactly one period of the road.
@@ -193,4 +194,87 @@ fn the_step_loop_reports_contact_loss_on_a_very_rough_road() {
             .of(Quantity::TyreForce)
             .any(|t| t.sign_change_probability().unwrap() > 1e-3)
     );
+}
+
+/// The batched observer gives every channel of a report the value `Simulation::observe` gives
+/// it, step after step, in a linear run and in one whose contacts open (grade D, 20 m/s, point
+/// contact, straps: the contact terms matter).
+#[test]
+fn the_batched_observer_reads_every_channel_as_one_at_a_time_does() {
+    let mut rough = Scenario::default();
+    rough.road.grade = RoadClass::D;
+    rough.run.speed = 20.0;
+    rough.contact.model = beamride::physics::ContactModel::Point;
+    rough.set_brace_stiffness(3e7);
+    rough.straps.push(beamride::physics::Strap {
+        beam_position: 1.0,
+        stiffness: 5e5,
+        damping: 0.0,
+        pretension: 5e3,
+    });
+    for (s, unilateral) in [(Scenario::default(), false), (rough, true)] {
+        let model = Model::new(&s).unwrap();
+        let road = RoadProfile::generate(&s.road, 2000.0);
+        let mut sim = Simulation::new(&model.structure, &model.input, 1e-3, &road, 0.0).unwrap();
+        sim.set_unilateral(&model.structure, unilateral);
+        let channels = model.channels();
+        let st = &model.structure;
+        let mut observer = Observer::new(
+            channels.iter().map(|c| &c.functional),
+            st.dofs.total,
+            st.axle_count(),
+            st.contacts.len(),
+        );
+        let mut opened = false;
+        // Each channel's largest difference and largest value: the sums are the same terms
+        // in another grouping, so they differ by rounding of the channel's size, not of a
+        // value that happens to pass near zero.
+        let mut worst = vec![(0.0f64, 0.0f64); channels.len()];
+        for _ in 0..3000 {
+            sim.step(&road);
+            opened |= (0..st.contacts.len()).any(|i| sim.contact_open(i));
+            let values = observer.observe(&sim).to_vec();
+            for ((c, y), w) in channels.iter().zip(values).zip(&mut worst) {
+                let one = sim.observe(&c.functional);
+                *w = (w.0.max((y - one).abs()), w.1.max(one.abs()));
+            }
+        }
+        for (c, (diff, size)) in channels.iter().zip(worst) {
+            assert!(
+                diff <= 1e-12 * size,
+                "{}: differs by {diff} on {size}",
+                c.id
+            );
+        }
+        assert_eq!(opened, unilateral, "contacts opened in the rough run only");
+    }
+}
+
+/// Welford's update keeps the digits of a small signal on a large mean: a sine of amplitude 1
+/// on 1e6 over 1e6 samples has RMS 1/√2 about its mean, which `Σx²/n − m²` loses (it
+/// subtracts two numbers near 1e12 in 1e-16 steps), and both statistics keep.
+#[test]
+fn long_records_on_a_large_mean_keep_their_rms() {
+    let samples = 1_000_000;
+    let x = |k: usize| 1e6 + (2.0 * std::f64::consts::PI * k as f64 / 1000.0).sin();
+    let mut one = RunningStats::default();
+    let mut batch = ChannelStats::new(1);
+    let (mut sum, mut sum_sq) = (0.0, 0.0);
+    for k in 0..samples {
+        one.push(x(k));
+        batch.push(&[x(k)]);
+        sum += x(k);
+        sum_sq += x(k) * x(k);
+    }
+    let exact = 0.5f64.sqrt();
+    let mean = sum / samples as f64;
+    let naive = (sum_sq / samples as f64 - mean * mean).max(0.0).sqrt();
+    assert!(
+        (naive - exact).abs() > 1e-3,
+        "the naive formula loses it: {naive}"
+    );
+    assert!((one.rms() - exact).abs() < 1e-9, "{}", one.rms());
+    assert!((batch.rms()[0] - exact).abs() < 1e-9, "{}", batch.rms()[0]);
+    assert!((one.mean() - 1e6).abs() < 1e-6, "{}", one.mean());
+    assert_eq!(batch.max_abs()[0], one.max_abs);
 }

@@ -75,6 +75,7 @@ pub use solve::integrator::{
     IMPACT_STEPS_PER_PERIOD, MIN_AUTO_TIME_STEP, RunningStats, Separation, Simulation, TimeGrid,
     run_time_step,
 };
+pub use solve::observer::{ChannelStats, Observer};
 pub use solve::spectral::{
     DEFAULT_TOLERANCE, SpectralMoments, SpectralResult, SpectralSolver, StagedMoments,
 };

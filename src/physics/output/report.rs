@@ -14,7 +14,8 @@ use crate::physics::input::road::RoadProfile;
 use crate::physics::model::dofs::Functional;
 use crate::physics::scenario::Scenario;
 use crate::physics::section::Section;
-use crate::physics::solve::integrator::{RunningStats, Separation, Simulation, TimeGrid};
+use crate::physics::solve::integrator::{Separation, Simulation, TimeGrid};
+use crate::physics::solve::observer::{ChannelStats, Observer};
 use crate::physics::solve::spectral::{
     DEFAULT_TOLERANCE, SpectralMoments, SpectralResult, SpectralSolver,
 };
@@ -448,31 +449,38 @@ pub fn newmark_report_on(model: &Model, road: &RoadProfile) -> Result<Report, Sc
     }
     sim.reset_separation();
     let t0 = sim.time();
-    let mut stats = vec![RunningStats::default(); channels.len()];
-    let mut twin_stats = vec![RunningStats::default(); channels.len()];
+    let mut stats = ChannelStats::new(channels.len());
+    let mut twin_stats = ChannelStats::new(channels.len());
     // Rainflow counters for the stresses, only when there is an S–N curve to count them for.
     let mut counters: Vec<Option<Rainflow>> = channels
         .iter()
         .map(|c| (s.fatigue.is_some() && c.quantity == Quantity::BendingStress).then(Rainflow::new))
         .collect();
+    // Every channel in one sparse product a step (the twin's the same, on its own state).
+    let contacts = model.structure.contacts.len();
+    let mut observer = Observer::new(
+        channels.iter().map(|c| &c.functional),
+        model.structure.dofs.total,
+        model.structure.axle_count(),
+        contacts,
+    );
+    let mut twin_observer = observer.clone();
     for _ in 0..grid.steps {
         sim.step(road);
-        for ((st, c), counter) in stats.iter_mut().zip(&channels).zip(&mut counters) {
-            let x = sim.observe(&c.functional);
-            st.push(x);
+        let values = observer.observe(&sim);
+        stats.push(values);
+        for (counter, &x) in counters.iter_mut().zip(values) {
             if let Some(counter) = counter {
                 counter.push(x);
             }
         }
         if let Some(t) = &mut twin {
             t.step(road);
-            for (st, c) in twin_stats.iter_mut().zip(&channels) {
-                st.push(t.observe(&c.functional));
-            }
+            twin_stats.push(twin_observer.observe(t));
         }
     }
-    let rms: Vec<f64> = stats.iter().map(RunningStats::rms).collect();
-    let peaks: Vec<f64> = stats.iter().map(|s| s.max_abs).collect();
+    let rms = stats.rms();
+    let peaks = stats.max_abs().to_vec();
     let mut report = Report::assemble(Method::Newmark, model, &channels, &rms, Some(&peaks));
     if let Some(curve) = &s.fatigue {
         let hours = grid.steps as f64 * grid.dt / super::trip::HOUR;
@@ -484,9 +492,14 @@ pub fn newmark_report_on(model: &Model, road: &RoadProfile) -> Result<Report, Sc
     }
     report.time_step = Some(grid.dt);
     if twin.is_some() {
-        for (value, st) in report.channels.iter_mut().zip(&twin_stats) {
-            value.linear_rms = Some(st.rms());
-            value.linear_peak = Some(st.max_abs);
+        let twin_rms = twin_stats.rms();
+        let values = report
+            .channels
+            .iter_mut()
+            .zip(twin_rms.iter().zip(twin_stats.max_abs()));
+        for (value, (&rms, &peak)) in values {
+            value.linear_rms = Some(rms);
+            value.linear_peak = Some(peak);
         }
     }
     if let Some(events) = sim.contact_events() {

@@ -832,6 +832,30 @@ impl Simulation {
         linear + apply(&f.contacts, &self.excess)
     }
 
+    /// The state an [`Observer`](super::observer::Observer) reads, into `out`:
+    /// `[Z | Ż | Z̈ | r̄₁, dr̄₁/dt, … | each contact's actual minus linear force]` (the last 0
+    /// unless the contacts may separate).
+    pub(crate) fn write_observed_state(&self, out: &mut [f64]) {
+        let n = self.u.len();
+        let (z, rest) = out.split_at_mut(n);
+        let (zdot, rest) = rest.split_at_mut(n);
+        let (zddot, rest) = rest.split_at_mut(n);
+        let (road, rest) = rest.split_at_mut(2 * self.road_now.len());
+        let (excess, _) = rest.split_at_mut(self.excess.len());
+        z.copy_from_slice(&self.u);
+        zdot.copy_from_slice(&self.v);
+        zddot.copy_from_slice(&self.a);
+        for (term, r) in road.chunks_exact_mut(2).zip(&self.road_now) {
+            term[0] = r.height;
+            term[1] = self.speed * r.slope;
+        }
+        if self.unilateral.is_some() {
+            excess.copy_from_slice(&self.excess);
+        } else {
+            excess.fill(0.0);
+        }
+    }
+
     /// Deflection, velocity and acceleration of the beam at the point of `s`.
     pub fn beam_point(&self, s: &ShapeFunctions) -> [f64; 3] {
         let dot = |z: &[f64]| (0..4).map(|i| s.value[i] * z[s.first_dof + i]).sum::<f64>();
@@ -839,33 +863,34 @@ impl Simulation {
     }
 }
 
-/// Mean, mean square and extreme of a signal.
+/// Mean, variance and extreme of a signal, by Welford's update: the running mean and the sum of
+/// squared deviations from it, so a long record of a signal with a large mean keeps its digits
+/// (`Σx²/n − m²` subtracts two nearly equal numbers).
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct RunningStats {
     /// Number of samples.
     pub count: u64,
-    sum: f64,
-    sum_sq: f64,
+    mean: f64,
+    /// `Σ (x − mean)²`.
+    deviations: f64,
     /// Largest absolute value seen.
     pub max_abs: f64,
 }
 
 impl RunningStats {
     /// Adds one sample.
+    #[inline]
     pub fn push(&mut self, x: f64) {
         self.count += 1;
-        self.sum += x;
-        self.sum_sq += x * x;
+        let delta = x - self.mean;
+        self.mean += delta / self.count as f64;
+        self.deviations += delta * (x - self.mean);
         self.max_abs = self.max_abs.max(x.abs());
     }
 
     /// Mean.
     pub fn mean(&self) -> f64 {
-        if self.count == 0 {
-            0.0
-        } else {
-            self.sum / self.count as f64
-        }
+        self.mean
     }
 
     /// RMS about the mean (the standard deviation).
@@ -873,7 +898,6 @@ impl RunningStats {
         if self.count == 0 {
             return 0.0;
         }
-        let m = self.mean();
-        (self.sum_sq / self.count as f64 - m * m).max(0.0).sqrt()
+        (self.deviations / self.count as f64).max(0.0).sqrt()
     }
 }

@@ -3,6 +3,7 @@
 
 pub(crate) mod gain;
 pub(crate) mod integrator;
+pub(crate) mod observer;
 pub(crate) mod quadrature;
 pub(crate) mod spectral;
 pub(crate) mod unilateral;

@@ -1,0 +1,210 @@
+//! Many channels observed at once, each step of a time run: every channel's terms gathered
+//! into one sparse product over one state vector, `[Z | Ż | Z̈ | r̄₁, dr̄₁/dt, … | excess]`,
+//! instead of each functional walking its own lists of coefficients (and building the road's
+//! terms again) once per channel per step. The channels are taken four at a time, their terms
+//! interleaved and padded with zeros to the longest of the four: each channel's sum is a chain
+//! of dependent adds, and four chains side by side keep the adder busy where one would stall it.
+
+use crate::physics::model::dofs::{Functional, Weighting};
+use crate::physics::solve::integrator::Simulation;
+
+/// Channels a group runs side by side.
+const LANES: usize = 4;
+
+/// The channels of a time run as one sparse product.
+#[derive(Clone, Debug)]
+pub struct Observer {
+    /// Each group's first term (in units of `LANES` interleaved terms) and its channels.
+    groups: Vec<(usize, usize, [usize; LANES])>,
+    /// Term `k` of lane `l` of a group starting at `t`: `columns[(t + k)·LANES + l]`.
+    columns: Vec<u32>,
+    coefficients: Vec<f64>,
+    /// The state the terms index (see the module's text), its length a power of two so that an
+    /// index masked by `len − 1` needs no bounds check (and the four lanes become one gather).
+    state: Vec<f64>,
+    /// The processor's SIMD level.
+    arch: pulp::Arch,
+    /// The channels' values at the last [`Observer::observe`].
+    values: Vec<f64>,
+}
+
+impl Observer {
+    /// The observer of `functionals` on a simulation of `dofs` unknowns, `axles` axles and
+    /// `contacts` unilateral contacts.
+    pub fn new<'a>(
+        functionals: impl IntoIterator<Item = &'a Functional>,
+        dofs: usize,
+        axles: usize,
+        contacts: usize,
+    ) -> Self {
+        let mut starts = vec![0];
+        let mut terms: Vec<(u32, f64)> = Vec::new();
+        let road = 3 * dofs;
+        let excess = road + 2 * axles;
+        for f in functionals {
+            // A derivative weighting reads the displacement form off Ż or Z̈ (`evaluate`).
+            let shift = match f.weighting {
+                Weighting::Derivative(k) if k <= 2 => usize::from(k) * dofs,
+                _ => 0,
+            };
+            for &(j, c) in &f.displacement {
+                terms.push(((shift + j) as u32, c));
+            }
+            if shift == 0 {
+                for &(j, c) in &f.velocity {
+                    terms.push(((dofs + j) as u32, c));
+                }
+                for &(j, c) in &f.acceleration {
+                    terms.push(((2 * dofs + j) as u32, c));
+                }
+                for (w, &(e, g)) in f.road.iter().enumerate().take(axles) {
+                    terms.push(((road + 2 * w) as u32, e));
+                    terms.push(((road + 2 * w + 1) as u32, g));
+                }
+                for &(i, c) in f.contacts.iter().filter(|&&(i, _)| i < contacts) {
+                    terms.push(((excess + i) as u32, c));
+                }
+            }
+            starts.push(terms.len());
+        }
+        let channels = starts.len() - 1;
+        // Channels of like length side by side, so that little is padding.
+        let mut order: Vec<usize> = (0..channels).collect();
+        order.sort_by_key(|&i| starts[i + 1] - starts[i]);
+        let (mut groups, mut columns, mut coefficients) = (Vec::new(), Vec::new(), Vec::new());
+        for chunk in order.chunks(LANES) {
+            let len = chunk
+                .iter()
+                .map(|&i| starts[i + 1] - starts[i])
+                .max()
+                .unwrap_or(0);
+            let first = columns.len() / LANES;
+            // A lane past the last channel repeats a channel of the group; its value is dropped.
+            let mut lanes = [chunk[0]; LANES];
+            lanes[..chunk.len()].copy_from_slice(chunk);
+            for k in 0..len {
+                for &i in &lanes {
+                    let (column, c) = terms
+                        .get(starts[i] + k)
+                        .filter(|_| starts[i] + k < starts[i + 1])
+                        .copied()
+                        .unwrap_or((0, 0.0));
+                    columns.push(column);
+                    coefficients.push(c);
+                }
+            }
+            groups.push((first, len, lanes));
+        }
+        Self {
+            groups,
+            columns,
+            coefficients,
+            state: vec![0.0; (excess + contacts).next_power_of_two()],
+            arch: pulp::Arch::new(),
+            values: vec![0.0; channels],
+        }
+    }
+
+    /// Every channel's value in the simulation's state now, in the order given.
+    pub fn observe(&mut self, sim: &Simulation) -> &[f64] {
+        sim.write_observed_state(&mut self.state);
+        self.arch.dispatch(Products { observer: self });
+        &self.values
+    }
+
+    /// The groups' products, in whatever instructions the caller is compiled for.
+    #[inline(always)]
+    fn products(&mut self) {
+        let state = &self.state;
+        let mask = state.len() - 1;
+        for &(first, len, lanes) in &self.groups {
+            let range = first * LANES..(first + len) * LANES;
+            let (columns, coefficients) = (&self.columns[range.clone()], &self.coefficients[range]);
+            let mut acc = [0.0; LANES];
+            for (column, coefficient) in columns
+                .chunks_exact(LANES)
+                .zip(coefficients.chunks_exact(LANES))
+            {
+                for l in 0..LANES {
+                    acc[l] += coefficient[l] * state[column[l] as usize & mask];
+                }
+            }
+            for (&i, &y) in lanes.iter().zip(&acc) {
+                self.values[i] = y;
+            }
+        }
+    }
+}
+
+/// The products at the processor's SIMD level (the lanes' loads become gathers): the same sums
+/// in the same order, so the same bits as the plain loop.
+struct Products<'a> {
+    observer: &'a mut Observer,
+}
+
+impl pulp::WithSimd for Products<'_> {
+    type Output = ();
+
+    #[inline(always)]
+    fn with_simd<S: pulp::Simd>(self, _simd: S) {
+        self.observer.products();
+    }
+}
+
+/// Welford's statistics of many channels sampled together (as [`RunningStats`] keeps one),
+/// stored by field so that a step's update runs down contiguous arrays, with one division a
+/// step shared by every channel.
+///
+/// [`RunningStats`]: super::integrator::RunningStats
+#[derive(Clone, Debug)]
+pub struct ChannelStats {
+    count: u64,
+    mean: Vec<f64>,
+    /// `Σ (x − mean)²` of each channel.
+    deviations: Vec<f64>,
+    max_abs: Vec<f64>,
+}
+
+impl ChannelStats {
+    /// Statistics of `channels` channels, none sampled yet.
+    pub fn new(channels: usize) -> Self {
+        Self {
+            count: 0,
+            mean: vec![0.0; channels],
+            deviations: vec![0.0; channels],
+            max_abs: vec![0.0; channels],
+        }
+    }
+
+    /// Adds one sample of every channel.
+    #[inline]
+    pub fn push(&mut self, values: &[f64]) {
+        self.count += 1;
+        let weight = 1.0 / self.count as f64;
+        let fields = self
+            .mean
+            .iter_mut()
+            .zip(&mut self.deviations)
+            .zip(&mut self.max_abs);
+        for (((mean, deviations), max_abs), &x) in fields.zip(values) {
+            let delta = x - *mean;
+            *mean += delta * weight;
+            *deviations += delta * (x - *mean);
+            *max_abs = max_abs.max(x.abs());
+        }
+    }
+
+    /// Each channel's RMS about its mean (its standard deviation).
+    pub fn rms(&self) -> Vec<f64> {
+        let n = self.count.max(1) as f64;
+        self.deviations
+            .iter()
+            .map(|d| (d / n).max(0.0).sqrt())
+            .collect()
+    }
+
+    /// Each channel's largest absolute value.
+    pub fn max_abs(&self) -> &[f64] {
+        &self.max_abs
+    }
+}
