@@ -67,9 +67,14 @@ impl VehiclePreset {
             })
     }
 
-    /// The preset whose vehicle `vehicle` is, if any (its braces and beam may differ).
+    /// The preset whose vehicle `vehicle` is, if any (its braces and beam may differ). The
+    /// presets' vehicles are built once: the app's picker asks every frame.
     pub fn of_vehicle(vehicle: &VehicleParams) -> Option<Self> {
-        Self::ALL.into_iter().find(|p| p.parts().0 == *vehicle)
+        static VEHICLES: std::sync::OnceLock<Vec<(VehiclePreset, VehicleParams)>> =
+            std::sync::OnceLock::new();
+        let all =
+            VEHICLES.get_or_init(|| Self::ALL.into_iter().map(|p| (p, p.parts().0)).collect());
+        all.iter().find(|(_, v)| v == vehicle).map(|&(p, _)| p)
     }
 
     /// Its vehicle, its braces and the beam it carries: the paper's beam but for the girder.
