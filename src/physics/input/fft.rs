@@ -15,7 +15,7 @@ use std::ops::{
     Add, AddAssign, Div, DivAssign, Mul, MulAssign, Neg, Rem, RemAssign, Sub, SubAssign,
 };
 
-use num_complex::{Complex, Complex64};
+use num_complex::Complex;
 use num_traits::{FromPrimitive, Num, One, Signed, Zero};
 
 /// `log2` of the finest angle grid: twiddles of every power-of-two length up to `2^GRID_BITS`
@@ -70,8 +70,20 @@ impl InverseFft {
         Self { fft }
     }
 
-    /// Transforms `buffer` (of the planned length) in place.
-    pub fn process(&self, buffer: &mut [Complex64]) {
+    /// Transforms `buffer` (of the planned length) in place, in the portable number type.
+    pub fn process_portable(&self, buffer: &mut [Complex<PortableF64>]) {
+        assert_eq!(
+            buffer.len(),
+            self.fft.len(),
+            "buffer length is not the planned length"
+        );
+        self.fft.process(buffer);
+    }
+
+    /// Transforms `buffer` (of the planned length) in place (the tests' form; the road builds
+    /// its buffers in the portable type and calls [`InverseFft::process_portable`]).
+    #[cfg(test)]
+    pub fn process(&self, buffer: &mut [num_complex::Complex64]) {
         assert_eq!(
             buffer.len(),
             self.fft.len(),
@@ -83,7 +95,7 @@ impl InverseFft {
             .collect();
         self.fft.process(&mut data);
         for (out, c) in buffer.iter_mut().zip(&data) {
-            *out = Complex64::new(c.re.0, c.im.0);
+            *out = num_complex::Complex64::new(c.re.0, c.im.0);
         }
     }
 }
@@ -177,6 +189,7 @@ impl FromPrimitive for PortableF64 {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use num_complex::Complex64;
 
     /// `cos` and `sin` of `−2π·k/n` from a first-quadrant angle, where libm is accurate to an
     /// ulp and the angle's rounding error is smallest.

@@ -16,12 +16,12 @@
 use std::f64::consts::PI;
 use std::hash::Hasher;
 
-use num_complex::Complex64;
+use num_complex::{Complex, Complex64};
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 use serde::Serialize;
 
-use super::fft::InverseFft;
+use super::fft::{InverseFft, PortableF64};
 use crate::physics::road_class::{RoadClass, band_integral};
 use crate::physics::scenario::{Obstacle, RoadParams, Scenario};
 
@@ -64,8 +64,8 @@ pub struct RoadProfile {
     /// Unit-roughness samples per grid point: `[R, r, r', r'']` (running integral, height,
     /// slope, curvature).
     samples: Vec<[f64; 4]>,
-    /// FNV-1a of the grid spacing and every sample's bits (see `digest`).
-    samples_digest: u64,
+    /// FNV-1a of the grid spacing and every sample's bits (see `digest`), once asked.
+    samples_digest: std::sync::OnceLock<u64>,
     /// Mean square of the unit-roughness heights over the grid.
     unit_mean_square: f64,
     harmonics: Vec<Harmonic>,
@@ -121,14 +121,6 @@ impl RoadProfile {
         }
 
         let samples = synthesise(&harmonics, points, dn);
-        let samples_digest = {
-            let mut hasher = fnv::FnvHasher::default();
-            hasher.write(&dx.to_bits().to_le_bytes());
-            for x in samples.iter().flatten() {
-                hasher.write(&x.to_bits().to_le_bytes());
-            }
-            hasher.finish()
-        };
         let unit_mean_square =
             samples.iter().map(|v| v[1] * v[1]).sum::<f64>() / samples.len() as f64;
         Self {
@@ -139,7 +131,7 @@ impl RoadProfile {
             period,
             dx,
             samples,
-            samples_digest,
+            samples_digest: std::sync::OnceLock::new(),
             unit_mean_square,
             harmonics,
             obstacle: params.obstacle.clone(),
@@ -218,11 +210,21 @@ impl RoadProfile {
     }
 
     /// A fingerprint of the realisation, as 16 hex digits: FNV-1a over the bits of the grid
-    /// spacing and every grid sample (hashed once, when the road is built), then of the grade's
+    /// spacing and every grid sample (hashed once, the first time it is asked), then of the grade's
     /// scale. Equal digests natively and in wasm mean the same road, bit for bit.
     pub fn digest(&self) -> String {
+        // FNV-1a is a chain of dependent multiplies a byte (0.16 s for 2^22 points): hashed
+        // when first asked, not for every run that never shows it.
+        let samples_digest = *self.samples_digest.get_or_init(|| {
+            let mut hasher = fnv::FnvHasher::default();
+            hasher.write(&self.dx.to_bits().to_le_bytes());
+            for x in self.samples.iter().flatten() {
+                hasher.write(&x.to_bits().to_le_bytes());
+            }
+            hasher.finish()
+        });
         let mut hasher = fnv::FnvHasher::default();
-        hasher.write(&self.samples_digest.to_le_bytes());
+        hasher.write(&samples_digest.to_le_bytes());
         hasher.write(&self.scale.to_bits().to_le_bytes());
         format!("{:016x}", hasher.finish())
     }
@@ -348,9 +350,12 @@ struct Cell {
 /// Evaluates `[R, r, r', r'']` of the harmonics on `points` grid points by two packed inverse
 /// FFTs (each packs two real signals as real and imaginary part).
 fn synthesise(harmonics: &[Harmonic], points: usize, dn: f64) -> Vec<[f64; 4]> {
-    let mut first = vec![Complex64::new(0.0, 0.0); points];
-    let mut second = vec![Complex64::new(0.0, 0.0); points];
+    // Built in the FFT's own number type, so that no 2^22-point buffer is copied in or out.
+    let zero = Complex::new(PortableF64(0.0), PortableF64(0.0));
+    let mut first = vec![zero; points];
+    let mut second = vec![zero; points];
     let i = Complex64::new(0.0, 1.0);
+    let portable = |c: Complex64| Complex::new(PortableF64(c.re), PortableF64(c.im));
     for h in harmonics {
         let k = (h.frequency / dn).round() as usize;
         // Portable trigonometry: the same bits natively and in wasm.
@@ -362,20 +367,20 @@ fn synthesise(harmonics: &[Harmonic], points: usize, dn: f64) -> Vec<[f64; 4]> {
         let integral = -i * c / w;
         // A real cosine series with one-sided coefficient d has the two-sided spectrum d/2 at
         // +k and conj(d)/2 at −k; packing signals a and b as a + i·b.
-        let pack = |buf: &mut [Complex64], a: Complex64, b: Complex64| {
-            buf[k] += 0.5 * (a + i * b);
-            buf[points - k] += 0.5 * (a.conj() + i * b.conj());
+        let pack = |buf: &mut [Complex<PortableF64>], a: Complex64, b: Complex64| {
+            buf[k] += portable(0.5 * (a + i * b));
+            buf[points - k] += portable(0.5 * (a.conj() + i * b.conj()));
         };
         pack(&mut first, integral, height);
         pack(&mut second, slope, curvature);
     }
     let fft = InverseFft::new(points);
-    fft.process(&mut first);
-    fft.process(&mut second);
+    fft.process_portable(&mut first);
+    fft.process_portable(&mut second);
     first
         .iter()
         .zip(&second)
-        .map(|(a, b)| [a.re, a.im, b.re, b.im])
+        .map(|(a, b)| [a.re.0, a.im.0, b.re.0, b.im.0])
         .collect()
 }
 
