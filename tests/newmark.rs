@@ -227,8 +227,9 @@ fn the_batched_observer_reads_every_channel_as_one_at_a_time_does() {
         );
         let mut opened = false;
         // Each channel's largest difference and largest value: the sums are the same terms
-        // in another grouping, so they differ by rounding of the channel's size, not of a
-        // value that happens to pass near zero.
+        // in another grouping (a stress read off its moment), so they differ by rounding of the
+        // terms' size, not of a value that happens to pass near zero. A moment's terms (the
+        // inertia of every element beyond the section) are up to 1e4 times the moment itself.
         let mut worst = vec![(0.0f64, 0.0f64); channels.len()];
         for _ in 0..3000 {
             sim.step(&road);
@@ -241,7 +242,7 @@ fn the_batched_observer_reads_every_channel_as_one_at_a_time_does() {
         }
         for (c, (diff, size)) in channels.iter().zip(worst) {
             assert!(
-                diff <= 1e-12 * size,
+                diff <= 1e-10 * size,
                 "{}: differs by {diff} on {size}",
                 c.id
             );

@@ -24,7 +24,11 @@ pub struct Observer {
     state: Vec<f64>,
     /// The processor's SIMD level.
     arch: pulp::Arch,
-    /// The channels' values at the last [`Observer::observe`].
+    /// The distinct channels' values at the last [`Observer::observe`].
+    distinct: Vec<f64>,
+    /// Each channel as a multiple of a distinct one (a stress is its moment over the section
+    /// modulus: computed once), and the channels' values.
+    of: Vec<(usize, f64)>,
     values: Vec<f64>,
 }
 
@@ -68,8 +72,33 @@ impl Observer {
             starts.push(terms.len());
         }
         let channels = starts.len() - 1;
+        let row = |i: usize| &terms[starts[i]..starts[i + 1]];
+        // Each channel that is an earlier one's multiple (term by term, to rounding) is read off
+        // it; the others are the distinct rows the product computes.
+        let mut firsts: Vec<usize> = Vec::new();
+        let mut of = Vec::with_capacity(channels);
+        for i in 0..channels {
+            let found = firsts
+                .iter()
+                .enumerate()
+                .find_map(|(d, &j)| multiple(row(i), row(j)).map(|a| (d, a)));
+            of.push(found.unwrap_or_else(|| {
+                firsts.push(i);
+                (firsts.len() - 1, 1.0)
+            }));
+        }
+        let (starts, terms): (Vec<usize>, Vec<(u32, f64)>) = {
+            let mut kept = vec![0];
+            let mut all = Vec::new();
+            for &i in &firsts {
+                all.extend_from_slice(row(i));
+                kept.push(all.len());
+            }
+            (kept, all)
+        };
+        let distinct = firsts.len();
         // Channels of like length side by side, so that little is padding.
-        let mut order: Vec<usize> = (0..channels).collect();
+        let mut order: Vec<usize> = (0..distinct).collect();
         order.sort_by_key(|&i| starts[i + 1] - starts[i]);
         let (mut groups, mut columns, mut coefficients) = (Vec::new(), Vec::new(), Vec::new());
         for chunk in order.chunks(LANES) {
@@ -101,6 +130,8 @@ impl Observer {
             coefficients,
             state: vec![0.0; (excess + contacts).next_power_of_two()],
             arch: pulp::Arch::new(),
+            distinct: vec![0.0; distinct],
+            of,
             values: vec![0.0; channels],
         }
     }
@@ -109,6 +140,9 @@ impl Observer {
     pub fn observe(&mut self, sim: &Simulation) -> &[f64] {
         sim.write_observed_state(&mut self.state);
         self.arch.dispatch(Products { observer: self });
+        for (value, &(d, a)) in self.values.iter_mut().zip(&self.of) {
+            *value = a * self.distinct[d];
+        }
         &self.values
     }
 
@@ -130,10 +164,31 @@ impl Observer {
                 }
             }
             for (&i, &y) in lanes.iter().zip(&acc) {
-                self.values[i] = y;
+                self.distinct[i] = y;
             }
         }
     }
+}
+
+/// `Some(a)` when the terms `f` are those of `g`, each coefficient times `a` (to rounding);
+/// `None` when `g` is all zero and `f` is not, or the columns differ.
+fn multiple(f: &[(u32, f64)], g: &[(u32, f64)]) -> Option<f64> {
+    if f.len() != g.len() || f.iter().zip(g).any(|(a, b)| a.0 != b.0) {
+        return None;
+    }
+    let Some(&(_, pivot)) = g.iter().max_by(|a, b| a.1.abs().total_cmp(&b.1.abs())) else {
+        return Some(1.0);
+    };
+    if pivot == 0.0 {
+        return f.iter().all(|t| t.1 == 0.0).then_some(1.0);
+    }
+    let at = g.iter().position(|t| t.1 == pivot)?;
+    let a = f[at].1 / pivot;
+    let scale = f.iter().map(|t| t.1.abs()).fold(0.0, f64::max);
+    f.iter()
+        .zip(g)
+        .all(|(x, y)| (x.1 - a * y.1).abs() <= 1e-14 * scale)
+        .then_some(a)
 }
 
 /// The products at the processor's SIMD level (the lanes' loads become gathers): the same sums
