@@ -821,10 +821,7 @@ impl Simulation {
     /// Value of a functional now.
     pub fn observe(&self, f: &Functional) -> f64 {
         // `(r̄_i, dr̄_i/dt)` under each axle, on the stack: the step need not keep them.
-        let mut road = [(0.0, 0.0); MAX_AXLES];
-        for (term, r) in road.iter_mut().zip(&self.road_now) {
-            *term = (r.height, self.speed * r.slope);
-        }
+        let road = road_terms(&self.road_now, self.speed);
         let linear = f.evaluate(&self.u, &self.v, &self.a, &road[..self.road_now.len()]);
         if self.unilateral.is_none() {
             return linear;
@@ -845,9 +842,10 @@ impl Simulation {
         z.copy_from_slice(&self.u);
         zdot.copy_from_slice(&self.v);
         zddot.copy_from_slice(&self.a);
-        for (term, r) in road.chunks_exact_mut(2).zip(&self.road_now) {
-            term[0] = r.height;
-            term[1] = self.speed * r.slope;
+        let terms = road_terms(&self.road_now, self.speed);
+        for (term, &(height, rate)) in road.chunks_exact_mut(2).zip(&terms) {
+            term[0] = height;
+            term[1] = rate;
         }
         if self.unilateral.is_some() {
             excess.copy_from_slice(&self.excess);
