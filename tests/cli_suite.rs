@@ -8,4 +8,5 @@ mod common;
 
 mod cli;
 mod golden;
+mod road_analyse_cli;
 mod trip;

@@ -18,6 +18,7 @@ mod nonlinear;
 mod properties;
 mod rayleigh;
 mod road;
+mod road_analysis;
 mod spectral;
 mod statics;
 mod studies;

@@ -35,6 +35,16 @@ pub enum ScenarioError {
         /// What is wrong, in plain words.
         message: String,
     },
+    /// A road profile file that cannot be read, naming the file and, where there is one, the line.
+    #[error("{file}{}: {message}", line.map(|l| format!(", line {l}")).unwrap_or_default())]
+    Profile {
+        /// The file (or the name the app gave a dropped file).
+        file: String,
+        /// The line of the file, counting from 1, if the fault is on one.
+        line: Option<u64>,
+        /// What is wrong and what is expected.
+        message: String,
+    },
     /// The model was built but a numerical step failed (a bug or a degenerate scenario).
     #[error("numerical failure: {0}")]
     Numerical(String),

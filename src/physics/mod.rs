@@ -33,7 +33,15 @@ pub use eigen::{ComplexModes, Modes, undamped_modes};
 pub use error::ScenarioError;
 pub use input::contact::{Footprint, footprint, footprint_filter, structure_footprint};
 pub use input::excitation::RoadInput;
+pub use input::iri::{
+    GOLDEN_DAMPER_RATE, GOLDEN_MASS_RATIO, GOLDEN_SPRING_RATE, GOLDEN_TYRE_RATE, IRI_BASE_LENGTH,
+    IRI_SECTION_LENGTH, IRI_SPEED, Iri, IriSection, golden_car_stroke_gain, iri,
+    moving_average_gain, moving_average_points,
+};
+pub use input::measured::{MAX_PROFILE_POINTS, MIN_PROFILE_POINTS, MeasuredProfile};
 pub use input::road::{Harmonic, RoadProfile, RoadSample, RoadSummary};
+pub use input::roughness_fit::{RoughnessFit, fit_roughness};
+pub use input::welch::{BANDS_PER_OCTAVE, BandAverage, Psd, welch};
 pub use model::beam::{Beam, ShapeFunctions};
 pub use model::contacts::{Contact, ContactLayout, place_name};
 pub use model::dofs::{BodyDofs, BodyId, Dofs, Functional, LinearForm, Weighting};
@@ -49,6 +57,9 @@ pub use output::rainflow::{Cycle, Rainflow, miner_damage, rainflow};
 pub use output::report::{
     ChannelValue, ContactReport, Method, Report, SeparationReport, exceedance_probability,
     newmark_report, newmark_report_on, report, spectral_report, spectral_report_with,
+};
+pub use output::road_analysis::{
+    RoadAnalysis, analyse_heights, analyse_measured, analyse_synthetic,
 };
 pub use output::studies::{self, Shared, Spacing, Study, StudyRow, Sweep, study_rms_row};
 pub use output::trip::{

@@ -64,6 +64,31 @@ impl RoadClass {
         }
     }
 
+    /// The class whose range holds a roughness `Gd(n0)`, m³: ISO 8608's limits lie a factor 2
+    /// either side of each class's geometric mean (A below 32e-6, B 32e-6 to 128e-6, …, H from
+    /// 131072e-6 up).
+    pub fn of_roughness(roughness: f64) -> Self {
+        Self::ALL
+            .into_iter()
+            .find(|c| roughness < 2.0 * c.roughness())
+            .unwrap_or(Self::H)
+    }
+
+    /// The lower and upper limits of the class's `Gd(n0)`, m³ (A from 0, H without end).
+    pub fn roughness_limits(self) -> (f64, f64) {
+        let lower = if self == Self::A {
+            0.0
+        } else {
+            0.5 * self.roughness()
+        };
+        let upper = if self == Self::H {
+            f64::INFINITY
+        } else {
+            2.0 * self.roughness()
+        };
+        (lower, upper)
+    }
+
     /// The class letter.
     pub fn letter(self) -> char {
         (b'A' + self as u8) as char

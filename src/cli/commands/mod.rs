@@ -6,6 +6,7 @@ pub mod modes;
 pub mod paper;
 pub mod rms;
 pub mod road;
+pub mod road_analyse;
 pub mod simulate;
 pub mod study;
 pub mod trip;

@@ -15,8 +15,10 @@ use crate::physics::RoadProfile;
 
 /// `beamride road`.
 #[derive(Debug, Args)]
-#[command(allow_negative_numbers = true)]
+#[command(allow_negative_numbers = true, args_conflicts_with_subcommands = true)]
 pub struct RoadArgs {
+    #[command(subcommand)]
+    action: Option<Box<RoadAction>>,
     #[command(flatten)]
     scenario: ScenarioArgs,
     /// Shortest period of the realisation, m. Default: speed × duration, the road `simulate`
@@ -32,8 +34,21 @@ pub struct RoadArgs {
     json: bool,
 }
 
+/// What `beamride road` does besides describing the realisation.
+#[derive(Debug, clap::Subcommand)]
+enum RoadAction {
+    /// The displacement PSD (Welch) against the ISO 8608 classes, the fitted Gd(n0), waviness
+    /// and class, and the International Roughness Index per 100 m and over the whole, of a
+    /// measured profile (CSV) or, without a file, of the scenario's synthetic road.
+    Analyse(super::road_analyse::AnalyseArgs),
+}
+
 /// Runs `beamride road`.
 pub fn run(a: &RoadArgs) -> anyhow::Result<()> {
+    if let Some(action) = &a.action {
+        let RoadAction::Analyse(analyse) = action.as_ref();
+        return super::road_analyse::run(analyse);
+    }
     let s = a.scenario.build()?;
     let road = match a.length {
         // One road per scenario: the time runs' (period speed × duration).

@@ -6,6 +6,7 @@ pub(crate) mod fatigue;
 pub(crate) mod model;
 pub(crate) mod rainflow;
 pub(crate) mod report;
+pub(crate) mod road_analysis;
 pub mod studies;
 pub(crate) mod trip;
 pub(crate) mod warnings;

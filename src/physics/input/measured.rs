@@ -1,0 +1,302 @@
+//! A measured road profile: distance and elevation read from CSV, on an even grid, with its
+//! mean and slope removed (`docs/model.md` §17).
+//!
+//! The file's first row that is not a `#` comment names the columns with their units: the
+//! distance first, the elevation second, each in metres or millimetres (`distance_m,
+//! elevation_mm`, `x [m], z [mm]`); further columns are ignored, so what `beamride road --out`
+//! writes reads back. Uneven spacing is resampled linearly onto the mean spacing.
+
+use crate::physics::ScenarioError;
+
+/// Fewest points a profile may have.
+pub const MIN_PROFILE_POINTS: usize = 2;
+
+/// Most points a profile may have after resampling (the synthetic road's largest grid).
+pub const MAX_PROFILE_POINTS: usize = 1 << 22;
+
+/// Spacings that differ from the mean by less than this fraction count as even: the rounding
+/// of distances written to a few decimals, not a profilometer's uneven sampling.
+const EVEN_SPACING_TOLERANCE: f64 = 1e-3;
+
+/// A road profile on an even grid, mean and slope removed.
+#[derive(Clone, Debug, PartialEq)]
+pub struct MeasuredProfile {
+    source: String,
+    spacing: f64,
+    heights: Vec<f64>,
+    file_points: usize,
+    resampled: bool,
+    removed_slope: f64,
+}
+
+/// A length unit of a profile's column.
+#[derive(Clone, Copy, Debug, PartialEq)]
+enum Unit {
+    Metre,
+    Millimetre,
+}
+
+impl Unit {
+    fn to_metres(self) -> f64 {
+        match self {
+            Self::Metre => 1.0,
+            Self::Millimetre => 1e-3,
+        }
+    }
+
+    /// The unit a column header names: `name_m`, `name_mm`, `name [mm]`, `name (m)`, `name m`.
+    fn of_header(header: &str) -> Option<Self> {
+        let h = header.trim().to_ascii_lowercase();
+        let unit = if let Some(inner) = h
+            .strip_suffix(']')
+            .and_then(|s| s.rsplit_once('['))
+            .or_else(|| h.strip_suffix(')').and_then(|s| s.rsplit_once('(')))
+        {
+            inner.1.trim().to_owned()
+        } else {
+            h.rsplit(['_', ' ']).next().unwrap_or("").to_owned()
+        };
+        match unit.as_str() {
+            "m" => Some(Self::Metre),
+            "mm" => Some(Self::Millimetre),
+            _ => None,
+        }
+    }
+}
+
+impl MeasuredProfile {
+    /// Reads a profile from CSV text; `source` names the file in messages.
+    pub fn parse(source: &str, text: &str) -> Result<Self, ScenarioError> {
+        let error = |line: Option<u64>, message: String| ScenarioError::Profile {
+            file: source.to_owned(),
+            line,
+            message,
+        };
+        let mut reader = csv::ReaderBuilder::new()
+            .comment(Some(b'#'))
+            .trim(csv::Trim::All)
+            .flexible(true)
+            .has_headers(true)
+            .from_reader(text.as_bytes());
+        let headers = reader
+            .headers()
+            .map_err(|e| error(None, format!("cannot read the header: {e}")))?
+            .clone();
+        let header_line = headers.position().map_or(1, |p| p.line());
+        let format = "the first row names a distance and an elevation column with their units, \
+                      metres or millimetres (e.g. `distance_m,elevation_mm`)";
+        if headers.len() < 2 {
+            return Err(error(
+                Some(header_line),
+                format!("found {} column(s): {format}", headers.len()),
+            ));
+        }
+        let mut units = [Unit::Metre; 2];
+        for (c, unit) in units.iter_mut().enumerate() {
+            *unit = Unit::of_header(&headers[c]).ok_or_else(|| {
+                error(
+                    Some(header_line),
+                    format!("column {:?} gives no unit: {format}", &headers[c]),
+                )
+            })?;
+        }
+        let mut distance = Vec::new();
+        let mut elevation = Vec::new();
+        for record in reader.records() {
+            let record = record.map_err(|e| {
+                let line = e.position().map(|p| p.line());
+                error(line, format!("cannot read the row: {e}"))
+            })?;
+            let line = record.position().map(|p| p.line());
+            if record.iter().all(str::is_empty) {
+                continue;
+            }
+            if record.len() < 2 {
+                return Err(error(
+                    line,
+                    "a row needs a distance and an elevation".to_owned(),
+                ));
+            }
+            let mut values = [0.0; 2];
+            for (c, value) in values.iter_mut().enumerate() {
+                let text = &record[c];
+                let v: f64 = text.parse().map_err(|_| {
+                    error(line, format!("{} {text:?} is not a number", &headers[c]))
+                })?;
+                if !v.is_finite() {
+                    return Err(error(
+                        line,
+                        format!(
+                            "{} = {v} is not allowed: expected a finite number",
+                            &headers[c]
+                        ),
+                    ));
+                }
+                *value = v * units[c].to_metres();
+            }
+            if let Some(&last) = distance.last()
+                && values[0] <= last
+            {
+                return Err(error(
+                    line,
+                    format!(
+                        "{} = {} does not increase (the row before gives {}): expected \
+                         distances in increasing order",
+                        &headers[0],
+                        &record[0],
+                        last / units[0].to_metres()
+                    ),
+                ));
+            }
+            if distance.len() >= MAX_PROFILE_POINTS {
+                return Err(error(
+                    line,
+                    format!("more than {MAX_PROFILE_POINTS} points"),
+                ));
+            }
+            distance.push(values[0]);
+            elevation.push(values[1]);
+        }
+        Self::from_points(source, &distance, &elevation)
+    }
+
+    /// A profile from distances (increasing) and elevations, m.
+    pub fn from_points(
+        source: &str,
+        distance: &[f64],
+        elevation: &[f64],
+    ) -> Result<Self, ScenarioError> {
+        let error = |message: String| ScenarioError::Profile {
+            file: source.to_owned(),
+            line: None,
+            message,
+        };
+        let n = distance.len().min(elevation.len());
+        if n < MIN_PROFILE_POINTS {
+            return Err(error(format!(
+                "{n} point(s): a profile needs at least {MIN_PROFILE_POINTS}"
+            )));
+        }
+        if distance[..n].windows(2).any(|w| w[1] <= w[0])
+            || !distance[..n]
+                .iter()
+                .chain(&elevation[..n])
+                .all(|v| v.is_finite())
+        {
+            return Err(error(
+                "distances must be finite and increasing, elevations finite".to_owned(),
+            ));
+        }
+        let length = distance[n - 1] - distance[0];
+        let spacing = length / (n - 1) as f64;
+        let even = distance[..n]
+            .windows(2)
+            .all(|w| ((w[1] - w[0]) - spacing).abs() <= EVEN_SPACING_TOLERANCE * spacing);
+        let mut heights: Vec<f64> = if even {
+            elevation[..n].to_vec()
+        } else {
+            // Linear interpolation onto the mean spacing: the same number of points.
+            let mut j = 0;
+            (0..n)
+                .map(|i| {
+                    let s = distance[0] + i as f64 * spacing;
+                    while j + 2 < n && distance[j + 1] < s {
+                        j += 1;
+                    }
+                    let t = ((s - distance[j]) / (distance[j + 1] - distance[j])).clamp(0.0, 1.0);
+                    elevation[j] + t * (elevation[j + 1] - elevation[j])
+                })
+                .collect()
+        };
+        let removed_slope = remove_line(&mut heights, spacing);
+        Ok(Self {
+            source: source.to_owned(),
+            spacing,
+            heights,
+            file_points: n,
+            resampled: !even,
+            removed_slope,
+        })
+    }
+
+    /// Where the profile came from (a file name).
+    pub fn source(&self) -> &str {
+        &self.source
+    }
+
+    /// Grid spacing, m.
+    pub fn spacing(&self) -> f64 {
+        self.spacing
+    }
+
+    /// Elevations on the grid, mean and slope removed, m.
+    pub fn heights(&self) -> &[f64] {
+        &self.heights
+    }
+
+    /// Length from the first point to the last, m.
+    pub fn length(&self) -> f64 {
+        self.spacing * (self.heights.len() - 1) as f64
+    }
+
+    /// Points the file gave.
+    pub fn file_points(&self) -> usize {
+        self.file_points
+    }
+
+    /// Whether the file's spacing was uneven and the profile was resampled.
+    pub fn resampled(&self) -> bool {
+        self.resampled
+    }
+
+    /// The least-squares slope removed from the elevations, m/m.
+    pub fn removed_slope(&self) -> f64 {
+        self.removed_slope
+    }
+}
+
+/// Removes the least-squares line from `heights` on a grid of `spacing`; returns its slope.
+fn remove_line(heights: &mut [f64], spacing: f64) -> f64 {
+    let n = heights.len() as f64;
+    let mid = 0.5 * (n - 1.0);
+    let mean = heights.iter().sum::<f64>() / n;
+    let (mut sxy, mut sxx) = (0.0, 0.0);
+    for (i, h) in heights.iter().enumerate() {
+        let x = i as f64 - mid;
+        sxy += x * (h - mean);
+        sxx += x * x;
+    }
+    let slope = if sxx > 0.0 { sxy / sxx } else { 0.0 };
+    for (i, h) in heights.iter_mut().enumerate() {
+        *h -= mean + slope * (i as f64 - mid);
+    }
+    slope / spacing
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn units_come_from_the_header() {
+        for (h, u) in [
+            ("distance_m", Some(Unit::Metre)),
+            ("elevation_mm", Some(Unit::Millimetre)),
+            ("x [mm]", Some(Unit::Millimetre)),
+            ("z (m)", Some(Unit::Metre)),
+            ("height m", Some(Unit::Metre)),
+            ("height", None),
+            ("slope", None),
+        ] {
+            assert_eq!(Unit::of_header(h), u, "{h}");
+        }
+    }
+
+    #[test]
+    fn a_line_is_removed_exactly() {
+        let mut h: Vec<f64> = (0..11).map(|i| 3.0 + 0.5 * i as f64).collect();
+        let slope = remove_line(&mut h, 0.25);
+        assert!((slope - 2.0).abs() < 1e-12);
+        assert!(h.iter().all(|v| v.abs() < 1e-12));
+    }
+}

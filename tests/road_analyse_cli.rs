@@ -1,0 +1,158 @@
+//! `beamride road analyse`: the example profiles of `tests/data` and synthetic roads through
+//! the command line, against closed forms and the roads' own parameters.
+#![allow(clippy::unwrap_used)]
+
+use std::f64::consts::PI;
+
+use beamride::physics::{golden_car_stroke_gain, moving_average_gain};
+
+use crate::common::{beamride, json};
+
+fn data(name: &str) -> String {
+    format!("{}/tests/data/{name}", env!("CARGO_MANIFEST_DIR"))
+}
+
+#[test]
+fn the_sinusoids_iri_is_the_golden_cars_closed_form() {
+    let r = json(&["road", "analyse", &data("sinusoid_8m.csv"), "--json"]);
+    assert_eq!(r["points"], 10001);
+    assert!((r["spacing_m"].as_f64().unwrap() - 0.1).abs() < 1e-12);
+    // 5 mm at 8 m: the rectified stroke rate of the steady state, through the 3-point average.
+    let expected =
+        1000.0 * (2.0 / PI) * golden_car_stroke_gain(8.0) * 0.005 * moving_average_gain(8.0, 0.1);
+    let sections = r["iri"]["sections"].as_array().unwrap();
+    let settled: Vec<f64> = sections[2..]
+        .iter()
+        .map(|s| s["iri"].as_f64().unwrap())
+        .collect();
+    let mean = settled.iter().sum::<f64>() / settled.len() as f64;
+    assert!(
+        (mean / expected - 1.0).abs() < 2e-3,
+        "{mean} against {expected}"
+    );
+    // The RMS of a sinusoid is its amplitude over √2.
+    let rms = r["rms_height_m"].as_f64().unwrap();
+    assert!((rms / (0.005 / 2f64.sqrt()) - 1.0).abs() < 1e-3, "{rms}");
+}
+
+#[test]
+fn the_synthetic_example_is_fitted_to_its_grade() {
+    let r = json(&["road", "analyse", &data("synthetic_grade_c.csv"), "--json"]);
+    let fit = &r["fit"];
+    assert_eq!(fit["class"], "C");
+    let gd = fit["roughness"].as_f64().unwrap();
+    assert!((gd / 256e-6 - 1.0).abs() < 0.1, "{gd}");
+    assert!((fit["waviness"].as_f64().unwrap() - 2.0).abs() < 0.1);
+    // The scenario's band bounds the fit.
+    let narrow = json(&[
+        "road",
+        "analyse",
+        &data("synthetic_grade_c.csv"),
+        "--band-min",
+        "0.1",
+        "--json",
+    ]);
+    assert!(narrow["fit"]["band"][0].as_f64().unwrap() >= 0.1);
+}
+
+#[test]
+fn a_road_written_out_analyses_as_the_synthetic_road() {
+    let dir = std::env::temp_dir().join(format!("beamride-analyse-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let file = dir.join("road.csv");
+    let out = beamride(&[
+        "road",
+        "--grade",
+        "D",
+        "--length",
+        "0",
+        "--out",
+        file.to_str().unwrap(),
+    ]);
+    assert!(out.status.success());
+    let written = json(&["road", "analyse", file.to_str().unwrap(), "--json"]);
+    let synthetic = json(&["road", "analyse", "--grade", "D", "--length", "0", "--json"]);
+    assert_eq!(written["points"], synthetic["points"]);
+    // The same numbers up to the last bits of the distances as written.
+    for key in [
+        "/rms_height_m",
+        "/iri/overall",
+        "/fit/roughness",
+        "/fit/waviness",
+    ] {
+        let (a, b) = (
+            written.pointer(key).unwrap().as_f64().unwrap(),
+            synthetic.pointer(key).unwrap().as_f64().unwrap(),
+        );
+        assert!((a / b - 1.0).abs() < 1e-9, "{key}: {a} against {b}");
+    }
+    assert_eq!(synthetic["fit"]["class"], "D");
+    std::fs::remove_dir_all(&dir).unwrap();
+}
+
+#[test]
+fn out_writes_the_psd_the_bands_and_the_iri_that_the_json_gives() {
+    let dir = std::env::temp_dir().join(format!("beamride-analyse-out-{}", std::process::id()));
+    let r = json(&[
+        "road",
+        "analyse",
+        &data("joint_and_pothole.csv"),
+        "--out",
+        dir.to_str().unwrap(),
+        "--json",
+    ]);
+    let bands = std::fs::read_to_string(dir.join("road_bands.csv")).unwrap();
+    let rows: Vec<&str> = bands.lines().skip(1).collect();
+    assert_eq!(rows.len(), r["bands"].as_array().unwrap().len());
+    for (row, band) in rows.iter().zip(r["bands"].as_array().unwrap()) {
+        let density: f64 = row.split(',').nth(3).unwrap().parse().unwrap();
+        assert_eq!(density, band["density"].as_f64().unwrap());
+    }
+    let iri = std::fs::read_to_string(dir.join("road_iri.csv")).unwrap();
+    assert_eq!(
+        iri.lines().count() - 1,
+        r["iri"]["sections"].as_array().unwrap().len()
+    );
+    // The PSD's lines integrate to the profile's variance (the window's leakage aside).
+    let psd = std::fs::read_to_string(dir.join("road_psd.csv")).unwrap();
+    let lines: Vec<(f64, f64)> = psd
+        .lines()
+        .skip(1)
+        .map(|l| {
+            let (f, d) = l.split_once(',').unwrap();
+            (f.parse().unwrap(), d.parse().unwrap())
+        })
+        .collect();
+    let variance: f64 = lines.iter().map(|(_, d)| d).sum::<f64>() * lines[0].0;
+    let rms = r["rms_height_m"].as_f64().unwrap();
+    assert!(
+        (variance.sqrt() / rms - 1.0).abs() < 0.05,
+        "{} against {rms}",
+        variance.sqrt()
+    );
+    for (svg, words) in [("road_psd.svg", "Gd(n)"), ("road_iri.svg", "IRI (m/km)")] {
+        let text = std::fs::read_to_string(dir.join(svg)).unwrap();
+        assert!(text.contains("<svg") && text.contains(words), "{svg}");
+    }
+    std::fs::remove_dir_all(&dir).unwrap();
+}
+
+#[test]
+fn a_bad_profile_fails_with_its_file_and_line() {
+    let dir = std::env::temp_dir().join(format!("beamride-analyse-bad-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let file = dir.join("bad.csv");
+    std::fs::write(&file, "distance_m,elevation_mm\n0,1\n1,2\n1,3\n").unwrap();
+    let out = beamride(&["road", "analyse", file.to_str().unwrap()]);
+    assert_eq!(out.status.code(), Some(2));
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(
+        err.contains("bad.csv, line 4") && err.contains("does not increase"),
+        "{err}"
+    );
+    // A synthetic road's length has a range.
+    let out = beamride(&["road", "analyse", "--length", "-5"]);
+    assert_eq!(out.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&out.stderr).contains("--length"));
+    std::fs::remove_dir_all(&dir).unwrap();
+}
