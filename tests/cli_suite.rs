@@ -8,5 +8,5 @@ mod common;
 
 mod cli;
 mod golden;
-mod road_analyse_cli;
+mod road_profiles_cli;
 mod trip;

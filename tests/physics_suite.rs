@@ -12,6 +12,7 @@ mod bending;
 mod channels;
 mod contact_length;
 mod fatigue;
+mod measured_road;
 mod module_layers;
 mod newmark;
 mod nonlinear;

@@ -172,7 +172,7 @@ fn rms_scales_with_the_square_root_of_the_roughness() {
     let model = Model::new(&Scenario::default()).unwrap();
     let solver = SpectralSolver::new(&model.structure).unwrap();
     let functionals = channel_functionals(&model);
-    let base = model.input;
+    let base = &model.input;
     let rms = |g: RoadClass| -> Vec<f64> {
         solver
             .variances(&base.with_grade(g), &functionals, DEFAULT_TOLERANCE)

@@ -194,7 +194,28 @@ pub fn to_fragment(state: &State) -> String {
         parts.push(format!("{VEHICLE}={}", p.name()));
     }
     let both = s.braces.front.stiffness == s.braces.rear.stiffness;
-    for (key, value) in leaves(s) {
+    let mut leaves_of_s = leaves(s);
+    // A name left empty (a brace on the first body) is not serialised at all; where the base
+    // names a body there, the link must say it is empty.
+    let present: std::collections::HashSet<String> =
+        leaves_of_s.iter().map(|(k, _)| k.clone()).collect();
+    // Only in a table the scenario has (an axle the scenario dropped stays dropped).
+    let has_table = |key: &str| {
+        key.rsplit_once('.').is_some_and(|(table, _)| {
+            let table = format!("{table}.");
+            present.iter().any(|k| k.starts_with(&table))
+        })
+    };
+    let mut emptied: Vec<(String, toml::Value)> = defaults
+        .iter()
+        .filter(|(k, v)| {
+            !present.contains(*k) && has_table(k) && v.as_str().is_some_and(|t| !t.is_empty())
+        })
+        .map(|(k, _)| (k.clone(), toml::Value::String(String::new())))
+        .collect();
+    emptied.sort_by(|a, b| a.0.cmp(&b.0));
+    leaves_of_s.extend(emptied);
+    for (key, value) in leaves_of_s {
         if defaults.get(&key) == Some(&value) {
             continue;
         }
@@ -204,8 +225,10 @@ pub fn to_fragment(state: &State) -> String {
         let Some(mut text) = leaf_text(&value) else {
             continue;
         };
-        if value.is_str() && !matches!(value_of(&text), toml::Value::String(_)) {
-            // A text that would read back as a number (a point named `3`): quoted.
+        if value.is_str() && (text.is_empty() || !matches!(value_of(&text), toml::Value::String(_)))
+        {
+            // A text that would read back as a number (a point named `3`), or as no value
+            // at all (a brace on the first body, ``): quoted.
             text = format!("\"{text}\"");
         }
         let name = if both && key == "braces.front.stiffness" {

@@ -8,7 +8,8 @@ use anyhow::Context as _;
 use clap::{Args, ValueEnum};
 
 use crate::physics::{
-    ContactModel, Method, RoadClass, Scenario, SnCurve, Strap, Study, Threshold, VehiclePreset,
+    ContactModel, Method, ProfileSource, RoadClass, Scenario, SnCurve, Strap, Study, Threshold,
+    VehiclePreset,
 };
 
 /// Contact model on the command line.
@@ -95,6 +96,12 @@ pub struct ScenarioArgs {
     /// Road seed (default 1).
     #[arg(long, value_name = "N")]
     seed: Option<u64>,
+    /// Drive on a measured road profile instead of the synthetic road: CSV whose first row
+    /// names a distance and an elevation column with their units, metres or millimetres
+    /// (`distance_m,elevation_mm`). Time runs drive on it (repeated if the run is longer); the
+    /// spectral answers use its Welch PSD. TOML: `[road] profile = "FILE.csv"`.
+    #[arg(long, value_name = "FILE.csv")]
+    profile: Option<PathBuf>,
     /// Length of the trip the peak and crossing statistics are for, s (default 3600: one hour).
     /// TOML: `[trip] duration = …`.
     #[arg(long, value_name = "S", conflicts_with = "trip_distance")]
@@ -323,9 +330,21 @@ pub fn read_scenario(path: Option<&Path>) -> anyhow::Result<Scenario> {
         Some(p) => {
             let text = std::fs::read_to_string(p)
                 .with_context(|| format!("cannot read scenario file {}", p.display()))?;
-            Scenario::parse_toml(&text).with_context(|| format!("in {}", p.display()))
+            let mut s =
+                Scenario::parse_toml(&text).with_context(|| format!("in {}", p.display()))?;
+            // `road.profile` is named relative to the scenario file.
+            if let Some(profile) = &mut s.road.profile {
+                let dir = p.parent().unwrap_or(Path::new(""));
+                profile.load(|name| read_profile(&dir.join(name)))?;
+            }
+            Ok(s)
         }
     }
+}
+
+/// The text of a profile file, or why it cannot be read.
+fn read_profile(path: &Path) -> Result<String, String> {
+    std::fs::read_to_string(path).map_err(|e| format!("cannot read {}: {e}", path.display()))
 }
 
 impl ScenarioArgs {
@@ -340,6 +359,11 @@ impl ScenarioArgs {
         }
         if let Some(g) = self.grade {
             s.road.grade = g;
+        }
+        if let Some(path) = &self.profile {
+            let mut profile = ProfileSource::named(&path.display().to_string());
+            profile.load(|_| read_profile(path))?;
+            s.road.profile = Some(profile);
         }
         if let Some(c) = self.contact {
             s.contact.model = c.into();

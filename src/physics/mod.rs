@@ -4,8 +4,8 @@
 //! those above it in this list (`tests/module_layers.rs` checks it):
 //!
 //! - parameters: `error` (the one error type), `bound` (an allowed range as a value, and a
-//!   field's one name), `road_class` (ISO 8608
-//!   classes), `section` (the beam's cross-section, material and S–N curve), `scenario`
+//!   field's one name), `road_class` (ISO 8608 classes), `measured_profile` (a road profile
+//!   read from CSV), `section` (the beam's cross-section, material and S–N curve), `scenario`
 //!   (every parameter, defaults from the paper's Table 1 with errata, validation), `eigen`
 //!   (generalised and state-space eigenproblems);
 //! - `model`: the structure alone — DOFs and linear forms, beam, vehicle, braces, Rayleigh
@@ -21,6 +21,7 @@ mod bound;
 mod eigen;
 mod error;
 mod input;
+mod measured_profile;
 mod model;
 mod output;
 mod road_class;
@@ -38,10 +39,12 @@ pub use input::iri::{
     IRI_SECTION_LENGTH, IRI_SPEED, Iri, IriSection, golden_car_stroke_gain, iri,
     moving_average_gain, moving_average_points,
 };
-pub use input::measured::{MAX_PROFILE_POINTS, MIN_PROFILE_POINTS, MeasuredProfile};
 pub use input::road::{Harmonic, RoadProfile, RoadSample, RoadSummary};
 pub use input::roughness_fit::{RoughnessFit, fit_roughness};
 pub use input::welch::{BANDS_PER_OCTAVE, BandAverage, Psd, welch};
+pub use measured_profile::{
+    MAX_PROFILE_POINTS, MIN_PROFILE_POINTS, MeasuredProfile, ProfileSource,
+};
 pub use model::beam::{Beam, ShapeFunctions};
 pub use model::contacts::{Contact, ContactLayout, place_name};
 pub use model::dofs::{BodyDofs, BodyId, Dofs, Functional, LinearForm, Weighting};

@@ -47,6 +47,12 @@ pub fn run(a: &AnalyseArgs) -> anyhow::Result<()> {
             let profile = MeasuredProfile::parse(&path.display().to_string(), &text)?;
             analyse_measured(&profile, (s.road.band_min, s.road.band_max))
         }
+        None if s.road.profile.is_some() => {
+            let profile = s.road.profile.as_ref().and_then(|p| p.profile());
+            // A validated scenario's profile has been read.
+            let profile = profile.context("the scenario's road.profile has not been read")?;
+            analyse_measured(profile, (s.road.band_min, s.road.band_max))
+        }
         None => {
             let length = match a.length {
                 None => s.run_road_length(),

@@ -42,15 +42,18 @@ pub fn report_table(s: &Scenario, r: &Report) -> String {
     macro_rules! part {
         ($($t:tt)*) => {{ let _ = write!(out, $($t)*); }};
     }
+    let road = match &s.road.profile {
+        Some(p) => format!("measured profile {}", p.name()),
+        None => format!("grade {}", s.road.grade),
+    };
     line!(
-        "{} RMS, {} m/s, grade {}, {} contact (footprint {:.3} m), braces {:.3e} / {:.3e} N/m, \
+        "{} RMS, {} m/s, {road}, {} contact (footprint {:.3} m), braces {:.3e} / {:.3e} N/m, \
          {}",
         match r.method {
             Method::Spectral => "stationary (spectral)",
             Method::Newmark => "Newmark",
         },
         s.run.speed,
-        s.road.grade,
         s.contact.model,
         r.contact_length,
         s.braces.front.stiffness,

@@ -6,7 +6,6 @@ pub(crate) mod contact;
 pub(crate) mod excitation;
 pub(crate) mod fft;
 pub(crate) mod iri;
-pub(crate) mod measured;
 pub(crate) mod road;
 pub(crate) mod roughness_fit;
 pub(crate) mod welch;

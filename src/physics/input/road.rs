@@ -15,6 +15,7 @@
 
 use std::f64::consts::PI;
 use std::hash::Hasher;
+use std::sync::Arc;
 
 use num_complex::{Complex, Complex64};
 use rand::{Rng, SeedableRng};
@@ -22,14 +23,13 @@ use rand_chacha::ChaCha8Rng;
 use serde::Serialize;
 
 use super::fft::{InverseFft, PortableF64};
+use crate::physics::measured_profile::MeasuredProfile;
 use crate::physics::road_class::{RoadClass, band_integral};
 use crate::physics::scenario::{Obstacle, RoadParams, Scenario};
 
-/// Grid points per wavelength of the band's highest frequency.
-const GRID_POINTS_PER_WAVELENGTH: f64 = 16.0;
-
-/// Largest road grid (2^22 points, 128 MiB of samples).
-const MAX_GRID: usize = 1 << 22;
+use crate::physics::scenario::{
+    MAX_ROAD_GRID as MAX_GRID, ROAD_GRID_POINTS_PER_WAVELENGTH as GRID_POINTS_PER_WAVELENGTH,
+};
 
 /// One harmonic of a realisation (unit roughness, `Gd(n0) = 1 m³`).
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -70,6 +70,8 @@ pub struct RoadProfile {
     unit_mean_square: f64,
     harmonics: Vec<Harmonic>,
     obstacle: Option<Obstacle>,
+    /// The measured profile this road is made of, if it is not synthetic.
+    measured: Option<Arc<MeasuredProfile>>,
 }
 
 impl RoadProfile {
@@ -85,7 +87,13 @@ impl RoadProfile {
     /// The period is `max(min_period, 10/nmin)` so that the lowest band frequency has at least
     /// ten grid harmonics below it… rounded to a power-of-two grid that resolves `nmax` with 16
     /// points per wavelength; very long roads (over 2^22 points) are capped and then repeat.
+    ///
+    /// A road of a measured profile (`road.profile`, read) is that profile instead, whatever
+    /// `min_period`: see [`RoadProfile::of_measured`].
     pub fn generate(params: &RoadParams, min_period: f64) -> Self {
+        if let Some(profile) = params.profile.as_ref().and_then(|p| p.profile()) {
+            return Self::of_measured(params, profile.clone());
+        }
         let (n_min, n_max) = (params.band_min, params.band_max);
         let period = min_period.max(10.0 / n_min);
         let target_dx = 1.0 / (GRID_POINTS_PER_WAVELENGTH * n_max);
@@ -135,21 +143,114 @@ impl RoadProfile {
             unit_mean_square,
             harmonics,
             obstacle: params.obstacle.clone(),
+            measured: None,
         }
+    }
+
+    /// The road of a measured profile, periodic with the profile's period (it repeats after
+    /// its last point): the profile's own harmonics (its DFT) whose cells `k/P ± 1/(2P)` meet
+    /// the band `[nmin, nmax]` of `params`, on a grid of 16 points per wavelength of `nmax`, as
+    /// a synthetic road's are (`docs/model.md` §17). The grade and seed do not apply.
+    pub fn of_measured(params: &RoadParams, profile: Arc<MeasuredProfile>) -> Self {
+        let (n_min, n_max) = (params.band_min, params.band_max);
+        let heights = profile.heights();
+        let n = heights.len();
+        let period = profile.period();
+        let dn = 1.0 / period;
+        let fft = rustfft::FftPlanner::<f64>::new().plan_fft_forward(n);
+        let mut spectrum: Vec<Complex64> =
+            heights.iter().map(|&h| Complex64::new(h, 0.0)).collect();
+        fft.process(&mut spectrum);
+        // The centred ramp, to take out the slope the band's harmonics do not explain.
+        let mid = 0.5 * (n as f64 - 1.0);
+        let mut ramp: Vec<Complex64> = (0..n)
+            .map(|j| Complex64::new((j as f64 - mid) * profile.spacing(), 0.0))
+            .collect();
+        fft.process(&mut ramp);
+        let in_band = |k: usize| {
+            let k = k.min(n - k);
+            let f = k as f64 * dn;
+            k > 0 && 2 * k < n && f + 0.5 * dn > n_min && f - 0.5 * dn < n_max
+        };
+        // Least squares of h = a + b·x + (the band's harmonics), for b: by Frisch–Waugh–Lovell
+        // and Parseval, the ramp against the heights outside the band. A road that is its
+        // band's harmonics (a synthetic road written out) keeps them exactly; a measured grade
+        // comes out whole.
+        let (mut cross, mut power) = (0.0, 0.0);
+        for k in (0..n).filter(|&k| !in_band(k)) {
+            cross += (ramp[k] * spectrum[k].conj()).re;
+            power += ramp[k].norm_sqr();
+        }
+        let slope = if power > 0.0 { cross / power } else { 0.0 };
+        // h = Σ a·cos(2πks/P + φ) with a = 2|X_k|/N, φ = arg X_k; below Nyquist only.
+        let harmonics: Vec<Harmonic> = (1..n.div_ceil(2))
+            .filter(|&k| in_band(k))
+            .map(|k| {
+                let x = spectrum[k] - slope * ramp[k];
+                Harmonic {
+                    frequency: k as f64 * dn,
+                    amplitude: 2.0 * x.norm() / n as f64,
+                    phase: x.arg(),
+                }
+            })
+            .collect();
+        let target_dx = 1.0 / (GRID_POINTS_PER_WAVELENGTH * n_max);
+        let highest = harmonics
+            .last()
+            .map_or(1, |h| (h.frequency / dn).round() as usize);
+        // Validation keeps the grid within MAX_GRID; the grid must hold the highest harmonic.
+        let points = ((period / target_dx).ceil() as usize)
+            .max(2 * highest + 2)
+            .next_power_of_two()
+            .clamp(1024, MAX_GRID);
+        let samples = synthesise(&harmonics, points, dn);
+        let unit_mean_square =
+            samples.iter().map(|v| v[1] * v[1]).sum::<f64>() / samples.len() as f64;
+        Self {
+            grade: params.grade,
+            scale: 1.0,
+            band: (n_min, n_max),
+            seed: params.seed,
+            period,
+            dx: period / points as f64,
+            samples,
+            samples_digest: std::sync::OnceLock::new(),
+            unit_mean_square,
+            harmonics,
+            obstacle: params.obstacle.clone(),
+            measured: Some(profile),
+        }
+    }
+
+    /// The measured profile this road is made of, if it is not synthetic.
+    pub fn measured(&self) -> Option<&MeasuredProfile> {
+        self.measured.as_deref()
     }
 
     /// Whether this realisation already is the one `params` asks for (up to grade and obstacle,
     /// which are cheap to change), with a period of at least `min_period`.
     pub fn matches(&self, params: &RoadParams, min_period: f64) -> bool {
-        self.band == (params.band_min, params.band_max)
-            && self.seed == params.seed
-            && self.period >= min_period
+        let wanted = params.profile.as_ref().and_then(|p| p.profile());
+        match (&self.measured, wanted) {
+            (Some(a), Some(b)) => {
+                Arc::ptr_eq(a, b) && self.band == (params.band_min, params.band_max)
+            }
+            (None, None) => {
+                self.band == (params.band_min, params.band_max)
+                    && self.seed == params.seed
+                    && self.period >= min_period
+            }
+            _ => false,
+        }
     }
 
-    /// Changes the grade (a pure rescaling of the same realisation) and the obstacle.
+    /// Changes the grade (a pure rescaling of the same realisation; a measured profile keeps
+    /// its own heights) and the obstacle.
     pub fn set_grade_and_obstacle(&mut self, grade: RoadClass, obstacle: Option<Obstacle>) {
         self.grade = grade;
-        self.scale = grade.roughness().sqrt();
+        if self.measured.is_none() {
+            self.scale = grade.roughness().sqrt();
+        }
         self.obstacle = obstacle;
     }
 
@@ -204,8 +305,18 @@ impl RoadProfile {
             grid_points: self.samples.len(),
             grid_spacing_m: self.dx,
             rms_height_m: self.scale * self.unit_mean_square.sqrt(),
-            band_rms_m: self.grade.band_variance(self.band.0, self.band.1).sqrt(),
+            band_rms_m: match &self.measured {
+                // A measured road's band holds exactly its harmonics' variance.
+                Some(_) => self
+                    .harmonics
+                    .iter()
+                    .map(|h| 0.5 * h.amplitude * h.amplitude)
+                    .sum::<f64>()
+                    .sqrt(),
+                None => self.grade.band_variance(self.band.0, self.band.1).sqrt(),
+            },
             digest: self.digest(),
+            profile: self.measured.as_ref().map(|p| p.source().to_owned()),
         }
     }
 
@@ -338,6 +449,9 @@ pub struct RoadSummary {
     pub band_rms_m: f64,
     /// [`RoadProfile::digest`].
     pub digest: String,
+    /// The measured profile the road is made of (its file), if it is not synthetic.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub profile: Option<String>,
 }
 
 /// A grid cell and the cubic Hermite basis `[h00, dx·h10, h01, dx·h11]` at a point in it.

@@ -8,7 +8,9 @@ use super::channels::{Channel, Location, ObservationPoint, Quantity};
 use super::model::Model;
 use super::rainflow::Rainflow;
 use super::trip::{TripReport, trip_report};
-use super::warnings::{Warning, load_warnings, no_trip_statistics, run_warnings, slowest_decay};
+use super::warnings::{
+    Warning, load_warnings, measured_road_note, no_trip_statistics, run_warnings, slowest_decay,
+};
 use crate::physics::error::ScenarioError;
 use crate::physics::input::road::RoadProfile;
 use crate::physics::model::dofs::Functional;
@@ -217,6 +219,7 @@ impl Report {
         let rms: Vec<f64> = self.channels.iter().map(|c| c.rms).collect();
         self.trip = spectral.map(|m| trip_report(scenario, channels, &m.moments, m.relative_error));
         self.warnings = load_warnings(channels, &rms, &statics, self.trip.as_ref());
+        self.warnings.extend(measured_road_note(scenario));
     }
 
     /// Spectral: the largest estimated relative error of a variance of the paper's quantities

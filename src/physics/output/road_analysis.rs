@@ -5,10 +5,10 @@
 use serde::Serialize;
 
 use crate::physics::input::iri::{Iri, iri};
-use crate::physics::input::measured::MeasuredProfile;
 use crate::physics::input::road::RoadProfile;
 use crate::physics::input::roughness_fit::{RoughnessFit, fit_roughness};
 use crate::physics::input::welch::{BandAverage, Psd, welch};
+use crate::physics::measured_profile::MeasuredProfile;
 
 /// The analysis of one road.
 #[derive(Clone, Debug, PartialEq, Serialize)]

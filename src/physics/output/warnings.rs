@@ -35,6 +35,10 @@ pub enum WarningKind {
     UnsettledWarmUp,
     /// The spectral solver, and so the trip statistics, failed.
     NoTripStatistics,
+    /// The road is a measured profile: which PSD the spectral answers use.
+    MeasuredRoad,
+    /// A time run is longer than its measured profile, which repeats.
+    ProfileRepeats,
 }
 
 /// One warning: what, about which channel, in words.
@@ -289,6 +293,24 @@ fn in_the_trip(expected: f64, trip: &TripReport) -> String {
     format!(", about {} in the {length} trip", three_digits(expected))
 }
 
+/// Which PSD the spectral answers use when the road is a measured profile (none for a
+/// synthetic road).
+pub fn measured_road_note(scenario: &Scenario) -> Option<Warning> {
+    let profile = scenario.road.profile.as_ref()?;
+    Some(Warning {
+        kind: WarningKind::MeasuredRoad,
+        channel: None,
+        message: format!(
+            "the road is the measured profile {:?}: the spectral answers use its Welch PSD \
+             (Hann window, 50 % overlap) averaged in third-octave bands, not ISO 8608's line; \
+             time runs drive on the profile itself, band-limited to {}..{} cycles/m",
+            profile.name(),
+            scenario.road.band_min,
+            scenario.road.band_max
+        ),
+    })
+}
+
 /// Warnings on a Newmark run of `scenario` on a road of period `road_period` m, with
 /// `slowest_decay` the smallest decay rate `|Re λ|` of the complex modes (1/s), when known.
 pub fn run_warnings(
@@ -299,6 +321,22 @@ pub fn run_warnings(
     let mut out = Vec::new();
     let run = &scenario.run;
     let covered = run.speed * run.duration;
+    if let Some(profile) = &scenario.road.profile {
+        let driven = run.speed * (run.warm_up + run.duration);
+        if driven > road_period * (1.0 + 1e-9) {
+            out.push(Warning {
+                kind: WarningKind::ProfileRepeats,
+                channel: None,
+                message: format!(
+                    "the run drives {driven:.0} m (warm-up and record) on the measured profile \
+                     {:?}, which is {road_period:.0} m long: it repeats {:.1} times, joined end to \
+                     start",
+                    profile.name(),
+                    driven / road_period
+                ),
+            });
+        }
+    }
     if covered < road_period * (1.0 - 1e-9) {
         out.push(Warning {
             kind: WarningKind::ShortRecord,

@@ -19,6 +19,7 @@ pub use vehicle::{Axle, AxleGroup, Hitch, Trailer, VehicleParams};
 
 use super::bound::{Bound, FieldPath};
 use super::error::{ScenarioError, plain_words};
+use super::measured_profile::ProfileSource;
 use super::road_class::RoadClass;
 use super::section::{SectionParams, SnCurve};
 use vehicle::{PAPER_FRONT_RATIO, PAPER_REAR_RATIO, PAPER_WHEELBASE};
@@ -155,6 +156,14 @@ impl Default for Obstacle {
     }
 }
 
+/// Road grid points per wavelength of the band's highest frequency (synthetic and measured
+/// roads alike).
+pub const ROAD_GRID_POINTS_PER_WAVELENGTH: f64 = 16.0;
+
+/// Largest road grid (2^22 points, 128 MiB of samples): a longer synthetic road repeats, a
+/// longer measured profile is refused.
+pub const MAX_ROAD_GRID: usize = 1 << 22;
+
 /// The road: ISO 8608 roughness on a band of spatial frequencies, one seeded realisation.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(default, deny_unknown_fields)]
@@ -169,6 +178,12 @@ pub struct RoadParams {
     pub seed: u64,
     /// Optional bump or pothole.
     pub obstacle: Option<Obstacle>,
+    /// A measured profile to drive on instead of the synthetic road: a CSV file of distance
+    /// and elevation (`docs/model.md` §17), named relative to the scenario file. The grade and
+    /// seed then do not apply; the band still limits the profile, and the spectral solver uses
+    /// the profile's PSD.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub profile: Option<ProfileSource>,
 }
 
 impl Default for RoadParams {
@@ -179,6 +194,7 @@ impl Default for RoadParams {
             band_max: 2.83,
             seed: 1,
             obstacle: None,
+            profile: None,
         }
     }
 }

@@ -8,11 +8,13 @@
 
 use super::{
     Axle, AxleGroup, BeamParams, Brace, BraceParams, ContactParams, Hitch, MAX_AXLES, MAX_BODIES,
-    MAX_ELEMENTS, MAX_POINTS, MAX_STRAPS, MAX_THRESHOLDS, MAX_TRIP_DURATION, MIN_STEPS_PER_PERIOD,
-    Obstacle, RoadParams, RunParams, Scenario, Strap, Trailer, TripParams, TyreData, VehicleParams,
+    MAX_ELEMENTS, MAX_POINTS, MAX_ROAD_GRID, MAX_STRAPS, MAX_THRESHOLDS, MAX_TRIP_DURATION,
+    MIN_STEPS_PER_PERIOD, Obstacle, ROAD_GRID_POINTS_PER_WAVELENGTH, RoadParams, RunParams,
+    Scenario, Strap, Trailer, TripParams, TyreData, VehicleParams,
 };
 use crate::physics::bound::{Bound, FieldPath};
 use crate::physics::error::ScenarioError;
+use crate::physics::measured_profile::ProfileSource;
 
 /// The time steps a run may take in all.
 const RUN_STEPS: Bound =
@@ -496,6 +498,49 @@ impl RoadParams {
         }
         if let Some(o) = &self.obstacle {
             o.validate(&at.key("obstacle"))?;
+        }
+        if let Some(source) = &self.profile {
+            self.validate_profile(&at.key("profile"), source)?;
+        }
+        Ok(())
+    }
+
+    /// A measured profile has been read and has harmonics in the band that a road grid holds.
+    fn validate_profile(
+        &self,
+        at: &FieldPath,
+        source: &ProfileSource,
+    ) -> Result<(), ScenarioError> {
+        let inconsistent = |message: String| ScenarioError::Inconsistent {
+            field: at.to_string(),
+            message,
+        };
+        let Some(profile) = source.profile() else {
+            return Err(inconsistent(format!(
+                "the profile {:?} has not been read: give the file to the command line \
+                 (--profile or a scenario file beside it) or open it in the app",
+                source.name()
+            )));
+        };
+        let period = profile.period();
+        if period * self.band_max < 1.0 {
+            return Err(inconsistent(format!(
+                "{:?} is {period:.2} m long: its longest wave, {period:.2} m, is shorter than \
+                 the band's shortest, 1/band_max = {:.2} m, so none of it lies in the band",
+                source.name(),
+                1.0 / self.band_max
+            )));
+        }
+        let grid = period * ROAD_GRID_POINTS_PER_WAVELENGTH * self.band_max;
+        if grid > MAX_ROAD_GRID as f64 {
+            return Err(inconsistent(format!(
+                "{:?} is {period:.0} m long: at {} points per wavelength of band_max it needs \
+                 {grid:.0} road grid points, more than {MAX_ROAD_GRID}; use a shorter profile \
+                 or a lower band_max (at most {:.3} cycles/m)",
+                source.name(),
+                ROAD_GRID_POINTS_PER_WAVELENGTH,
+                MAX_ROAD_GRID as f64 / (ROAD_GRID_POINTS_PER_WAVELENGTH * period)
+            )));
         }
         Ok(())
     }

@@ -475,7 +475,7 @@ impl SpectralSolver {
             self.wheel_inputs(input, f, &mut u);
             self.modal_response(&u, f, &mut q);
             let w = 2.0 * PI * f;
-            let power = input.roughness * h.amplitude * h.amplitude / 2.0;
+            let power = input.spectrum.harmonic_power() * h.amplitude * h.amplitude / 2.0;
             for (y, p) in y2.iter_mut().zip(&projections.distinct) {
                 *y = Self::evaluate(p, &q, &u, w).norm_sqr() * power;
             }

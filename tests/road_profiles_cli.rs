@@ -1,5 +1,6 @@
-//! `beamride road analyse`: the example profiles of `tests/data` and synthetic roads through
-//! the command line, against closed forms and the roads' own parameters.
+//! Road profiles through the command line: `beamride road analyse` of the example profiles of
+//! `tests/data` and of synthetic roads, against closed forms and the roads' own parameters;
+//! and driving on a profile (`--profile`, `[road] profile` in a scenario file).
 #![allow(clippy::unwrap_used)]
 
 use std::f64::consts::PI;
@@ -154,5 +155,70 @@ fn a_bad_profile_fails_with_its_file_and_line() {
     let out = beamride(&["road", "analyse", "--length", "-5"]);
     assert_eq!(out.status.code(), Some(2));
     assert!(String::from_utf8_lossy(&out.stderr).contains("--length"));
+    std::fs::remove_dir_all(&dir).unwrap();
+}
+
+#[test]
+fn a_scenario_file_names_its_profile_beside_it_and_the_flag_from_here() {
+    let dir = std::env::temp_dir().join(format!("beamride-profile-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    std::fs::copy(data("synthetic_grade_c.csv"), dir.join("road.csv")).unwrap();
+    let scenario = dir.join("scenario.toml");
+    std::fs::write(&scenario, "[road]\nprofile = \"road.csv\"\n").unwrap();
+    let from_file = json(&["rms", "--scenario", scenario.to_str().unwrap(), "--json"]);
+    let from_flag = json(&["rms", "--profile", &data("synthetic_grade_c.csv"), "--json"]);
+    let synthetic = json(&["rms", "--grade", "C", "--seed", "2", "--json"]);
+    let rms = |r: &serde_json::Value, id: &str| {
+        r["channels"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .find(|c| c["id"] == id)
+            .unwrap()["rms"]
+            .as_f64()
+            .unwrap()
+    };
+    for id in ["p1.disp", "p3.acc", "tyre2.force", "crit.stress"] {
+        assert_eq!(rms(&from_file, id), rms(&from_flag, id), "{id}");
+        // The example is the grade C road of seed 2 at every fourth grid point, in µm: its
+        // Welch PSD, of seven 227 m segments, gives the synthetic road's RMS within the
+        // estimate's scatter of a few per cent.
+        let relative = rms(&from_flag, id) / rms(&synthetic, id) - 1.0;
+        assert!(relative.abs() < 0.05, "{id}: {relative:+.4}");
+    }
+    // The report says which PSD it used, and a time run that the profile repeats.
+    let kinds: Vec<&str> = from_flag["warnings"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|w| w["kind"].as_str().unwrap())
+        .collect();
+    assert!(kinds.contains(&"measured_road"), "{kinds:?}");
+    let timed = json(&[
+        "rms",
+        "--profile",
+        &data("synthetic_grade_c.csv"),
+        "--method",
+        "newmark",
+        "--duration",
+        "150",
+        "--json",
+    ]);
+    let repeats = timed["warnings"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .find(|w| w["kind"] == "profile_repeats")
+        .unwrap();
+    assert!(
+        repeats["message"].as_str().unwrap().contains("1.9 times"),
+        "{repeats}"
+    );
+    // A file that is not there is named.
+    std::fs::write(&scenario, "[road]\nprofile = \"missing.csv\"\n").unwrap();
+    let out = beamride(&["rms", "--scenario", scenario.to_str().unwrap()]);
+    assert_eq!(out.status.code(), Some(2));
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(err.contains("missing.csv"), "{err}");
     std::fs::remove_dir_all(&dir).unwrap();
 }

@@ -1,12 +1,17 @@
 //! A measured road profile: distance and elevation read from CSV, on an even grid, with its
-//! mean and slope removed (`docs/model.md` §17).
+//! mean and slope removed (`docs/model.md` §17); and [`ProfileSource`], the scenario's
+//! `road.profile`: the file's name, and its profile once read.
 //!
 //! The file's first row that is not a `#` comment names the columns with their units: the
 //! distance first, the elevation second, each in metres or millimetres (`distance_m,
 //! elevation_mm`, `x [m], z [mm]`); further columns are ignored, so what `beamride road --out`
 //! writes reads back. Uneven spacing is resampled linearly onto the mean spacing.
 
-use crate::physics::ScenarioError;
+use std::sync::{Arc, OnceLock};
+
+use serde::{Deserialize, Deserializer, Serialize, Serializer};
+
+use crate::physics::error::ScenarioError;
 
 /// Fewest points a profile may have.
 pub const MIN_PROFILE_POINTS: usize = 2;
@@ -19,7 +24,7 @@ pub const MAX_PROFILE_POINTS: usize = 1 << 22;
 const EVEN_SPACING_TOLERANCE: f64 = 1e-3;
 
 /// A road profile on an even grid, mean and slope removed.
-#[derive(Clone, Debug, PartialEq)]
+#[derive(Clone, Debug)]
 pub struct MeasuredProfile {
     source: String,
     spacing: f64,
@@ -27,6 +32,18 @@ pub struct MeasuredProfile {
     file_points: usize,
     resampled: bool,
     removed_slope: f64,
+    /// The smoothed PSD the spectral solver uses, `[low, high, centre, Gd]` of each band
+    /// (cycles/m and m³), once asked (the road input computes it: see
+    /// [`MeasuredProfile::spectrum_with`]).
+    spectrum: OnceLock<Vec<[f64; 4]>>,
+}
+
+impl PartialEq for MeasuredProfile {
+    fn eq(&self, other: &Self) -> bool {
+        self.source == other.source
+            && self.spacing == other.spacing
+            && self.heights == other.heights
+    }
 }
 
 /// A length unit of a profile's column.
@@ -216,6 +233,7 @@ impl MeasuredProfile {
             file_points: n,
             resampled: !even,
             removed_slope,
+            spectrum: OnceLock::new(),
         })
     }
 
@@ -252,6 +270,90 @@ impl MeasuredProfile {
     /// The least-squares slope removed from the elevations, m/m.
     pub fn removed_slope(&self) -> f64 {
         self.removed_slope
+    }
+
+    /// Period of the road the profile makes: it repeats after its last point, one spacing on,
+    /// m.
+    pub fn period(&self) -> f64 {
+        self.spacing * self.heights.len() as f64
+    }
+
+    /// The profile's smoothed PSD, computed by `compute` the first time it is asked: a profile
+    /// is estimated once however many models are built on it.
+    pub(crate) fn spectrum_with(
+        &self,
+        compute: impl FnOnce(&Self) -> Vec<[f64; 4]>,
+    ) -> &[[f64; 4]] {
+        self.spectrum.get_or_init(|| compute(self))
+    }
+}
+
+/// The scenario's `road.profile`: a profile file's name, and the profile once it is read.
+///
+/// A scenario file or link carries the name only (TOML `road.profile = "FILE.csv"`, relative
+/// to the scenario file); the command line reads the file, the app opens it. A scenario whose
+/// profile has not been read does not validate.
+#[derive(Clone, Debug, PartialEq)]
+pub struct ProfileSource {
+    name: String,
+    profile: Option<Arc<MeasuredProfile>>,
+}
+
+impl ProfileSource {
+    /// A profile named but not read.
+    pub fn named(name: &str) -> Self {
+        Self {
+            name: name.to_owned(),
+            profile: None,
+        }
+    }
+
+    /// A profile that has been read, named by its source.
+    pub fn read(profile: MeasuredProfile) -> Self {
+        Self {
+            name: profile.source.clone(),
+            profile: Some(Arc::new(profile)),
+        }
+    }
+
+    /// The file's name as the scenario gives it.
+    pub fn name(&self) -> &str {
+        &self.name
+    }
+
+    /// The profile, once read.
+    pub fn profile(&self) -> Option<&Arc<MeasuredProfile>> {
+        self.profile.as_ref()
+    }
+
+    /// Reads the profile with `read` (the text of the file the name refers to, or a message),
+    /// keeping the name.
+    pub fn load(
+        &mut self,
+        read: impl FnOnce(&str) -> Result<String, String>,
+    ) -> Result<(), ScenarioError> {
+        let text = read(&self.name).map_err(|message| ScenarioError::Profile {
+            file: self.name.clone(),
+            line: None,
+            message,
+        })?;
+        let mut profile = MeasuredProfile::parse(&self.name, &text)?;
+        profile.source = self.name.clone();
+        self.profile = Some(Arc::new(profile));
+        Ok(())
+    }
+}
+
+impl Serialize for ProfileSource {
+    fn serialize<S: Serializer>(&self, serializer: S) -> Result<S::Ok, S::Error> {
+        serializer.serialize_str(&self.name)
+    }
+}
+
+impl<'de> Deserialize<'de> for ProfileSource {
+    fn deserialize<D: Deserializer<'de>>(deserializer: D) -> Result<Self, D::Error> {
+        let name = String::deserialize(deserializer)?;
+        Ok(Self::named(&name))
     }
 }
 
