@@ -12,5 +12,6 @@ mod app_fragment;
 mod app_layout;
 mod app_lessons;
 mod app_readouts;
+mod app_road_file;
 mod app_scene;
 mod app_snapshots;

@@ -1,12 +1,13 @@
-//! The browser services the app uses: the URL fragment, TOML download and the file picker.
+//! The browser services the app uses: the URL fragment, TOML download, the file picker and
+//! files dropped on the page.
 
 use std::cell::RefCell;
 
 use wasm_bindgen::prelude::*;
 
 thread_local! {
-    /// Text of the last file the user picked, waiting for the app to take it.
-    static PICKED: RefCell<Option<String>> = const { RefCell::new(None) };
+    /// Name and text of the files the user picked or dropped, waiting for the app to take them.
+    static PICKED: RefCell<Vec<(String, String)>> = const { RefCell::new(Vec::new()) };
 }
 
 /// The URL fragment without `#`, if any.
@@ -67,8 +68,9 @@ pub fn download(name: &str, text: &str) -> Result<(), String> {
     Ok(())
 }
 
-/// Opens the browser's file picker; the text of the chosen file arrives in [`take_picked`].
-pub fn pick_file() -> Result<(), String> {
+/// Opens the browser's file picker for files of the types `accept` lists (`.toml,text/plain`);
+/// the chosen file arrives in [`take_picked`].
+pub fn pick_file(accept: &str) -> Result<(), String> {
     let fail = |e: JsValue| format!("cannot open a file: {e:?}");
     let document = web_sys::window()
         .and_then(|w| w.document())
@@ -79,7 +81,7 @@ pub fn pick_file() -> Result<(), String> {
         .dyn_into()
         .map_err(|_| "not an input".to_owned())?;
     input.set_type("file");
-    input.set_accept(".toml,text/plain");
+    input.set_accept(accept);
     let target = input.clone();
     let on_change: Closure<dyn FnMut()> = Closure::once(move || {
         let Some(file) = target.files().and_then(|f| f.get(0)) else {
@@ -91,7 +93,7 @@ pub fn pick_file() -> Result<(), String> {
                 Ok(t) => t.as_string().unwrap_or_default(),
                 Err(e) => format!("# could not read the file: {e:?}"),
             };
-            PICKED.with(|p| *p.borrow_mut() = Some(text));
+            PICKED.with(|p| p.borrow_mut().push((file.name(), text)));
         });
     });
     input.set_onchange(Some(on_change.as_ref().unchecked_ref()));
@@ -100,9 +102,30 @@ pub fn pick_file() -> Result<(), String> {
     Ok(())
 }
 
-/// The text of a file picked with [`pick_file`], once.
-pub fn take_picked() -> Option<String> {
-    PICKED.with(|p| p.borrow_mut().take())
+/// Reads a file dropped on the page; its text arrives in [`take_picked`].
+pub fn read_dropped(file: egui::DroppedFileHandle) {
+    wasm_bindgen_futures::spawn_local(async move {
+        let name = file
+            .path()
+            .file_name()
+            .map(|n| n.to_string_lossy().into_owned())
+            .unwrap_or_default();
+        let text = match file.bytes_async().await {
+            Ok(bytes) => String::from_utf8_lossy(&bytes).into_owned(),
+            Err(e) => format!("# could not read the file: {e}"),
+        };
+        PICKED.with(|p| p.borrow_mut().push((name, text)));
+    });
+}
+
+/// The name and text of a file picked with [`pick_file`] or dropped, once, if `wanted` takes
+/// its name.
+pub fn take_picked(wanted: impl Fn(&str) -> bool) -> Option<(String, String)> {
+    PICKED.with(|p| {
+        let mut files = p.borrow_mut();
+        let i = files.iter().position(|(name, _)| wanted(name))?;
+        Some(files.remove(i))
+    })
 }
 
 /// The canvas's backing-store width (device pixels) and its size on the page (CSS pixels):

@@ -39,7 +39,10 @@ pub struct Requests {
 
 /// The control panel.
 #[derive(Debug, Default)]
-pub struct Controls;
+pub struct Controls {
+    /// The measured-profile controls and the road's IRI.
+    road_files: super::road_file::RoadFiles,
+}
 
 /// A new seed from the old one (a fixed mixing step, so "new road" is reproducible).
 pub fn next_seed(seed: u64) -> u64 {
@@ -98,13 +101,20 @@ impl Controls {
             .show(ui, |ui| beam_ui(ui, &mut state.scenario, &typing));
         egui::CollapsingHeader::new("Road realisation and obstacle")
             .default_open(true)
-            .show(ui, |ui| road_ui(ui, &mut state.scenario, live, &typing));
+            .show(ui, |ui| {
+                if let Some(m) = self.road_files.ui(ui, &mut state.scenario, live) {
+                    requests.message = Some(m);
+                }
+                road_ui(ui, &mut state.scenario, live, &typing);
+            });
         egui::CollapsingHeader::new("Trip, stress and fatigue")
             .default_open(false)
             .show(ui, |ui| {
                 super::trip_controls::trip_ui(ui, &mut state.scenario, &typing)
             });
-        requests.message = typing.take();
+        if let Some(m) = typing.take() {
+            requests.message = Some(m);
+        }
         requests
     }
 }
@@ -267,6 +277,10 @@ fn drive_ui(ui: &mut Ui, s: &mut Scenario, typing: &Typing) {
              also pull; the exact (spectral) values stay those of the linear model",
         );
     ui.horizontal(|ui| {
+        // A measured profile has its own roughness: the grade applies to the synthetic road.
+        if s.road.profile.is_some() {
+            ui.disable();
+        }
         let label = ui.label("road grade").on_hover_text(
             "ISO 8608 class: A (very good) to H (very poor); each class has 4× the roughness \
              Gd(n0), so twice the RMS",
@@ -429,6 +443,10 @@ fn beam_ui(ui: &mut Ui, s: &mut Scenario, typing: &Typing) {
 
 fn road_ui(ui: &mut Ui, s: &mut Scenario, live: &Live, typing: &Typing) {
     ui.horizontal(|ui| {
+        // A measured profile has no random phases.
+        if s.road.profile.is_some() {
+            ui.disable();
+        }
         let label = ui
             .label("seed")
             .on_hover_text("Seed of the road's random phases: the same seed, the same road");

@@ -45,6 +45,7 @@ pub mod presentation;
 pub mod psd_plot;
 pub mod quantity;
 pub mod readouts;
+pub mod road_file;
 pub mod scene;
 pub mod sharing;
 pub mod speed_chart;
@@ -148,7 +149,7 @@ impl BeamrideApp {
             state,
             live,
             message,
-            controls: controls::Controls,
+            controls: controls::Controls::default(),
             scene: scene::Scene::default(),
             readouts: readouts::Readouts::default(),
             views: views::plot_views(),

@@ -77,7 +77,7 @@ impl MotionScale {
             .map(rms)
             .fold(0.0, f64::max);
         let road = &scenario.road;
-        let road_rms = rms(road.grade.band_variance(road.band_min, road.band_max));
+        let road_rms = rms(road.height_variance());
         let vertical_rms = result
             .variances
             .iter()

@@ -14,8 +14,10 @@ pub fn scenario_summary(s: &Scenario) -> String {
         )
     };
     format!(
-        "grade {}, {} m/s, {} contact, {braces}",
-        s.road.grade, s.run.speed, s.contact.model
+        "{}, {} m/s, {} contact, {braces}",
+        s.road.label(),
+        s.run.speed,
+        s.contact.model
     )
 }
 

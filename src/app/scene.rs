@@ -264,11 +264,11 @@ fn status_text(live: &Live, playback: &Playback, achieved: Option<f64>) -> Strin
         _ => "paused".to_owned(),
     };
     format!(
-        "t = {:.1} s  ·  rear wheel at {:.1} m  ·  {} m/s  ·  grade {}  ·  {playing}{seen}",
+        "t = {:.1} s  ·  rear wheel at {:.1} m  ·  {} m/s  ·  {}  ·  {playing}{seen}",
         sim.time(),
         sim.rear_position(),
         scenario.run.speed,
-        scenario.road.grade,
+        scenario.road.label(),
     )
 }
 

@@ -176,12 +176,15 @@ impl Sharing {
                 .on_hover_text("Open a scenario TOML file");
             super::widget_rects::note(ui, "load toml", &load);
             if load.clicked()
-                && let Err(e) = super::browser::pick_file()
+                && let Err(e) = super::browser::pick_file(".toml,text/plain")
             {
                 request = Some(SharingRequest::Failed(e));
             }
         });
-        if let Some(text) = super::browser::take_picked() {
+        // Any file but a road profile (CSV) is read as a scenario.
+        if let Some((_, text)) =
+            super::browser::take_picked(|name| !super::road_file::is_profile(name))
+        {
             request = Some(self.read(&text, "scenario loaded"));
         }
         request

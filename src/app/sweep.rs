@@ -198,6 +198,7 @@ impl StudySweep {
             generation: self.generation,
             base: live.scenario().clone(),
             values: self.xs.clone(),
+            profile: super::sweep_worker::ProfilePoints::of(live.scenario()),
         }
     }
 

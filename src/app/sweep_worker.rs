@@ -16,7 +16,9 @@ use serde::{Deserialize, Serialize};
 use web_time::Instant;
 
 use crate::physics::studies::{Shared, Study, study_rms_row};
-use crate::physics::{Location, Method, Quantity, Report, Scenario};
+use crate::physics::{
+    Location, MeasuredProfile, Method, ProfileSource, Quantity, Report, Scenario,
+};
 
 /// The RMS values of one row: every channel of its report, by quantity and location (what a
 /// chart draws, and all a worker sends back).
@@ -57,6 +59,33 @@ pub struct SweepJob {
     pub base: Scenario,
     /// The swept values, in row order.
     pub values: Vec<f64>,
+    /// The measured road profile of `base`, as numbers: a scenario's JSON names its profile
+    /// but does not carry it.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub profile: Option<ProfilePoints>,
+}
+
+/// A measured profile as numbers ([`MeasuredProfile::from_even`] reads them back bit for bit).
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct ProfilePoints {
+    /// Its file.
+    pub source: String,
+    /// Grid spacing, m.
+    pub spacing: f64,
+    /// Heights, line removed, m.
+    pub heights: Vec<f64>,
+}
+
+impl ProfilePoints {
+    /// The profile of a scenario, if it has one that has been read.
+    pub fn of(s: &Scenario) -> Option<Self> {
+        let p = s.road.profile.as_ref()?.profile()?;
+        Some(Self {
+            source: p.source().to_owned(),
+            spacing: p.spacing(),
+            heights: p.heights().to_vec(),
+        })
+    }
 }
 
 /// One computed row of a [`SweepJob`]. What a worker posts back.
@@ -87,7 +116,17 @@ pub struct SweepTask {
 
 impl SweepTask {
     /// The task of `job`, nothing computed yet.
-    pub fn new(job: SweepJob) -> Self {
+    pub fn new(mut job: SweepJob) -> Self {
+        // The profile the JSON left out: the scenario is driven on it again.
+        if let Some(p) = job.profile.take()
+            && let Ok(profile) = MeasuredProfile::from_even(&p.source, p.spacing, p.heights)
+        {
+            let mut source = ProfileSource::read(profile);
+            if let Some(named) = &job.base.road.profile {
+                source = source.renamed(named.name());
+            }
+            job.base.road.profile = Some(source);
+        }
         Self {
             job,
             shared: None,

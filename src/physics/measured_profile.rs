@@ -237,6 +237,33 @@ impl MeasuredProfile {
         })
     }
 
+    /// A profile already on an even grid with its line removed (what [`MeasuredProfile::heights`]
+    /// gives): the same profile, bit for bit, where one is sent to another thread as numbers.
+    pub fn from_even(source: &str, spacing: f64, heights: Vec<f64>) -> Result<Self, ScenarioError> {
+        if heights.len() < MIN_PROFILE_POINTS
+            || !(spacing.is_finite() && spacing > 0.0)
+            || !heights.iter().all(|h| h.is_finite())
+        {
+            return Err(ScenarioError::Profile {
+                file: source.to_owned(),
+                line: None,
+                message: format!(
+                    "an even profile needs at least {MIN_PROFILE_POINTS} finite heights and a \
+                     positive spacing"
+                ),
+            });
+        }
+        Ok(Self {
+            source: source.to_owned(),
+            spacing,
+            file_points: heights.len(),
+            heights,
+            resampled: false,
+            removed_slope: 0.0,
+            spectrum: OnceLock::new(),
+        })
+    }
+
     /// Where the profile came from (a file name).
     pub fn source(&self) -> &str {
         &self.source
@@ -314,6 +341,12 @@ impl ProfileSource {
             name: profile.source.clone(),
             profile: Some(Arc::new(profile)),
         }
+    }
+
+    /// The same profile under the name a scenario gives it.
+    pub fn renamed(mut self, name: &str) -> Self {
+        name.clone_into(&mut self.name);
+        self
     }
 
     /// The file's name as the scenario gives it.

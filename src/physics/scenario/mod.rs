@@ -199,6 +199,32 @@ impl Default for RoadParams {
     }
 }
 
+impl RoadParams {
+    /// The road in a few words: `grade B`, or the measured profile's file name.
+    pub fn label(&self) -> String {
+        match &self.profile {
+            Some(p) => {
+                let name = p.name();
+                let file = name.rsplit(['/', '\\']).next().unwrap_or(name);
+                format!("profile {file}")
+            }
+            None => format!("grade {}", self.grade),
+        }
+    }
+
+    /// Variance of the road height, m²: the grade's band integral, or a measured profile's
+    /// (mean and slope removed, whole profile).
+    pub fn height_variance(&self) -> f64 {
+        match self.profile.as_ref().and_then(|p| p.profile()) {
+            Some(p) => {
+                let h = p.heights();
+                h.iter().map(|x| x * x).sum::<f64>() / h.len().max(1) as f64
+            }
+            None => self.grade.band_variance(self.band_min, self.band_max),
+        }
+    }
+}
+
 /// How the vehicle drives and how long a time run lasts.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(default, deny_unknown_fields)]
