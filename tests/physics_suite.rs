@@ -20,6 +20,7 @@ mod properties;
 mod rayleigh;
 mod road;
 mod road_analysis;
+mod route;
 mod spectral;
 mod statics;
 mod studies;

@@ -222,3 +222,101 @@ fn a_scenario_file_names_its_profile_beside_it_and_the_flag_from_here() {
     assert!(err.contains("missing.csv"), "{err}");
     std::fs::remove_dir_all(&dir).unwrap();
 }
+
+#[test]
+fn a_route_from_flags_or_a_file_sums_its_legs() {
+    let flags = json(&[
+        "trip",
+        "--leg",
+        "name=city,grade=C,speed=10,distance=40e3",
+        "--leg",
+        "name=site,grade=E,speed=5,duration=1800",
+        "--sn-curve",
+        "3,71e6,2e6",
+        "--json",
+    ]);
+    let route = &flags["route"];
+    assert_eq!(route["legs"].as_array().unwrap().len(), 2);
+    assert!((route["distance"].as_f64().unwrap() - (40e3 + 5.0 * 1800.0)).abs() < 1e-6);
+    // Each leg alone is `beamride trip` of that road, speed and length.
+    let city = json(&[
+        "trip",
+        "--grade",
+        "C",
+        "--speed",
+        "10",
+        "--trip-distance",
+        "40e3",
+        "--sn-curve",
+        "3,71e6,2e6",
+        "--json",
+    ]);
+    let site = json(&[
+        "trip",
+        "--grade",
+        "E",
+        "--speed",
+        "5",
+        "--trip-duration",
+        "1800",
+        "--sn-curve",
+        "3,71e6,2e6",
+        "--json",
+    ]);
+    let damage = |r: &serde_json::Value| {
+        r["trip"]["channels"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .find(|c| c["id"] == "crit.stress")
+            .unwrap()["damage"]["dirlik_trip"]
+            .as_f64()
+            .unwrap()
+    };
+    let total = route["channels"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .find(|c| c["id"] == "crit.stress")
+        .unwrap()["damage"]["dirlik"]
+        .as_f64()
+        .unwrap();
+    let sum = damage(&city) + damage(&site);
+    assert!((total / sum - 1.0).abs() < 1e-12, "{total} against {sum}");
+
+    // The same route from a file, with the page and its figure.
+    let dir = std::env::temp_dir().join(format!("beamride-route-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let file = dir.join("route.toml");
+    std::fs::write(
+        &file,
+        "[[route]]\nname = \"city\"\ngrade = \"C\"\nspeed = 10.0\ndistance = 40e3\n\n\
+         [[route]]\nname = \"site\"\ngrade = \"E\"\nspeed = 5.0\nduration = 1800.0\n",
+    )
+    .unwrap();
+    let out = dir.join("out");
+    let from_file = json(&[
+        "trip",
+        "--route",
+        file.to_str().unwrap(),
+        "--sn-curve",
+        "3,71e6,2e6",
+        "--out",
+        out.to_str().unwrap(),
+        "--json",
+    ]);
+    assert_eq!(from_file["route"], flags["route"]);
+    let page = std::fs::read_to_string(out.join("route.md")).unwrap();
+    assert!(page.contains("| city | grade C | 10 |") && page.contains("share of damage"));
+    let svg = std::fs::read_to_string(out.join("route.svg")).unwrap();
+    assert!(svg.contains("<svg") && svg.contains("site"));
+    // A leg of no length, and a file without legs, are named.
+    let bad = beamride(&["trip", "--leg", "grade=C,speed=10,distance=0"]);
+    assert_eq!(bad.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&bad.stderr).contains("route.0.distance"));
+    std::fs::write(&file, "[road]\ngrade = \"C\"\n").unwrap();
+    let none = beamride(&["trip", "--route", file.to_str().unwrap()]);
+    assert_eq!(none.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&none.stderr).contains("no [[route]] legs"));
+    std::fs::remove_dir_all(&dir).unwrap();
+}

@@ -333,9 +333,14 @@ pub fn read_scenario(path: Option<&Path>) -> anyhow::Result<Scenario> {
             let mut s =
                 Scenario::parse_toml(&text).with_context(|| format!("in {}", p.display()))?;
             // `road.profile` is named relative to the scenario file.
+            let dir = p.parent().unwrap_or(Path::new(""));
             if let Some(profile) = &mut s.road.profile {
-                let dir = p.parent().unwrap_or(Path::new(""));
                 profile.load(|name| read_profile(&dir.join(name)))?;
+            }
+            for leg in &mut s.route {
+                if let Some(profile) = &mut leg.profile {
+                    profile.load(|name| read_profile(&dir.join(name)))?;
+                }
             }
             Ok(s)
         }

@@ -64,6 +64,10 @@ pub use output::report::{
 pub use output::road_analysis::{
     RoadAnalysis, analyse_heights, analyse_measured, analyse_synthetic,
 };
+pub use output::route::{
+    RouteChannel, RouteCrossings, RouteDamage, RouteLeg, RouteReport, combine as combine_route,
+    route_peak, route_report,
+};
 pub use output::studies::{self, Shared, Spacing, Study, StudyRow, Sweep, study_rms_row};
 pub use output::trip::{
     Crossing, EULER_GAMMA, HOUR, TripChannel, TripReport, alpha1, davenport_peak_factor,
@@ -77,9 +81,10 @@ pub use output::warnings::{
 pub use road_class::{REFERENCE_FREQUENCY, RoadClass};
 pub use scenario::{
     Axle, AxleGroup, BeamParams, Brace, BraceParams, ContactModel, ContactParams,
-    DEFAULT_TRIP_DURATION, GRAVITY, Hitch, MAX_AXLES, MAX_BODIES, MAX_ELEMENTS, MAX_POINTS,
-    MAX_STRAPS, MAX_THRESHOLDS, MAX_TRIP_DURATION, Obstacle, PointParams, RoadParams, RunParams,
-    Scenario, Strap, Threshold, Trailer, TripParams, TyreData, VehicleParams, VehiclePreset,
+    DEFAULT_TRIP_DURATION, GRAVITY, Hitch, Leg, MAX_AXLES, MAX_BODIES, MAX_ELEMENTS, MAX_LEGS,
+    MAX_POINTS, MAX_STRAPS, MAX_THRESHOLDS, MAX_TRIP_DURATION, Obstacle, PointParams, RoadParams,
+    RunParams, Scenario, Strap, Threshold, Trailer, TripParams, TyreData, VehicleParams,
+    VehiclePreset,
 };
 pub use section::{
     CONCRETE_DENSITY, CONCRETE_YOUNGS_MODULUS, MASS_TOLERANCE, STIFFNESS_TOLERANCE, Section,

@@ -3,14 +3,16 @@
 //! chance of passing the user's thresholds, the stress and fatigue damage, and the warnings — on
 //! stdout, or as Markdown with SVG figures in `--out DIR`.
 
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 
 use anyhow::Context as _;
 use clap::Args;
 
 use crate::cli::args::ScenarioArgs;
 use crate::cli::output;
-use crate::physics::{ContactReport, Model, newmark_report, spectral_report};
+use crate::physics::{
+    ContactReport, Leg, Model, Scenario, newmark_report, route_report, spectral_report,
+};
 
 /// `beamride trip`.
 #[derive(Debug, Args)]
@@ -26,11 +28,109 @@ pub struct TripArgs {
     /// Print one JSON object (`scenario`, `trip`, `warnings`) instead of the page.
     #[arg(long)]
     json: bool,
+    /// A route: the `[[route]]` legs of this TOML file (a scenario file's, or a file of legs
+    /// alone), each a road and a speed over a distance or a duration. The answers sum over
+    /// the legs; the page lists each leg's share. Profiles are named relative to the file.
+    #[arg(long, value_name = "FILE.toml")]
+    route: Option<PathBuf>,
+    /// A leg of the route, repeated in order: `grade=C,speed=15,distance=40e3` (also `name`,
+    /// `band_min`, `band_max`, `seed`, `profile`, `duration` in s instead of `distance`).
+    #[arg(long, value_name = "KEY=V,…", value_parser = Leg::parse_pairs)]
+    leg: Vec<Leg>,
+}
+
+/// The legs of a route file, profiles read relative to it.
+fn route_file(path: &Path) -> anyhow::Result<Vec<Leg>> {
+    let text = std::fs::read_to_string(path)
+        .with_context(|| format!("cannot read route file {}", path.display()))?;
+    let table: toml::Table =
+        toml::from_str(&text).with_context(|| format!("in {}", path.display()))?;
+    let Some(route) = table.get("route") else {
+        anyhow::bail!(
+            "{}: no [[route]] legs (each a table with grade, speed, distance, …)",
+            path.display()
+        );
+    };
+    let mut legs: Vec<Leg> = serde_path_to_error::deserialize(route.clone())
+        .map_err(|e| anyhow::anyhow!("{}: route{}: {}", path.display(), leg_path(&e), e.inner()))?;
+    let dir = path.parent().unwrap_or(Path::new(""));
+    for (i, leg) in legs.iter_mut().enumerate() {
+        if let Some(p) = &mut leg.profile {
+            p.load(|name| {
+                std::fs::read_to_string(dir.join(name))
+                    .map_err(|e| format!("cannot read {}: {e}", dir.join(name).display()))
+            })
+            .with_context(|| format!("route.{i}.profile"))?;
+        }
+    }
+    Ok(legs)
+}
+
+/// `.1.speed` of a deserialiser's path into the legs.
+fn leg_path(e: &serde_path_to_error::Error<toml::de::Error>) -> String {
+    let path = e.path().to_string();
+    if path == "." {
+        String::new()
+    } else {
+        format!(".{}", path.replace(['[', ']'], ""))
+    }
+}
+
+/// Runs `beamride trip --route` / `--leg`: the route's answers.
+fn run_route(a: &TripArgs, mut scenario: Scenario) -> anyhow::Result<()> {
+    if let Some(path) = &a.route {
+        scenario.route = route_file(path)?;
+    }
+    if !a.leg.is_empty() {
+        for leg in a.leg.iter().cloned() {
+            scenario.route.push(leg);
+        }
+    }
+    for (i, leg) in scenario.route.iter_mut().enumerate() {
+        if let Some(p) = &mut leg.profile
+            && p.profile().is_none()
+        {
+            let name = p.name().to_owned();
+            p.load(|_| {
+                std::fs::read_to_string(&name).map_err(|e| format!("cannot read {name}: {e}"))
+            })
+            .with_context(|| format!("route.{i}.profile"))?;
+        }
+    }
+    let report = route_report(&scenario)?;
+    let page = output::route::route_page(&report);
+    if let Some(dir) = &a.out {
+        std::fs::create_dir_all(dir).with_context(|| format!("cannot create {}", dir.display()))?;
+        let figure = output::route::write_route_figure(&report, dir)?;
+        let path = dir.join("route.md");
+        std::fs::write(
+            &path,
+            format!(
+                "{page}
+![route.svg](route.svg)
+"
+            ),
+        )
+        .with_context(|| format!("cannot write {}", path.display()))?;
+        eprintln!("wrote {}", path.display());
+        eprintln!("wrote {}", figure.display());
+    }
+    if a.json {
+        return output::print_json(&serde_json::json!({
+            "scenario": scenario,
+            "route": report,
+        }));
+    }
+    output::emit(&page);
+    Ok(())
 }
 
 /// Runs `beamride trip`.
 pub fn run(a: &TripArgs) -> anyhow::Result<()> {
     let scenario = a.scenario.build()?;
+    if a.route.is_some() || !a.leg.is_empty() || !scenario.route.is_empty() {
+        return run_route(a, scenario);
+    }
     let model = Model::new(&scenario)?;
     output::warn_if_obstacle_ignored(&scenario, crate::physics::Method::Spectral);
     let report = spectral_report(&model)?;

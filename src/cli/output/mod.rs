@@ -5,6 +5,7 @@ pub mod csv;
 pub mod figures;
 pub mod progress;
 pub mod road_figures;
+pub mod route;
 pub mod svg;
 pub mod trip;
 pub mod trip_figures;

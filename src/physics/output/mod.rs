@@ -7,6 +7,7 @@ pub(crate) mod model;
 pub(crate) mod rainflow;
 pub(crate) mod report;
 pub(crate) mod road_analysis;
+pub(crate) mod route;
 pub mod studies;
 pub(crate) mod trip;
 pub(crate) mod warnings;

@@ -9,12 +9,14 @@ use serde::{Deserialize, Serialize};
 mod beam;
 mod braces;
 mod presets;
+mod route;
 mod validation;
 mod vehicle;
 
 pub use beam::BeamParams;
 pub use braces::{Brace, BraceParams};
 pub use presets::VehiclePreset;
+pub use route::{Leg, MAX_LEGS};
 pub use vehicle::{Axle, AxleGroup, Hitch, Trailer, VehicleParams};
 
 use super::bound::{Bound, FieldPath};
@@ -317,6 +319,10 @@ pub struct Scenario {
     /// Tie-down straps (none by default: the paper's beam rests on its braces).
     #[serde(skip_serializing_if = "Vec::is_empty")]
     pub straps: Vec<Strap>,
+    /// A route: legs of other roads and speeds (`[[route]]`; none: the one road and speed
+    /// above). `beamride trip` sums its answers over the legs.
+    #[serde(skip_serializing_if = "Vec::is_empty")]
+    pub route: Vec<Leg>,
 }
 
 /// The paper's time step, s.

@@ -8,9 +8,9 @@
 
 use super::{
     Axle, AxleGroup, BeamParams, Brace, BraceParams, ContactParams, Hitch, MAX_AXLES, MAX_BODIES,
-    MAX_ELEMENTS, MAX_POINTS, MAX_ROAD_GRID, MAX_STRAPS, MAX_THRESHOLDS, MAX_TRIP_DURATION,
-    MIN_STEPS_PER_PERIOD, Obstacle, ROAD_GRID_POINTS_PER_WAVELENGTH, RoadParams, RunParams,
-    Scenario, Strap, Trailer, TripParams, TyreData, VehicleParams,
+    MAX_ELEMENTS, MAX_LEGS, MAX_POINTS, MAX_ROAD_GRID, MAX_STRAPS, MAX_THRESHOLDS,
+    MAX_TRIP_DURATION, MIN_STEPS_PER_PERIOD, Obstacle, ROAD_GRID_POINTS_PER_WAVELENGTH, RoadParams,
+    RunParams, Scenario, Strap, Trailer, TripParams, TyreData, VehicleParams,
 };
 use crate::physics::bound::{Bound, FieldPath};
 use crate::physics::error::ScenarioError;
@@ -655,6 +655,8 @@ impl Scenario {
     pub const STRAPS: Bound = Bound::closed(0.0, MAX_STRAPS as f64, "straps");
     /// Number of observation points.
     pub const POINTS: Bound = Bound::closed(0.0, MAX_POINTS as f64, "observation points");
+    /// How many legs a route may have.
+    pub const LEGS: Bound = Bound::closed(0.0, MAX_LEGS as f64, "legs");
 
     /// Checks every field, section by section; the error names the field, its value and the
     /// allowed range. The first of [`Scenario::problems`].
@@ -663,6 +665,41 @@ impl Scenario {
             Some(e) => Err(e),
             None => Ok(()),
         }
+    }
+
+    /// Leg `i` of the route: its distance or duration, and its road and speed as the leg's
+    /// scenario has them, named `route.i.…`.
+    fn validate_leg(&self, i: usize) -> Result<(), ScenarioError> {
+        let at = FieldPath::new("route").index(i);
+        self.route[i].validate(&at)?;
+        let Some(leg) = self.leg_scenario(i) else {
+            return Ok(());
+        };
+        let rename = |field: String| -> String {
+            let rest = field
+                .strip_prefix("road.")
+                .or_else(|| field.strip_prefix("run."))
+                .unwrap_or(&field);
+            format!("{at}.{rest}")
+        };
+        let named = |e: ScenarioError| match e {
+            ScenarioError::OutOfRange {
+                field,
+                value,
+                allowed,
+            } => ScenarioError::OutOfRange {
+                field: rename(field),
+                value,
+                allowed,
+            },
+            ScenarioError::Inconsistent { field, message } => ScenarioError::Inconsistent {
+                field: rename(field),
+                message,
+            },
+            other => other,
+        };
+        leg.road.validate().map_err(named)?;
+        RunParams::SPEED.check(at.key("speed"), leg.run.speed)
     }
 
     /// Every problem of the scenario, section by section: the first of each section (and of
@@ -699,6 +736,11 @@ impl Scenario {
             for (i, p) in self.points.iter().enumerate() {
                 let at = FieldPath::new("points").index(i).key("x");
                 check(self.beam.position_bound().check(at, p.x));
+            }
+        }
+        if check(Self::LEGS.check_count("route", self.route.len())) {
+            for i in 0..self.route.len() {
+                check(self.validate_leg(i));
             }
         }
         if road && check(self.run.validate(self.top_frequency())) {
