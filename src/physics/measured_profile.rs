@@ -320,10 +320,23 @@ impl MeasuredProfile {
 /// A scenario file or link carries the name only (TOML `road.profile = "FILE.csv"`, relative
 /// to the scenario file); the command line reads the file, the app opens it. A scenario whose
 /// profile has not been read does not validate.
-#[derive(Clone, Debug, PartialEq)]
+#[derive(Clone, Debug)]
 pub struct ProfileSource {
     name: String,
     profile: Option<Arc<MeasuredProfile>>,
+}
+
+impl PartialEq for ProfileSource {
+    /// The same name and profile; the same shared profile is equal at once (the app compares
+    /// its scenario every frame, and a profile may hold millions of heights).
+    fn eq(&self, other: &Self) -> bool {
+        self.name == other.name
+            && match (&self.profile, &other.profile) {
+                (Some(a), Some(b)) => Arc::ptr_eq(a, b) || a == b,
+                (None, None) => true,
+                _ => false,
+            }
+    }
 }
 
 impl ProfileSource {

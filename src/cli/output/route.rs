@@ -6,11 +6,23 @@ use std::fmt::Write as _;
 use std::path::Path;
 
 use super::svg::{Figure, Panel, Series, point_color, write_svg};
-use crate::physics::{Quantity, RouteReport, three_digits};
+use crate::physics::{Quantity, RouteChannel, RouteReport, three_digits};
 
 /// The quantity of a channel, from the legs' trip reports.
 fn quantity_of(r: &RouteReport, id: &str) -> Option<Quantity> {
     r.legs[0].trip.by_id(id).map(|c| c.quantity)
+}
+
+/// The stress channel of the largest expected total over the route, if any.
+fn most_stressed(r: &RouteReport) -> Option<&RouteChannel> {
+    r.channels
+        .iter()
+        .filter(|c| quantity_of(r, &c.id) == Some(Quantity::BendingStress))
+        .max_by(|a, b| {
+            a.expected_peak_total
+                .unwrap_or(0.0)
+                .total_cmp(&b.expected_peak_total.unwrap_or(0.0))
+        })
 }
 
 /// The route as Markdown.
@@ -31,15 +43,7 @@ pub fn route_page(r: &RouteReport) -> String {
          leg, the chance of at least one crossing is 1 − Π(1 − Pᵢ), and the largest value has \
          the product of the legs' distributions.\n"
     );
-    let stress = r
-        .channels
-        .iter()
-        .filter(|c| quantity_of(r, &c.id) == Some(Quantity::BendingStress))
-        .max_by(|a, b| {
-            a.expected_peak_total
-                .unwrap_or(0.0)
-                .total_cmp(&b.expected_peak_total.unwrap_or(0.0))
-        });
+    let stress = most_stressed(r);
     line!("## Legs\n");
     let key = stress.map(|c| c.id.clone());
     let head = key
@@ -150,16 +154,7 @@ fn shares_text(shares: &[f64]) -> String {
 /// over the route, and each leg's share of the damage (or of the critical crossings).
 pub fn write_route_figure(r: &RouteReport, dir: &Path) -> anyhow::Result<std::path::PathBuf> {
     let names: Vec<String> = r.legs.iter().map(|l| l.name.clone()).collect();
-    let stress = r
-        .channels
-        .iter()
-        .filter(|c| quantity_of(r, &c.id) == Some(Quantity::BendingStress))
-        .max_by(|a, b| {
-            a.expected_peak_total
-                .unwrap_or(0.0)
-                .total_cmp(&b.expected_peak_total.unwrap_or(0.0))
-        })
-        .or(r.channels.first());
+    let stress = most_stressed(r).or(r.channels.first());
     let mut panels = Vec::new();
     if let Some(c) = stress
         && let Some(q) = quantity_of(r, &c.id)
