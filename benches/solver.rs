@@ -5,8 +5,8 @@
 use std::hint::black_box;
 
 use beamride::physics::{
-    DEFAULT_TOLERANCE, Model, RoadProfile, Scenario, Simulation, SpectralSolver, Weighting,
-    newmark_report_on,
+    DEFAULT_TOLERANCE, Leg, MeasuredProfile, Model, RoadProfile, Scenario, Simulation,
+    SpectralSolver, Weighting, analyse_measured, newmark_report_on, route_report,
 };
 use criterion::{Criterion, Throughput, criterion_group, criterion_main};
 
@@ -165,7 +165,45 @@ fn road(c: &mut Criterion) {
     group.bench_function("generate 2 km (2^17 points)", |b| {
         b.iter(|| black_box(RoadProfile::generate(&s.road, 2000.0).period()))
     });
+    // A 10 km profile at 25 mm (400 001 points), as `beamride road analyse` reads one: parse,
+    // then the Welch PSD, the fit and the IRI.
+    let text: String = std::iter::once("distance_m,elevation_mm\n".to_owned())
+        .chain((0..=400_000).map(|i| {
+            let x = i as f64 * 0.025;
+            let z = 3.0 * (x / 17.0 * std::f64::consts::TAU).sin()
+                + 0.4 * (x / 0.9 * std::f64::consts::TAU + 2.0).sin();
+            format!("{x:.3},{z:.3}\n")
+        }))
+        .collect();
+    group.bench_function(
+        "analyse a 10 km profile at 25 mm (parse, Welch, fit, IRI)",
+        |b| {
+            b.iter(|| {
+                let p = MeasuredProfile::parse("bench.csv", &text).unwrap();
+                black_box(analyse_measured(&p, (0.011, 2.83)).iri.overall)
+            })
+        },
+    );
     group.finish();
+}
+
+/// A route of three legs (city, motorway, site road): the spectral trip report of each leg,
+/// summed.
+fn route(c: &mut Criterion) {
+    let s = Scenario {
+        route: [
+            "grade=C,speed=12,distance=40e3",
+            "grade=A,speed=25,distance=300e3",
+            "grade=E,speed=5,distance=5e3",
+        ]
+        .iter()
+        .map(|l| Leg::parse_pairs(l).unwrap())
+        .collect(),
+        ..Scenario::default()
+    };
+    c.bench_function("route of 3 legs, spectral trip report", |b| {
+        b.iter(|| black_box(route_report(&s).unwrap().duration))
+    });
 }
 
 /// The tractor-semitrailer (two bodies, five axles) with an eight-element beam: the spectral RMS
@@ -202,6 +240,7 @@ criterion_group!(
     newmark_report_path,
     sweep,
     road,
+    route,
     vehicles
 );
 criterion_main!(benches);

@@ -89,16 +89,18 @@ impl MeasuredProfile {
             line,
             message,
         };
+        // Fields are trimmed as they are read, not by the reader: its trim rebuilds every
+        // record, most of the time of a long file.
         let mut reader = csv::ReaderBuilder::new()
             .comment(Some(b'#'))
-            .trim(csv::Trim::All)
             .flexible(true)
             .has_headers(true)
             .from_reader(text.as_bytes());
-        let headers = reader
+        let mut headers = reader
             .headers()
             .map_err(|e| error(None, format!("cannot read the header: {e}")))?
             .clone();
+        headers.trim();
         let header_line = headers.position().map_or(1, |p| p.line());
         let format = "the first row names a distance and an elevation column with their units, \
                       metres or millimetres (e.g. `distance_m,elevation_mm`)";
@@ -119,13 +121,18 @@ impl MeasuredProfile {
         }
         let mut distance = Vec::new();
         let mut elevation = Vec::new();
-        for record in reader.records() {
-            let record = record.map_err(|e| {
+        // One record, read into again and again: no allocation per row.
+        let mut record = csv::StringRecord::new();
+        loop {
+            let more = reader.read_record(&mut record).map_err(|e| {
                 let line = e.position().map(|p| p.line());
                 error(line, format!("cannot read the row: {e}"))
             })?;
+            if !more {
+                break;
+            }
             let line = record.position().map(|p| p.line());
-            if record.iter().all(str::is_empty) {
+            if record.iter().all(|f| f.trim().is_empty()) {
                 continue;
             }
             if record.len() < 2 {
@@ -136,7 +143,7 @@ impl MeasuredProfile {
             }
             let mut values = [0.0; 2];
             for (c, value) in values.iter_mut().enumerate() {
-                let text = &record[c];
+                let text = record[c].trim();
                 let v: f64 = text.parse().map_err(|_| {
                     error(line, format!("{} {text:?} is not a number", &headers[c]))
                 })?;
@@ -160,7 +167,7 @@ impl MeasuredProfile {
                         "{} = {} does not increase (the row before gives {}): expected \
                          distances in increasing order",
                         &headers[0],
-                        &record[0],
+                        record[0].trim(),
                         last / units[0].to_metres()
                     ),
                 ));

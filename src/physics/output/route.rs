@@ -8,10 +8,12 @@ use serde::Serialize;
 
 use super::fatigue::Damage;
 use super::model::Model;
-use super::report::spectral_report;
+use super::report::spectral_report_with;
 use super::trip::{EULER_GAMMA, TripChannel, TripReport};
 use crate::physics::error::ScenarioError;
+use crate::physics::model::Structure;
 use crate::physics::scenario::Scenario;
+use crate::physics::solve::spectral::SpectralSolver;
 
 /// One leg's answers.
 #[derive(Clone, Debug, PartialEq, Serialize)]
@@ -111,22 +113,39 @@ pub fn route_report(scenario: &Scenario) -> Result<RouteReport, ScenarioError> {
             message: "a route needs at least one leg".into(),
         });
     }
-    let mut legs = Vec::with_capacity(scenario.route.len());
-    for (i, leg) in scenario.route.iter().enumerate() {
+    // A leg changes only the road input (road and speed): the structure and its complex modes
+    // are built once for the route.
+    let structure = Structure::new(scenario)?;
+    let solver = SpectralSolver::new(&structure)?;
+    let leg = |i: usize| -> Result<RouteLeg, ScenarioError> {
         let s = scenario
             .leg_scenario(i)
             .ok_or_else(|| ScenarioError::Numerical(format!("route leg {i} is missing")))?;
-        let report = spectral_report(&Model::new(&s)?)?;
+        let model = Model::with_structure(&s, structure.clone())?;
+        let report = spectral_report_with(&model, &solver)?;
         let trip = report.trip.ok_or_else(|| {
             ScenarioError::Numerical(format!("route.{i}: the spectral trip statistics failed"))
         })?;
-        legs.push(RouteLeg {
-            name: leg.label(i),
+        Ok(RouteLeg {
+            name: scenario.route[i].label(i),
             speed: s.run.speed,
             road: s.road.label(),
             trip,
-        });
-    }
+        })
+    };
+    // The legs are independent: natively they run side by side (the same numbers).
+    #[cfg(not(target_arch = "wasm32"))]
+    let legs: Vec<RouteLeg> = {
+        use rayon::prelude::*;
+        (0..scenario.route.len())
+            .into_par_iter()
+            .map(leg)
+            .collect::<Result<_, _>>()?
+    };
+    #[cfg(target_arch = "wasm32")]
+    let legs: Vec<RouteLeg> = (0..scenario.route.len())
+        .map(leg)
+        .collect::<Result<_, _>>()?;
     Ok(combine(legs))
 }
 
