@@ -667,3 +667,37 @@ fn upgrade_two_axle_form(user: &mut toml::Table) -> Result<(), ScenarioError> {
     v.insert("axles".into(), toml::Value::Array(axles));
     Ok(())
 }
+
+impl Scenario {
+    /// The scenario of leg `index` of the route: its road and speed, its trip the leg's
+    /// distance or duration, and no route. `None` past the last leg.
+    pub fn leg_scenario(&self, index: usize) -> Option<Scenario> {
+        let leg = self.route.get(index)?;
+        let mut s = self.clone();
+        s.route.clear();
+        if let Some(g) = leg.grade {
+            s.road.grade = g;
+        }
+        if let Some(n) = leg.band_min {
+            s.road.band_min = n;
+        }
+        if let Some(n) = leg.band_max {
+            s.road.band_max = n;
+        }
+        if let Some(seed) = leg.seed {
+            s.road.seed = seed;
+        }
+        if let Some(p) = &leg.profile {
+            s.road.profile = Some(p.clone());
+        } else if leg.grade.is_some() {
+            // A leg that names a grade drives the synthetic road of that grade.
+            s.road.profile = None;
+        }
+        if let Some(v) = leg.speed {
+            s.run.speed = v;
+        }
+        s.trip.duration = leg.duration;
+        s.trip.distance = leg.distance;
+        Some(s)
+    }
+}

@@ -1,10 +1,10 @@
 //! A route: legs of different roads driven at different speeds, each over a distance or a
 //! duration (`[[route]]` in TOML; `docs/model.md` §18). A leg changes the road and the speed of
-//! the scenario it belongs to; the vehicle, beam and braces stay.
+//! the scenario it belongs to; the vehicle, beam and braces stay
+//! ([`super::Scenario::leg_scenario`]).
 
 use serde::{Deserialize, Serialize};
 
-use super::Scenario;
 use crate::physics::bound::{Bound, FieldPath};
 use crate::physics::error::ScenarioError;
 use crate::physics::measured_profile::ProfileSource;
@@ -105,39 +105,5 @@ impl Leg {
                 message: "a leg needs a distance (m) or a duration (s)".into(),
             }),
         }
-    }
-}
-
-impl Scenario {
-    /// The scenario of leg `index` of the route: its road and speed, its trip the leg's
-    /// distance or duration, and no route. `None` past the last leg.
-    pub fn leg_scenario(&self, index: usize) -> Option<Scenario> {
-        let leg = self.route.get(index)?;
-        let mut s = self.clone();
-        s.route.clear();
-        if let Some(g) = leg.grade {
-            s.road.grade = g;
-        }
-        if let Some(n) = leg.band_min {
-            s.road.band_min = n;
-        }
-        if let Some(n) = leg.band_max {
-            s.road.band_max = n;
-        }
-        if let Some(seed) = leg.seed {
-            s.road.seed = seed;
-        }
-        if let Some(p) = &leg.profile {
-            s.road.profile = Some(p.clone());
-        } else if leg.grade.is_some() {
-            // A leg that names a grade drives the synthetic road of that grade.
-            s.road.profile = None;
-        }
-        if let Some(v) = leg.speed {
-            s.run.speed = v;
-        }
-        s.trip.duration = leg.duration;
-        s.trip.distance = leg.distance;
-        Some(s)
     }
 }
