@@ -99,8 +99,15 @@ impl RoadFiles {
     /// The facts of the live road, recomputed when it is another realisation or profile.
     fn facts_for(&mut self, s: &Scenario, live: &Live) -> RoadFacts {
         let road = live.road();
-        let (band, summary) = (road.band(), road.summary());
-        let key = (band.0, band.1, summary.seed, summary.profile.clone());
+        let band = road.band();
+        // Keyed without `summary()`, which sums a measured road's harmonics: this runs every
+        // frame.
+        let key = (
+            band.0,
+            band.1,
+            road.seed(),
+            road.measured().map(|p| p.source().to_owned()),
+        );
         if self.facts.as_ref().is_none_or(|f| f.key != key) {
             self.facts = Some(match road.measured() {
                 Some(p) => {

@@ -348,7 +348,7 @@ pub fn read_scenario(path: Option<&Path>) -> anyhow::Result<Scenario> {
 }
 
 /// The text of a profile file, or why it cannot be read.
-fn read_profile(path: &Path) -> Result<String, String> {
+pub fn read_profile(path: &Path) -> Result<String, String> {
     std::fs::read_to_string(path).map_err(|e| format!("cannot read {}: {e}", path.display()))
 }
 

@@ -390,9 +390,7 @@ impl ProfileSource {
             line: None,
             message,
         })?;
-        let mut profile = MeasuredProfile::parse(&self.name, &text)?;
-        profile.source = self.name.clone();
-        self.profile = Some(Arc::new(profile));
+        self.profile = Some(Arc::new(MeasuredProfile::parse(&self.name, &text)?));
         Ok(())
     }
 }

@@ -8,7 +8,7 @@ use std::path::{Path, PathBuf};
 use anyhow::Context as _;
 use clap::Args;
 
-use crate::cli::args::ScenarioArgs;
+use crate::cli::args::{ScenarioArgs, read_profile};
 use crate::cli::output;
 use crate::physics::{
     ContactReport, Leg, Model, Scenario, newmark_report, route_report, spectral_report,
@@ -56,11 +56,8 @@ fn route_file(path: &Path) -> anyhow::Result<Vec<Leg>> {
     let dir = path.parent().unwrap_or(Path::new(""));
     for (i, leg) in legs.iter_mut().enumerate() {
         if let Some(p) = &mut leg.profile {
-            p.load(|name| {
-                std::fs::read_to_string(dir.join(name))
-                    .map_err(|e| format!("cannot read {}: {e}", dir.join(name).display()))
-            })
-            .with_context(|| format!("route.{i}.profile"))?;
+            p.load(|name| read_profile(&dir.join(name)))
+                .with_context(|| format!("route.{i}.profile"))?;
         }
     }
     Ok(legs)
@@ -81,20 +78,13 @@ fn run_route(a: &TripArgs, mut scenario: Scenario) -> anyhow::Result<()> {
     if let Some(path) = &a.route {
         scenario.route = route_file(path)?;
     }
-    if !a.leg.is_empty() {
-        for leg in a.leg.iter().cloned() {
-            scenario.route.push(leg);
-        }
-    }
+    scenario.route.extend(a.leg.iter().cloned());
     for (i, leg) in scenario.route.iter_mut().enumerate() {
         if let Some(p) = &mut leg.profile
             && p.profile().is_none()
         {
-            let name = p.name().to_owned();
-            p.load(|_| {
-                std::fs::read_to_string(&name).map_err(|e| format!("cannot read {name}: {e}"))
-            })
-            .with_context(|| format!("route.{i}.profile"))?;
+            p.load(|name| read_profile(Path::new(name)))
+                .with_context(|| format!("route.{i}.profile"))?;
         }
     }
     let report = route_report(&scenario)?;

@@ -100,24 +100,6 @@ impl RoadSpectrum {
             Self::Measured { .. } => 1.0,
         }
     }
-
-    /// Which PSD this is, in words (the report says it).
-    pub fn describe(&self) -> String {
-        match self {
-            Self::Iso8608 { roughness } => {
-                format!("ISO 8608, Gd(n0) = {roughness:.3e} m³, w = 2")
-            }
-            Self::Measured {
-                source,
-                bands,
-                waviness,
-            } => format!(
-                "Welch PSD of {source} (Hann window, 50 % overlap) in {} third-octave bands, \
-                 beyond them w = {waviness:.2}",
-                bands.len()
-            ),
-        }
-    }
 }
 
 /// The stationary road input: speed, roughness, band and footprint.

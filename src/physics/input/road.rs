@@ -259,6 +259,11 @@ impl RoadProfile {
         self.grade
     }
 
+    /// Seed of the phases (a measured road keeps its scenario's, unused).
+    pub fn seed(&self) -> u64 {
+        self.seed
+    }
+
     /// The band `(nmin, nmax)`, cycles/m.
     pub fn band(&self) -> (f64, f64) {
         self.band
