@@ -21,6 +21,7 @@ mod rayleigh;
 mod road;
 mod road_analysis;
 mod route;
+mod route_run;
 mod spectral;
 mod statics;
 mod studies;

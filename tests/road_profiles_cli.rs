@@ -320,3 +320,70 @@ fn a_route_from_flags_or_a_file_sums_its_legs() {
     assert!(String::from_utf8_lossy(&none.stderr).contains("no [[route]] legs"));
     std::fs::remove_dir_all(&dir).unwrap();
 }
+
+#[test]
+fn a_route_is_driven_in_order_on_one_road_in_the_time_domain() {
+    let dir = std::env::temp_dir().join(format!("beamride-route-run-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let csv = dir.join("route.csv");
+    let legs = [
+        "--leg",
+        "name=yard,grade=B,speed=5,distance=400",
+        "--leg",
+        "name=road,grade=C,speed=15,distance=800",
+    ];
+    let mut args = vec!["simulate", "--dt", "0.004", "--out"];
+    args.push(csv.to_str().unwrap());
+    args.extend(legs);
+    let out = beamride(&args);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let text = std::fs::read_to_string(&csv).unwrap();
+    let mut rows = text.lines();
+    let header: Vec<&str> = rows.next().unwrap().split(',').collect();
+    assert_eq!(
+        header[..5],
+        ["t_s", "leg", "position_m", "speed_m_s", "road_front_m"]
+    );
+    let rows: Vec<Vec<&str>> = rows.map(|r| r.split(',').collect()).collect();
+    let number = |r: &[&str], i: usize| r[i].parse::<f64>().unwrap();
+    // The legs in order; the truck moves on at the speed it says; from 5 to 15 m/s.
+    let first_road = rows.iter().position(|r| r[1] == "road").unwrap();
+    assert!(rows[..first_road].iter().all(|r| r[1] == "yard"));
+    assert!(rows[first_road..].iter().all(|r| r[1] == "road"));
+    assert_eq!(number(&rows[0], 3), 5.0);
+    assert_eq!(number(rows.last().unwrap(), 3), 15.0);
+    for pair in rows.windows(2) {
+        let (dt, dx) = (
+            number(&pair[1], 0) - number(&pair[0], 0),
+            number(&pair[1], 2) - number(&pair[0], 2),
+        );
+        let (v0, v1) = (number(&pair[0], 3), number(&pair[1], 3));
+        assert!(dx > 0.0 && v1 >= v0 - 1e-9);
+        assert!(
+            (dx - dt * v0).abs() <= 1e-3 + dt * (v1 - v0),
+            "{dx} in {dt} s at {v0}"
+        );
+    }
+    // It arrives at the route's end, 1.2 km, within a step.
+    let end = number(rows.last().unwrap(), 2);
+    assert!((end - 1200.0).abs() < 15.0 * 0.004 + 1e-3, "{end}");
+
+    // `trip --time-run`: the legs and the zone between them, each leg's RMS beside the exact.
+    let mut args = vec!["trip", "--dt", "0.004", "--time-run", "--json"];
+    args.extend(legs);
+    let r = json(&args);
+    let parts = r["time_run"]["parts"].as_array().unwrap();
+    let names: Vec<&str> = parts.iter().map(|p| p["name"].as_str().unwrap()).collect();
+    assert_eq!(names, ["yard", "yard → road", "road"]);
+    let rows_time = number(rows.last().unwrap(), 0);
+    let time: f64 = parts.iter().map(|p| p["time"].as_f64().unwrap()).sum();
+    assert!(
+        (time - rows_time).abs() < 1e-5,
+        "{time} against {rows_time}"
+    );
+    std::fs::remove_dir_all(&dir).unwrap();
+}

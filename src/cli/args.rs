@@ -8,8 +8,8 @@ use anyhow::Context as _;
 use clap::{Args, ValueEnum};
 
 use crate::physics::{
-    ContactModel, Method, ProfileSource, RoadClass, Scenario, SnCurve, Strap, Study, Threshold,
-    VehiclePreset,
+    ContactModel, Leg, Method, ProfileSource, RoadClass, Scenario, SnCurve, Strap, Study,
+    Threshold, VehiclePreset,
 };
 
 /// Contact model on the command line.
@@ -121,7 +121,8 @@ pub struct ScenarioArgs {
     #[arg(long, value_name = "PA")]
     tensile_strength: Option<f64>,
     /// The S–N curve for fatigue damage as SLOPE,RANGE,CYCLES: `N = CYCLES·(RANGE/S)^SLOPE`,
-    /// RANGE in Pa (e.g. `3,71e6,2e6`, EN 1993-1-9's detail 71). TOML: `[fatigue] slope,     /// reference_range, reference_cycles`.
+    /// RANGE in Pa (e.g. `3,71e6,2e6`, EN 1993-1-9's detail 71). TOML: `[fatigue] slope,
+    /// reference_range, reference_cycles`.
     #[arg(long, value_name = "M,PA,N", value_parser = parse_sn_curve)]
     sn_curve: Option<SnCurve>,
     /// Time runs let the tyres leave the road and the beam lift off its braces (contacts that
@@ -344,6 +345,79 @@ pub fn read_scenario(path: Option<&Path>) -> anyhow::Result<Scenario> {
             }
             Ok(s)
         }
+    }
+}
+
+/// The route flags `trip` and `simulate` share: the legs of a file, and legs one by one.
+#[derive(Debug, Args)]
+pub struct RouteArgs {
+    /// A route: the `[[route]]` legs of this TOML file (a scenario file's, or a file of legs
+    /// alone), each a road and a speed over a distance or a duration. Profiles are named
+    /// relative to the file.
+    #[arg(long, value_name = "FILE.toml")]
+    route: Option<PathBuf>,
+    /// A leg of the route, repeated in order: `grade=C,speed=15,distance=40e3` (also `name`,
+    /// `band_min`, `band_max`, `seed`, `profile`, `duration` in s instead of `distance`).
+    #[arg(long, value_name = "KEY=V,…", value_parser = Leg::parse_pairs)]
+    leg: Vec<Leg>,
+}
+
+impl RouteArgs {
+    /// Whether any route flag was given.
+    pub fn given(&self) -> bool {
+        self.route.is_some() || !self.leg.is_empty()
+    }
+
+    /// Sets `scenario`'s route: the file's legs instead of the scenario's, then the `--leg`s;
+    /// every leg's profile read.
+    pub fn apply(&self, scenario: &mut Scenario) -> anyhow::Result<()> {
+        if let Some(path) = &self.route {
+            scenario.route = route_file(path)?;
+        }
+        scenario.route.extend(self.leg.iter().cloned());
+        for (i, leg) in scenario.route.iter_mut().enumerate() {
+            if let Some(p) = &mut leg.profile
+                && p.profile().is_none()
+            {
+                p.load(|name| read_profile(Path::new(name)))
+                    .with_context(|| format!("route.{i}.profile"))?;
+            }
+        }
+        Ok(())
+    }
+}
+
+/// The legs of a route file, profiles read relative to it.
+fn route_file(path: &Path) -> anyhow::Result<Vec<Leg>> {
+    let text = std::fs::read_to_string(path)
+        .with_context(|| format!("cannot read route file {}", path.display()))?;
+    let table: toml::Table =
+        toml::from_str(&text).with_context(|| format!("in {}", path.display()))?;
+    let Some(route) = table.get("route") else {
+        anyhow::bail!(
+            "{}: no [[route]] legs (each a table with grade, speed, distance, …)",
+            path.display()
+        );
+    };
+    let mut legs: Vec<Leg> = serde_path_to_error::deserialize(route.clone())
+        .map_err(|e| anyhow::anyhow!("{}: route{}: {}", path.display(), leg_path(&e), e.inner()))?;
+    let dir = path.parent().unwrap_or(Path::new(""));
+    for (i, leg) in legs.iter_mut().enumerate() {
+        if let Some(p) = &mut leg.profile {
+            p.load(|name| read_profile(&dir.join(name)))
+                .with_context(|| format!("route.{i}.profile"))?;
+        }
+    }
+    Ok(legs)
+}
+
+/// `.1.speed` of a deserialiser's path into the legs.
+fn leg_path(e: &serde_path_to_error::Error<toml::de::Error>) -> String {
+    let path = e.path().to_string();
+    if path == "." {
+        String::new()
+    } else {
+        format!(".{}", path.replace(['[', ']'], ""))
     }
 }
 

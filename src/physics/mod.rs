@@ -39,8 +39,9 @@ pub use input::iri::{
     IRI_SECTION_LENGTH, IRI_SPEED, Iri, IriSection, golden_car_stroke_gain, iri,
     moving_average_gain, moving_average_points,
 };
-pub use input::road::{Harmonic, RoadProfile, RoadSample, RoadSummary};
+pub use input::road::{Harmonic, Road, RoadProfile, RoadSample, RoadSummary};
 pub use input::roughness_fit::{RoughnessFit, fit_roughness};
+pub use input::route_road::{RouteRoad, TRANSITION_ACCELERATION, Transition};
 pub use input::welch::{BANDS_PER_OCTAVE, BandAverage, Psd, welch};
 pub use measured_profile::{
     MAX_PROFILE_POINTS, MIN_PROFILE_POINTS, MeasuredProfile, ProfileSource,
@@ -68,6 +69,7 @@ pub use output::route::{
     RouteChannel, RouteCrossings, RouteDamage, RouteLeg, RouteReport, combine as combine_route,
     route_peak, route_report,
 };
+pub use output::route_run::{RouteRun, RouteRunPart, route_run};
 pub use output::studies::{self, Shared, Spacing, Study, StudyRow, Sweep, study_rms_row};
 pub use output::trip::{
     Crossing, EULER_GAMMA, HOUR, TripChannel, TripReport, alpha1, davenport_peak_factor,

@@ -3,15 +3,15 @@
 //! chance of passing the user's thresholds, the stress and fatigue damage, and the warnings — on
 //! stdout, or as Markdown with SVG figures in `--out DIR`.
 
-use std::path::{Path, PathBuf};
+use std::path::PathBuf;
 
 use anyhow::Context as _;
 use clap::Args;
 
-use crate::cli::args::{ScenarioArgs, read_profile};
+use crate::cli::args::{RouteArgs, ScenarioArgs};
 use crate::cli::output;
 use crate::physics::{
-    ContactReport, Leg, Model, Scenario, newmark_report, route_report, spectral_report,
+    ContactReport, Model, Scenario, newmark_report, route_report, route_run, spectral_report,
 };
 
 /// `beamride trip`.
@@ -28,67 +28,45 @@ pub struct TripArgs {
     /// Print one JSON object (`scenario`, `trip`, `warnings`) instead of the page.
     #[arg(long)]
     json: bool,
-    /// A route: the `[[route]]` legs of this TOML file (a scenario file's, or a file of legs
-    /// alone), each a road and a speed over a distance or a duration. The answers sum over
-    /// the legs; the page lists each leg's share. Profiles are named relative to the file.
-    #[arg(long, value_name = "FILE.toml")]
-    route: Option<PathBuf>,
-    /// A leg of the route, repeated in order: `grade=C,speed=15,distance=40e3` (also `name`,
-    /// `band_min`, `band_max`, `seed`, `profile`, `duration` in s instead of `distance`).
-    #[arg(long, value_name = "KEY=V,…", value_parser = Leg::parse_pairs)]
-    leg: Vec<Leg>,
-}
-
-/// The legs of a route file, profiles read relative to it.
-fn route_file(path: &Path) -> anyhow::Result<Vec<Leg>> {
-    let text = std::fs::read_to_string(path)
-        .with_context(|| format!("cannot read route file {}", path.display()))?;
-    let table: toml::Table =
-        toml::from_str(&text).with_context(|| format!("in {}", path.display()))?;
-    let Some(route) = table.get("route") else {
-        anyhow::bail!(
-            "{}: no [[route]] legs (each a table with grade, speed, distance, …)",
-            path.display()
-        );
-    };
-    let mut legs: Vec<Leg> = serde_path_to_error::deserialize(route.clone())
-        .map_err(|e| anyhow::anyhow!("{}: route{}: {}", path.display(), leg_path(&e), e.inner()))?;
-    let dir = path.parent().unwrap_or(Path::new(""));
-    for (i, leg) in legs.iter_mut().enumerate() {
-        if let Some(p) = &mut leg.profile {
-            p.load(|name| read_profile(&dir.join(name)))
-                .with_context(|| format!("route.{i}.profile"))?;
-        }
-    }
-    Ok(legs)
-}
-
-/// `.1.speed` of a deserialiser's path into the legs.
-fn leg_path(e: &serde_path_to_error::Error<toml::de::Error>) -> String {
-    let path = e.path().to_string();
-    if path == "." {
-        String::new()
-    } else {
-        format!(".{}", path.replace(['[', ']'], ""))
-    }
+    #[command(flatten)]
+    route: RouteArgs,
+    /// With a route: also drive it in the time domain, the legs in order on one road (the
+    /// roughness and speed change across a zone at each boundary), and give each leg's RMS
+    /// and peak beside the exact values, and the rainflow damage leg by leg and over the route.
+    #[arg(long)]
+    time_run: bool,
 }
 
 /// Runs `beamride trip --route` / `--leg`: the route's answers.
 fn run_route(a: &TripArgs, mut scenario: Scenario) -> anyhow::Result<()> {
-    if let Some(path) = &a.route {
-        scenario.route = route_file(path)?;
-    }
-    scenario.route.extend(a.leg.iter().cloned());
-    for (i, leg) in scenario.route.iter_mut().enumerate() {
-        if let Some(p) = &mut leg.profile
-            && p.profile().is_none()
-        {
-            p.load(|name| read_profile(Path::new(name)))
-                .with_context(|| format!("route.{i}.profile"))?;
-        }
-    }
+    a.route.apply(&mut scenario)?;
     let report = route_report(&scenario)?;
-    let page = output::route::route_page(&report);
+    let mut page = output::route::route_page(&report);
+    let time_run = if a.time_run {
+        if scenario.road.obstacle.is_some() {
+            eprintln!(
+                "note: the route's time run leaves the obstacle out (a route is its legs' roads)"
+            );
+        }
+        // Progress in simulated seconds.
+        let progress = output::progress::Progress::new(
+            (report.duration + scenario.run.warm_up).ceil() as usize,
+            "time run over the route",
+            true,
+        );
+        let mut shown = 0.0;
+        let run = route_run(&scenario, |sim, _| {
+            while shown + 1.0 <= sim.time() {
+                progress.inc();
+                shown += 1.0;
+            }
+        })?;
+        progress.finish();
+        page.push_str(&output::route::time_run_section(&run, &report));
+        Some(run)
+    } else {
+        None
+    };
     if let Some(dir) = &a.out {
         std::fs::create_dir_all(dir).with_context(|| format!("cannot create {}", dir.display()))?;
         let figure = output::route::write_route_figure(&report, dir)?;
@@ -109,6 +87,7 @@ fn run_route(a: &TripArgs, mut scenario: Scenario) -> anyhow::Result<()> {
         return output::print_json(&serde_json::json!({
             "scenario": scenario,
             "route": report,
+            "time_run": time_run,
         }));
     }
     output::emit(&page);
@@ -118,7 +97,7 @@ fn run_route(a: &TripArgs, mut scenario: Scenario) -> anyhow::Result<()> {
 /// Runs `beamride trip`.
 pub fn run(a: &TripArgs) -> anyhow::Result<()> {
     let scenario = a.scenario.build()?;
-    if a.route.is_some() || !a.leg.is_empty() || !scenario.route.is_empty() {
+    if a.route.given() || !scenario.route.is_empty() {
         return run_route(a, scenario);
     }
     let model = Model::new(&scenario)?;

@@ -6,7 +6,7 @@ use std::fmt::Write as _;
 use std::path::Path;
 
 use super::svg::{Figure, Panel, Series, point_color, write_svg};
-use crate::physics::{Quantity, RouteChannel, RouteReport, three_digits};
+use crate::physics::{Quantity, RouteChannel, RouteReport, RouteRun, three_digits};
 
 /// The quantity of a channel, from the legs' trip reports.
 fn quantity_of(r: &RouteReport, id: &str) -> Option<Quantity> {
@@ -235,4 +235,122 @@ pub fn write_route_figure(r: &RouteReport, dir: &Path) -> anyhow::Result<std::pa
         &path,
     )?;
     Ok(path)
+}
+
+/// `trip --route --time-run`: the time run over the route beside the route's exact answers.
+pub fn time_run_section(run: &RouteRun, r: &RouteReport) -> String {
+    let mut out = String::new();
+    macro_rules! line {
+        ($($t:tt)*) => {{ let _ = writeln!(out, $($t)*); }};
+    }
+    line!("\n## Time run over the route\n");
+    line!(
+        "The legs driven in order on one road by Newmark-β (step {:.3} ms, after {:.1} s on \
+         the first leg's road). At each boundary the road cross-fades from one leg's to the \
+         next over the longest wavelength either has, with power-complementary weights, so \
+         the roughness changes without a dip. The truck drives that blend at the lower of the \
+         two speeds, slowing down before it or speeding up after it at a constant \
+         acceleration. \
+         A step counts to the leg or zone the last axle is on. A leg's time run is one \
+         realisation of its road: its RMS differs from the exact one by the realisation's \
+         scatter, and just after a zone by the response it carries out of it. A zone has no \
+         exact value: it is not stationary.\n",
+        1e3 * run.time_step,
+        run.warm_up
+    );
+    if !run.transitions.is_empty() {
+        line!(
+            "| boundary at [km] | road's blend [m] | speed [m/s] | speed change over [m] | \
+             acceleration [m/s²] |"
+        );
+        line!("|---|---|---|---|---|");
+        for t in &run.transitions {
+            line!(
+                "| {:.3} | {:.0} | {} → {} | {:.0} | {:+.2} |",
+                t.at / 1e3,
+                t.length,
+                t.speeds.0,
+                t.speeds.1,
+                t.speed_change.1,
+                t.acceleration()
+            );
+        }
+        line!();
+    }
+    // The headline channels: the most stressed section, and the beam point shaken hardest.
+    let stress = most_stressed(r).map(|c| c.id.clone());
+    let shaken = r
+        .channels
+        .iter()
+        .filter(|c| quantity_of(r, &c.id) == Some(Quantity::Acceleration))
+        .filter(|c| c.id.starts_with('p'))
+        .max_by(|a, b| {
+            let rms = |c: &RouteChannel| r.legs[0].trip.by_id(&c.id).map_or(0.0, |t| t.rms);
+            rms(a).total_cmp(&rms(b))
+        })
+        .map(|c| c.id.clone());
+    let ids: Vec<String> = stress.iter().chain(&shaken).cloned().collect();
+    let mut head = "| leg | time [s] |".to_owned();
+    for id in &ids {
+        let unit = quantity_of(r, id).map_or("", |q| q.display().1);
+        head += &format!(" {id} RMS run / exact [{unit}] | {id} peak [{unit}] |");
+    }
+    let damage = stress
+        .as_deref()
+        .and_then(|id| run.channel(id))
+        .filter(|&k| run.rainflow_damage[k].is_some());
+    if damage.is_some() {
+        head += " rainflow damage | Dirlik damage |";
+    }
+    let lift_offs = !run.contacts.is_empty();
+    if lift_offs {
+        head += " lift-offs |";
+    }
+    line!("{head}");
+    line!("|{}", "---|".repeat(head.matches('|').count() - 1));
+    for part in &run.parts {
+        let exact = |id: &str| part.leg.and_then(|i| r.legs[i].trip.by_id(id));
+        let mut row = format!("| {} | {:.1} |", part.name, part.time);
+        for id in &ids {
+            let (Some(k), Some(q)) = (run.channel(id), quantity_of(r, id)) else {
+                continue;
+            };
+            row += &format!(
+                " {} / {} | {} |",
+                q.format(part.rms[k]),
+                exact(id).map_or("-".to_owned(), |c| q.format(c.rms)),
+                q.format(part.peak[k])
+            );
+        }
+        if let Some(k) = damage {
+            let dirlik = stress
+                .as_deref()
+                .and_then(exact)
+                .and_then(|c| c.damage.as_ref())
+                .map(|d| d.dirlik_per_hour * part.time / 3600.0);
+            row += &format!(
+                " {} | {} |",
+                part.rainflow_damage[k].map_or("-".to_owned(), three_digits),
+                dirlik.map_or("-".to_owned(), three_digits)
+            );
+        }
+        if lift_offs {
+            row += &format!(" {} |", part.lift_offs.iter().sum::<u64>());
+        }
+        line!("{row}");
+    }
+    if let Some(k) = damage {
+        let whole = run.rainflow_damage[k].unwrap_or(0.0);
+        let legs: f64 = run.parts.iter().filter_map(|l| l.rainflow_damage[k]).sum();
+        line!(
+            "\nRainflow damage at {} over the route counted as one record: {}; the parts' own \
+             counts add to {} ({:+.2} %: the cycles that span the parts' boundaries, which a \
+             part's own count leaves as half cycles).",
+            run.channels[k],
+            three_digits(whole),
+            three_digits(legs),
+            100.0 * (whole / legs - 1.0)
+        );
+    }
+    out
 }

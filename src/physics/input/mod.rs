@@ -8,4 +8,5 @@ pub(crate) mod fft;
 pub(crate) mod iri;
 pub(crate) mod road;
 pub(crate) mod roughness_fit;
+pub(crate) mod route_road;
 pub(crate) mod welch;

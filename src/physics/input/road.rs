@@ -51,6 +51,21 @@ pub struct RoadSample {
     pub slope: f64,
 }
 
+/// A road the tyres drive on: the height and slope under a tyre at road coordinate `s` (m),
+/// for a footprint of `contact_length` m (0: point contact). One realisation
+/// ([`RoadProfile`]), or a route's legs joined into one road ([`super::route_road::RouteRoad`]).
+pub trait Road {
+    /// The road under a tyre at `s`, m and m/m.
+    fn under_tyre(&self, s: f64, contact_length: f64) -> RoadSample;
+}
+
+impl Road for RoadProfile {
+    #[inline(always)]
+    fn under_tyre(&self, s: f64, contact_length: f64) -> RoadSample {
+        RoadProfile::under_tyre(self, s, contact_length)
+    }
+}
+
 /// One realisation of the road, periodic in `s` with period [`RoadProfile::period`].
 #[derive(Clone, Debug)]
 pub struct RoadProfile {

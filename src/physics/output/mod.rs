@@ -8,6 +8,7 @@ pub(crate) mod rainflow;
 pub(crate) mod report;
 pub(crate) mod road_analysis;
 pub(crate) mod route;
+pub(crate) mod route_run;
 pub mod studies;
 pub(crate) mod trip;
 pub(crate) mod warnings;

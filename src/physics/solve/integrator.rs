@@ -10,7 +10,7 @@ use nalgebra::{DMatrix, DVector};
 
 use crate::physics::error::ScenarioError;
 use crate::physics::input::excitation::RoadInput;
-use crate::physics::input::road::{RoadProfile, RoadSample};
+use crate::physics::input::road::{Road, RoadSample};
 use crate::physics::model::Structure;
 use crate::physics::model::beam::ShapeFunctions;
 use crate::physics::model::contacts::{Contact, ContactLayout};
@@ -136,12 +136,12 @@ fn road_terms(road_now: &[RoadSample], speed: f64) -> [(f64, f64); MAX_AXLES] {
 /// One step, as an operation `pulp` runs with the processor's SIMD enabled: the step's loops
 /// and its dense product compiled again for that level (wider vectors, `floor` in one
 /// instruction), with the same operations in the same order, so the same bits.
-struct Step<'a> {
+struct Step<'a, R: Road + ?Sized> {
     sim: &'a mut Simulation,
-    road: &'a RoadProfile,
+    road: &'a R,
 }
 
-impl pulp::WithSimd for Step<'_> {
+impl<R: Road + ?Sized> pulp::WithSimd for Step<'_, R> {
     type Output = ();
 
     #[inline(always)]
@@ -327,7 +327,7 @@ impl Simulation {
         structure: &Structure,
         input: &RoadInput,
         dt: f64,
-        road: &RoadProfile,
+        road: &(impl Road + ?Sized),
         rear_position: f64,
     ) -> Result<Self, ScenarioError> {
         let stepper = Newmark::new(structure, dt)?;
@@ -386,7 +386,11 @@ impl Simulation {
     /// (`K·u = p`, `K·v = ṗ` with `ṗ = Kt·v·r̄'`) and the acceleration that balances it
     /// (`M·a = p − C·v − K·u`). Starting from rest instead would kick every mode, including
     /// high ones that average acceleration never damps.
-    fn start(&mut self, structure: &Structure, road: &RoadProfile) -> Result<(), ScenarioError> {
+    fn start(
+        &mut self,
+        structure: &Structure,
+        road: &(impl Road + ?Sized),
+    ) -> Result<(), ScenarioError> {
         let n = self.stepper.n;
         self.road_loads(road, self.rear_position);
         let not_pd = || ScenarioError::Numerical("matrix is not positive definite".into());
@@ -427,7 +431,7 @@ impl Simulation {
     /// Writes the tyre loads `Kt·r̄ + Ct·v·r̄'` with the last axle at `rear` into the gain's
     /// load inputs (and remembers the road).
     #[inline(always)]
-    fn road_loads(&mut self, road: &RoadProfile, rear: f64) {
+    fn road_loads(&mut self, road: &(impl Road + ?Sized), rear: f64) {
         let n = self.stepper.n;
         let loads = &mut self.input[2 * n..];
         let axles = loads.iter_mut().zip(&mut self.road_now).zip(&self.leads);
@@ -440,14 +444,14 @@ impl Simulation {
 
     /// Advances one time step.
     #[inline]
-    pub fn step(&mut self, road: &RoadProfile) {
+    pub fn step(&mut self, road: &(impl Road + ?Sized)) {
         let arch = self.stepper.gain.arch();
         arch.dispatch(Step { sim: self, road });
     }
 
     /// [`Simulation::step`], compiled for the SIMD level of `simd`.
     #[inline(always)]
-    fn step_in<S: pulp::Simd>(&mut self, simd: S, road: &RoadProfile) {
+    fn step_in<S: pulp::Simd>(&mut self, simd: S, road: &(impl Road + ?Sized)) {
         let n = self.stepper.n;
         let t_next = self.time + self.stepper.dt;
         let rear_next = self.rear_position + self.speed * self.stepper.dt;
@@ -723,6 +727,16 @@ impl Simulation {
         }
     }
 
+    /// Changes the speed (m/s) the next step drives at: a route's speed changes along it.
+    pub fn set_speed(&mut self, speed: f64) {
+        self.speed = speed;
+    }
+
+    /// Speed, m/s.
+    pub fn speed(&self) -> f64 {
+        self.speed
+    }
+
     /// Changes speed (m/s) and footprint length (m) on the fly; the structure is unchanged, only
     /// the road input is, so the motion carries on smoothly.
     pub fn set_input(&mut self, input: &RoadInput) {
@@ -747,6 +761,11 @@ impl Simulation {
         self.update_forces();
         self.tally_road_work(false);
         true
+    }
+
+    /// Time step, s.
+    pub fn time_step(&self) -> f64 {
+        self.stepper.dt
     }
 
     /// Time since the start, s.
