@@ -13,5 +13,6 @@ mod app_layout;
 mod app_lessons;
 mod app_readouts;
 mod app_road_file;
+mod app_route;
 mod app_scene;
 mod app_snapshots;

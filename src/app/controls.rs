@@ -9,6 +9,8 @@ use crate::physics::{
 
 use super::bending::{BENDING_RANGE, BENDING_TARGET};
 use super::live::Live;
+use super::route_player::RoutePlayer;
+use super::route_table::route_ui;
 use super::state::{MOTION_LIMITS, Playback, RATE_LIMITS, State, Viewpoint};
 use super::sweep::{SPEED_RANGE, STIFFNESS_RANGE};
 use super::typed_input::Typing;
@@ -35,6 +37,8 @@ pub struct Requests {
     pub restart: bool,
     /// A value typed into a slider that was not taken as typed, and why.
     pub message: Option<String>,
+    /// Play this leg of the route now.
+    pub play_leg: Option<usize>,
 }
 
 /// The control panel.
@@ -62,7 +66,13 @@ pub fn obstacle_ahead(live: &Live, speed: f64) -> f64 {
 
 impl Controls {
     /// Shows the controls; edits `state`.
-    pub fn ui(&mut self, ui: &mut Ui, state: &mut State, live: &Live) -> Requests {
+    pub fn ui(
+        &mut self,
+        ui: &mut Ui,
+        state: &mut State,
+        live: &Live,
+        route: &RoutePlayer,
+    ) -> Requests {
         let mut requests = Requests::default();
         let typing = Typing::default();
         ui.horizontal(|ui| {
@@ -90,6 +100,11 @@ impl Controls {
         egui::CollapsingHeader::new("Vehicle and road")
             .default_open(true)
             .show(ui, |ui| drive_ui(ui, &mut state.scenario, &typing));
+        egui::CollapsingHeader::new("Route")
+            .default_open(!state.scenario.route.is_empty())
+            .show(ui, |ui| {
+                requests.play_leg = route_ui(ui, &mut state.scenario, route);
+            });
         egui::CollapsingHeader::new("Braces")
             .default_open(true)
             .show(ui, |ui| {
@@ -253,8 +268,11 @@ fn vehicle_ui(ui: &mut Ui, s: &mut Scenario) {
 
 fn drive_ui(ui: &mut Ui, s: &mut Scenario, typing: &Typing) {
     vehicle_ui(ui, s);
+    // A route sets the speed and the road leg by leg.
+    let route = !s.route.is_empty();
     let speed = ui
-        .add(
+        .add_enabled(
+            !route,
             typing
                 .scenario(
                     Slider::new(&mut s.run.speed, SPEED_RANGE.0..=SPEED_RANGE.1),
@@ -262,7 +280,8 @@ fn drive_ui(ui: &mut Ui, s: &mut Scenario, typing: &Typing) {
                 )
                 .fixed_decimals(1),
         )
-        .on_hover_text("Vehicle speed v. The road's frequencies in time are v·n");
+        .on_hover_text("Vehicle speed v. The road's frequencies in time are v·n")
+        .on_disabled_hover_text("The route sets the speed of each leg (Route, below)");
     // For the browser test's drag: the rail, the slider's left `slider_width`, which a narrow
     // panel shortens.
     let rail = egui::Rect::from_min_size(
@@ -278,7 +297,8 @@ fn drive_ui(ui: &mut Ui, s: &mut Scenario, typing: &Typing) {
         );
     ui.horizontal(|ui| {
         // A measured profile has its own roughness: the grade applies to the synthetic road.
-        if s.road.profile.is_some() {
+        // A route sets the road leg by leg.
+        if s.road.profile.is_some() || route {
             ui.disable();
         }
         let label = ui.label("road grade").on_hover_text(

@@ -46,6 +46,10 @@ pub mod psd_plot;
 pub mod quantity;
 pub mod readouts;
 pub mod road_file;
+pub mod route_player;
+pub mod route_readout;
+pub mod route_strip;
+pub mod route_table;
 pub mod scene;
 pub mod sharing;
 pub mod speed_chart;
@@ -96,6 +100,11 @@ pub struct BeamrideApp {
     /// The plot tabs ([`views::plot_views`]); `state.tab` names the one shown.
     views: Vec<Box<dyn View>>,
     sharing: sharing::Sharing,
+    /// The route's playback: the leg the live run drives, and the route's totals.
+    route: route_player::RoutePlayer,
+    /// The state's scenario as last applied (valid, a route's legs included): an edit that
+    /// does not validate goes back to it.
+    applied: Scenario,
     /// The frame-time readout.
     pub timer: frame_timer::FrameTimer,
     exported_revision: Option<u64>,
@@ -135,7 +144,12 @@ fn default_live() -> Live {
 impl BeamrideApp {
     /// The app showing `state`; an invalid scenario falls back to the defaults with a message.
     pub fn new(state: State) -> Self {
-        let (state, live, message) = match Live::new(&state.scenario) {
+        // With a route, the live run drives its first leg.
+        let first = route_player::RoutePlayer::default()
+            .effective(&state.scenario)
+            .into_owned();
+        let valid = state.scenario.validate().and_then(|_| Live::new(&first));
+        let (state, live, message) = match valid {
             Ok(live) => (state, live, None),
             Err(e) => (
                 State::default(),
@@ -146,6 +160,8 @@ impl BeamrideApp {
             ),
         };
         let mut app = Self {
+            applied: state.scenario.clone(),
+            route: route_player::RoutePlayer::default(),
             state,
             live,
             message,
@@ -207,18 +223,48 @@ impl BeamrideApp {
         if s.braces.front.stiffness != s.braces.rear.stiffness {
             self.state.separate_braces = true;
         }
-        if s != self.live.scenario() {
-            if let Err(e) = self.live.apply(s) {
-                self.message = Some(format!(
-                    "that setting was not applied: {}",
-                    field_labels::edit_refused(&e)
-                ));
-                self.state.scenario = self.live.scenario().clone();
-            } else {
-                self.sharing.toml_text.clear();
+        if *s != self.applied {
+            // The whole scenario is checked (a route's legs, `route.i.…`), then the live run
+            // takes what it drives: the scenario, or the route's current leg.
+            let wanted = self.route.effective(s);
+            let applied = s.validate().and_then(|_| {
+                if *wanted != *self.live.scenario() {
+                    self.live.apply(&wanted)
+                } else {
+                    Ok(())
+                }
+            });
+            match applied {
+                Ok(()) => {
+                    self.applied = self.state.scenario.clone();
+                    self.sharing.toml_text.clear();
+                }
+                Err(e) => {
+                    self.message = Some(format!(
+                        "that setting was not applied: {}",
+                        field_labels::edit_refused(&e)
+                    ));
+                    self.state.scenario = self.applied.clone();
+                }
             }
         }
         self.export();
+    }
+
+    /// Plays leg `i` of the route now.
+    fn play_leg(&mut self, i: usize) {
+        self.route.jump(i);
+        self.apply_leg();
+    }
+
+    /// Gives the live run the route's current leg (after the leg changed).
+    fn apply_leg(&mut self) {
+        let wanted = self.route.effective(&self.state.scenario);
+        if *wanted != *self.live.scenario()
+            && let Err(e) = self.live.apply(&wanted)
+        {
+            self.message = Some(format!("that leg cannot be played: {e}"));
+        }
     }
 
     fn export(&mut self) {
@@ -228,7 +274,7 @@ impl BeamrideApp {
         self.exported_revision = Some(self.live.revision());
         exports::publish(
             self.live.state_json().to_string(),
-            self.live.scenario().to_toml(),
+            self.state.scenario.to_toml(),
             self.live.road_json(),
         );
     }
@@ -245,6 +291,13 @@ impl BeamrideApp {
             self.live
                 .advance(wall_dt * self.state.playback.rate, MAX_STEPS_PER_FRAME);
             let simulated = self.live.sim().time() - before;
+            // A route moves on to its next leg once this one has played.
+            if self
+                .route
+                .advance(&self.state.scenario, self.live.sim().time())
+            {
+                self.apply_leg();
+            }
             // Simulated over wall-clock time, both summed with weights fading over about a
             // second (a ratio of sums: a frame with no time step, then one with two, average
             // out). A restart (time going back) says nothing about the rate.
@@ -487,9 +540,14 @@ impl BeamrideApp {
 
     fn controls_panel_ui(&mut self, ui: &mut egui::Ui) {
         ui.spacing_mut().slider_width = self.slider_width;
-        let requests = self.controls.ui(ui, &mut self.state, &self.live);
+        let requests = self
+            .controls
+            .ui(ui, &mut self.state, &self.live, &self.route);
         if let Some(m) = requests.message {
             self.message = Some(m);
+        }
+        if let Some(i) = requests.play_leg {
+            self.play_leg(i);
         }
         if requests.restart
             && let Err(e) = self.live.restart()
@@ -509,6 +567,7 @@ impl BeamrideApp {
         if let Some(note) = self.live.restart_note() {
             ui.colored_label(egui::Color32::from_rgb(150, 80, 0), note);
         }
+        route_readout::route_readout_ui(ui, &self.state.scenario, &mut self.route);
         self.readouts.ui(ui, &self.live);
     }
 
@@ -539,6 +598,12 @@ impl BeamrideApp {
             .max(layout::SCENE_MIN_HEIGHT);
         self.scene
             .ui(ui, &self.live, &self.state.playback, scene_height);
+        if !self.state.scenario.route.is_empty() {
+            let now = self.live.sim().time();
+            if let Some(i) = route_strip::strip_ui(ui, &self.state.scenario, &self.route, now) {
+                self.play_leg(i);
+            }
+        }
         let shown = self.shown_view();
         // Wrapped: a narrow column puts the last tabs on a second row instead of cutting them.
         ui.horizontal_wrapped(|ui| {
