@@ -306,7 +306,7 @@ fn a_route_from_flags_or_a_file_sums_its_legs() {
         "--json",
     ]);
     assert_eq!(from_file["route"], flags["route"]);
-    let page = std::fs::read_to_string(out.join("route.md")).unwrap();
+    let page = std::fs::read_to_string(out.join("trip.md")).unwrap();
     assert!(page.contains("| city | grade C | 10 |") && page.contains("share of damage"));
     let svg = std::fs::read_to_string(out.join("route.svg")).unwrap();
     assert!(svg.contains("<svg") && svg.contains("site"));

@@ -70,7 +70,7 @@ fn run_route(a: &TripArgs, mut scenario: Scenario) -> anyhow::Result<()> {
     if let Some(dir) = &a.out {
         std::fs::create_dir_all(dir).with_context(|| format!("cannot create {}", dir.display()))?;
         let figure = output::route::write_route_figure(&report, dir)?;
-        let path = dir.join("route.md");
+        let path = dir.join("trip.md");
         std::fs::write(
             &path,
             format!(
