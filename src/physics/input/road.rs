@@ -143,13 +143,26 @@ impl RoadProfile {
             }
         }
 
-        let samples = synthesise(&harmonics, points, dn);
+        let scale = params.grade.roughness().sqrt();
+        Self::of_harmonics(params, harmonics, (points, dx, period, scale), None)
+    }
+
+    /// The road of `harmonics` (unit roughness, spaced `1/period`) on a grid of `points` spaced
+    /// `dx` over `period` m, scaled by `scale`, with the band, seed and obstacle of `params`:
+    /// what a synthetic and a measured road share.
+    fn of_harmonics(
+        params: &RoadParams,
+        harmonics: Vec<Harmonic>,
+        (points, dx, period, scale): (usize, f64, f64, f64),
+        measured: Option<Arc<MeasuredProfile>>,
+    ) -> Self {
+        let samples = synthesise(&harmonics, points, 1.0 / period);
         let unit_mean_square =
             samples.iter().map(|v| v[1] * v[1]).sum::<f64>() / samples.len() as f64;
         Self {
             grade: params.grade,
-            scale: params.grade.roughness().sqrt(),
-            band: (n_min, n_max),
+            scale,
+            band: (params.band_min, params.band_max),
             seed: params.seed,
             period,
             dx,
@@ -158,7 +171,7 @@ impl RoadProfile {
             unit_mean_square,
             harmonics,
             obstacle: params.obstacle.clone(),
-            measured: None,
+            measured,
         }
     }
 
@@ -218,23 +231,8 @@ impl RoadProfile {
             .max(2 * highest + 2)
             .next_power_of_two()
             .clamp(1024, MAX_GRID);
-        let samples = synthesise(&harmonics, points, dn);
-        let unit_mean_square =
-            samples.iter().map(|v| v[1] * v[1]).sum::<f64>() / samples.len() as f64;
-        Self {
-            grade: params.grade,
-            scale: 1.0,
-            band: (n_min, n_max),
-            seed: params.seed,
-            period,
-            dx: period / points as f64,
-            samples,
-            samples_digest: std::sync::OnceLock::new(),
-            unit_mean_square,
-            harmonics,
-            obstacle: params.obstacle.clone(),
-            measured: Some(profile),
-        }
+        let dx = period / points as f64;
+        Self::of_harmonics(params, harmonics, (points, dx, period, 1.0), Some(profile))
     }
 
     /// The measured profile this road is made of, if it is not synthetic.
