@@ -6,6 +6,7 @@
 
 mod common;
 
+mod advise_cli;
 mod cli;
 mod golden;
 mod road_profiles_cli;

@@ -6,6 +6,7 @@
 
 mod common;
 
+mod advisor;
 mod axles;
 mod beam;
 mod bending;

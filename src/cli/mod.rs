@@ -11,7 +11,7 @@ pub mod output;
 
 use clap::{Parser, Subcommand};
 
-use commands::{app, contact_length, modes, paper, rms, road, simulate, study, trip};
+use commands::{advise, app, contact_length, modes, paper, rms, road, simulate, study, trip};
 
 /// beamride: vibration of a beam-shaped package on braces on a truck over a rough road.
 #[derive(Debug, Parser)]
@@ -44,6 +44,10 @@ enum Command {
     /// (`--trip-duration`/`--trip-distance`, default one hour), how often each brace goes slack
     /// and each tyre leaves the road, the chance of passing `--threshold`s, and the warnings.
     Trip(trip::TripArgs),
+    /// The design advisor: the brace stiffness, damping or positions (one or two of them) that
+    /// make a criterion least over the route or trip while keeping the limits given, with the
+    /// margins, the feasible ranges and how flat the optimum is.
+    Advise(advise::AdviseArgs),
     /// The tyre footprint length from tyre data and the static axle loads (paper Eqs. 11–15).
     ContactLength(contact_length::ContactLengthArgs),
     /// The interactive visualiser in a window (the same app as the web page).
@@ -61,6 +65,7 @@ pub fn main() -> std::process::ExitCode {
         Command::Study(a) => study::run(&a),
         Command::Paper(a) => paper::run(&a),
         Command::Trip(a) => trip::run(&a),
+        Command::Advise(a) => advise::run(&a),
         Command::ContactLength(a) => contact_length::run(&a),
         Command::App(a) => app::run(a),
     };

@@ -50,8 +50,12 @@ pub use model::beam::{Beam, ShapeFunctions};
 pub use model::contacts::{Contact, ContactLayout, place_name};
 pub use model::dofs::{BodyDofs, BodyId, Dofs, Functional, LinearForm, Weighting};
 pub use model::rayleigh::{Rayleigh, beam_on_fixed_braces};
+pub use model::static_shape::{STATIC_SHAPE_INTERVALS, StaticShape};
 pub use model::statics::Statics;
 pub use model::{Connection, ConnectionKind, Structure};
+pub use output::advisor::{
+    Advice, DesignPoint, FLAT_FRACTION, REFINE_ROUNDS, advise, apply_design,
+};
 pub use output::channels::{
     Channel, ChannelBasis, Location, ObservationPoint, Quantity, standard_channels,
 };
@@ -82,11 +86,12 @@ pub use output::warnings::{
 };
 pub use road_class::{REFERENCE_FREQUENCY, RoadClass};
 pub use scenario::{
-    Axle, AxleGroup, BeamParams, Brace, BraceParams, ContactModel, ContactParams,
-    DEFAULT_TRIP_DURATION, GRAVITY, Hitch, Leg, MAX_AXLES, MAX_BODIES, MAX_ELEMENTS, MAX_LEGS,
-    MAX_POINTS, MAX_STRAPS, MAX_THRESHOLDS, MAX_TRIP_DURATION, Obstacle, PointParams, RoadParams,
-    RunParams, Scenario, Strap, Threshold, Trailer, TripParams, TyreData, VehicleParams,
-    VehiclePreset,
+    Axle, AxleGroup, BeamParams, Brace, BraceParams, ContactModel, ContactParams, Criterion,
+    DEFAULT_DESIGN_STEPS, DEFAULT_TRIP_DURATION, DESIGN_STEPS, DesignAxis, DesignLimit,
+    DesignSpace, DesignVariable, GRAVITY, Hitch, Leg, MAX_AXLES, MAX_BODIES, MAX_DESIGN_VARIABLES,
+    MAX_ELEMENTS, MAX_LEGS, MAX_POINTS, MAX_STRAPS, MAX_THRESHOLDS, MAX_TRIP_DURATION, Obstacle,
+    PointParams, RoadParams, RunParams, Scenario, Strap, Threshold, Trailer, TripParams, TyreData,
+    VehicleParams, VehiclePreset,
 };
 pub use section::{
     CONCRETE_DENSITY, CONCRETE_YOUNGS_MODULUS, MASS_TOLERANCE, STIFFNESS_TOLERANCE, Section,

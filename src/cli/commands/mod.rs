@@ -1,5 +1,6 @@
 //! One file per command: its arguments and what it does.
 
+pub mod advise;
 pub mod app;
 pub mod contact_length;
 pub mod modes;

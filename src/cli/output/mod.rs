@@ -1,6 +1,7 @@
 //! Everything the commands write: text tables and warnings, JSON, study CSV, SVG figures and
 //! the progress bar. The commands compute; this module formats.
 
+pub mod advice_figures;
 pub mod csv;
 pub mod figures;
 pub mod progress;

@@ -308,7 +308,7 @@ fn legend_corner(
 }
 
 /// Tick label: plain for moderate numbers, `1e5` style for very large or small ones.
-fn number_label(v: f64) -> String {
+pub(crate) fn number_label(v: f64) -> String {
     let a = v.abs();
     if a == 0.0 {
         "0".into()

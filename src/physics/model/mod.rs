@@ -12,6 +12,7 @@ pub(crate) mod contacts;
 pub(crate) mod dofs;
 pub(crate) mod observables;
 pub(crate) mod rayleigh;
+pub(crate) mod static_shape;
 pub(crate) mod statics;
 pub(crate) mod straps;
 pub(crate) mod vehicle;

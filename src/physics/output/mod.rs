@@ -1,6 +1,7 @@
 //! What is reported: the built model, named channels, reports by either method, the trip
 //! statistics (with stress and fatigue) and the warnings they carry, and the paper's parameter studies.
 
+pub(crate) mod advisor;
 pub(crate) mod channels;
 pub(crate) mod fatigue;
 pub(crate) mod model;

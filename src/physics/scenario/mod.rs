@@ -8,6 +8,7 @@ use serde::{Deserialize, Serialize};
 
 mod beam;
 mod braces;
+pub(crate) mod design;
 mod presets;
 mod route;
 mod validation;
@@ -15,6 +16,10 @@ mod vehicle;
 
 pub use beam::BeamParams;
 pub use braces::{Brace, BraceParams};
+pub use design::{
+    Criterion, DEFAULT_DESIGN_STEPS, DESIGN_STEPS, DesignAxis, DesignLimit, DesignSpace,
+    DesignVariable, MAX_DESIGN_VARIABLES,
+};
 pub use presets::VehiclePreset;
 pub use route::{Leg, MAX_LEGS};
 pub use vehicle::{Axle, AxleGroup, Hitch, Trailer, VehicleParams};

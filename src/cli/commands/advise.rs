@@ -1,0 +1,215 @@
+//! `beamride advise`: the design advisor — the braces' stiffness, damping or positions that make
+//! a criterion least over the scenario's route (or trip) while keeping the limits given, with
+//! every margin there, each variable's feasible range and how flat the optimum is; `--out DIR`
+//! adds the grid as CSV and a curve or a map as SVG.
+
+use std::path::PathBuf;
+
+use anyhow::Context as _;
+use clap::Args;
+
+use crate::cli::args::{RouteArgs, ScenarioArgs};
+use crate::cli::output;
+use crate::physics::{
+    Advice, Criterion, DesignAxis, DesignLimit, DesignPoint, DesignSpace, Scenario, advise,
+    three_digits,
+};
+
+/// `beamride advise`.
+#[derive(Debug, Args)]
+#[command(allow_negative_numbers = true)]
+pub struct AdviseArgs {
+    #[command(flatten)]
+    scenario: ScenarioArgs,
+    #[command(flatten)]
+    route: RouteArgs,
+    /// A design variable and its range, once or twice (a curve or a map):
+    /// `VARIABLE=FROM..TO[:STEPS]`, VARIABLE one of brace-stiffness, front-stiffness,
+    /// rear-stiffness (N/m, equal ratios), brace-damping (N·s/m), support-overhang (m from
+    /// each end, symmetric), front-position, rear-position (m from the left end). 21 steps
+    /// unless given.
+    #[arg(long, value_name = "VAR=A..B[:N]", value_parser = DesignAxis::parse, required = true)]
+    vary: Vec<DesignAxis>,
+    /// The criterion to make least: stress (expected largest total stress over the route, Pa),
+    /// damage (Dirlik, with --sn-curve), peak:CHANNEL (expected largest dynamic value),
+    /// total:CHANNEL (static plus that), lift-off (chance of any brace slack or tyre lift-off),
+    /// slack-per-hour, or at rest static-moment, static-deflection, end-slope, length-change.
+    #[arg(long, value_name = "CRITERION", value_parser = Criterion::parse)]
+    minimise: Criterion,
+    /// A limit to keep, repeated: `CRITERION<=LIMIT` (`total:brace1.force<=2e5`,
+    /// `slack-per-hour<=1`, `stress<=2.9e6`, `damage<=0.1`).
+    #[arg(long, value_name = "CRITERION<=X", value_parser = DesignLimit::parse)]
+    limit: Vec<DesignLimit>,
+    /// Write DIR/advise.csv (every grid design) and DIR/advise.svg (the curve with the feasible
+    /// range shaded, or the map with the infeasible designs hatched, the optimum marked).
+    #[arg(long, value_name = "DIR")]
+    out: Option<PathBuf>,
+    /// Print the advice as one JSON object.
+    #[arg(long)]
+    json: bool,
+}
+
+/// A value in the unit of `criterion`, three digits.
+fn criterion_text(c: &Criterion, v: f64) -> String {
+    let unit = match c {
+        Criterion::Stress => " Pa",
+        Criterion::StaticMoment => " N·m",
+        Criterion::StaticDeflection | Criterion::LengthChange => " m",
+        Criterion::EndSlope => " rad",
+        Criterion::SlackPerHour => " per hour",
+        _ => "",
+    };
+    format!("{}{unit}", three_digits(v))
+}
+
+/// A design's values, `support-overhang = 1.79 m, brace-stiffness = 3.16e6 N/m`.
+fn design_text(space: &DesignSpace, p: &DesignPoint, beam_length: f64) -> String {
+    space
+        .axes
+        .iter()
+        .zip(&p.values)
+        .map(|(a, &v)| {
+            let mut t = format!(
+                "{} = {} {}",
+                a.variable.name(),
+                three_digits(v),
+                a.variable.unit()
+            );
+            if a.variable.unit() == "m" {
+                t += &format!(" ({:.4} L)", v / beam_length);
+            }
+            t
+        })
+        .collect::<Vec<_>>()
+        .join(", ")
+}
+
+/// The advice as Markdown.
+pub fn advice_page(s: &Scenario, advice: &Advice) -> String {
+    let space = &advice.space;
+    let mut out = format!("# Design advice: least {}\n\n", space.objective.name());
+    let over = if space.is_static() {
+        "the beam at rest under its own weight".to_owned()
+    } else if s.route.is_empty() {
+        format!(
+            "a trip of {:.2} h on {} at {} m/s",
+            s.trip_duration() / 3600.0,
+            s.road.label(),
+            s.run.speed
+        )
+    } else {
+        format!("a route of {} legs", s.route.len())
+    };
+    let grid: Vec<String> = space.axes.iter().map(|a| a.steps.to_string()).collect();
+    out += &format!(
+        "Judged on {over}. A grid of {} designs, then refined from its best cells and where a \
+         limit cuts between better cells: {} designs evaluated.\n\n",
+        grid.join(" × "),
+        advice.evaluations
+    );
+    let limits = |p: &DesignPoint, out: &mut String| {
+        for ((l, &v), &m) in space.limits.iter().zip(&p.limited).zip(&p.margins) {
+            *out += &format!(
+                "- limit {} ≤ {}: {} (margin {:+.1} %{})\n",
+                l.criterion.name(),
+                criterion_text(&l.criterion, l.limit),
+                criterion_text(&l.criterion, v),
+                100.0 * m,
+                if m < 0.0 { ", broken" } else { "" }
+            );
+        }
+    };
+    match (&advice.best, &advice.nearest_miss) {
+        (Some(best), _) => {
+            out += &format!(
+                "**Recommended:** {}\n\n- {} (the objective): {}\n",
+                design_text(space, best, s.beam.length),
+                space.objective.name(),
+                criterion_text(&space.objective, best.objective)
+            );
+            limits(best, &mut out);
+            // An optimum on the edge of the range searched may lie beyond it.
+            for (a, &v) in space.axes.iter().zip(&best.values) {
+                let bound = if v <= a.from {
+                    Some("lower")
+                } else if v >= a.to {
+                    Some("upper")
+                } else {
+                    None
+                };
+                if let Some(bound) = bound {
+                    out += &format!(
+                        "- {} is at the {bound} end of the range searched: the best may lie \
+                         beyond it\n",
+                        a.variable.name()
+                    );
+                }
+            }
+            out += "\n| variable | feasible range (the others held) | within 5 % of the best |\n|---|---|---|\n";
+            for (i, a) in space.axes.iter().enumerate() {
+                let range = |r: Option<(f64, f64)>| {
+                    r.map_or("-".to_owned(), |(lo, hi)| {
+                        format!(
+                            "{} – {} {}",
+                            three_digits(lo),
+                            three_digits(hi),
+                            a.variable.unit()
+                        )
+                    })
+                };
+                out += &format!(
+                    "| {} | {} | {} |\n",
+                    a.variable.name(),
+                    range(advice.feasible_range[i]),
+                    range(advice.flat_range[i])
+                );
+            }
+        }
+        (None, Some(miss)) => {
+            out += &format!(
+                "**No feasible design.** The nearest miss: {}\n\n- {}: {}\n",
+                design_text(space, miss, s.beam.length),
+                space.objective.name(),
+                criterion_text(&space.objective, miss.objective)
+            );
+            limits(miss, &mut out);
+        }
+        (None, None) => out += "**No design could be evaluated.**\n",
+    }
+    out
+}
+
+/// Runs `beamride advise`.
+pub fn run(a: &AdviseArgs) -> anyhow::Result<()> {
+    let mut s = a.scenario.build()?;
+    a.route.apply(&mut s)?;
+    let space = DesignSpace {
+        axes: a.vary.clone(),
+        objective: a.minimise.clone(),
+        limits: a.limit.clone(),
+    };
+    let advice = advise(&s, &space)?;
+    let page = advice_page(&s, &advice);
+    if let Some(dir) = &a.out {
+        std::fs::create_dir_all(dir).with_context(|| format!("cannot create {}", dir.display()))?;
+        for path in output::advice_figures::write_advice(&advice, dir)? {
+            eprintln!("wrote {}", path.display());
+        }
+    }
+    if a.json {
+        output::print_json(&serde_json::json!({ "scenario": s, "advice": advice }))?;
+    } else {
+        output::emit(&page);
+    }
+    if advice.best.is_none() {
+        anyhow::bail!(
+            "no feasible design in the space searched{}",
+            advice
+                .nearest_miss
+                .as_ref()
+                .map(|m| format!(" (nearest miss: {})", design_text(&space, m, s.beam.length)))
+                .unwrap_or_default()
+        );
+    }
+    Ok(())
+}

@@ -1,0 +1,116 @@
+//! `beamride advise` through the command line: its recommended design re-judged by the ordinary
+//! `trip` command, the grid it writes, a two-variable map found at the known symmetric answer,
+//! and a question with no feasible answer failing with its nearest miss.
+#![allow(clippy::unwrap_used)]
+
+use serde_json::Value;
+
+use crate::common::{beamride, json};
+
+/// The channel `id` of a trip report's JSON.
+fn channel<'a>(trip: &'a Value, id: &str) -> &'a Value {
+    trip["trip"]["channels"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .find(|c| c["id"] == id)
+        .unwrap()
+}
+
+const CLEARANCE: [&str; 7] = [
+    "advise",
+    "--vary",
+    "brace-stiffness=1.8e5..5.6e5:9",
+    "--minimise",
+    "total:brace2.force",
+    "--limit",
+    "peak:p1.rel_disp<=0.1",
+];
+
+#[test]
+fn the_advised_braces_keep_the_clearance_by_the_trip_command() {
+    let dir = std::env::temp_dir().join(format!("beamride-advise-{}", std::process::id()));
+    let mut args = CLEARANCE.to_vec();
+    let out = dir.to_str().unwrap();
+    args.extend(["--json", "--out", out]);
+    let advice = &json(&args)["advice"];
+    let k = advice["best"]["values"][0].as_f64().unwrap();
+    let force = advice["best"]["objective"].as_f64().unwrap();
+    // Softer braces carry less force until the beam moves 0.1 m against the bed: the optimum is
+    // on the limit, between grid designs (no grid design is there).
+    let trip = json(&["trip", "--brace-stiffness", &format!("{k:e}"), "--json"]);
+    let rel = channel(&trip, "p1.rel_disp")["expected_peak"]
+        .as_f64()
+        .unwrap();
+    let total = channel(&trip, "brace2.force")["expected_peak_total"]
+        .as_f64()
+        .unwrap();
+    assert!(rel <= 0.1 && rel > 0.0999, "{rel}");
+    assert!(
+        (total / force - 1.0).abs() < 1e-12,
+        "{total} against {force}"
+    );
+    // Every grid design beats it only by breaking the limit.
+    for p in advice["grid"].as_array().unwrap() {
+        if p["objective"].as_f64().unwrap() < force {
+            assert_eq!(p["feasible"], false, "{p}");
+        }
+    }
+    let csv = std::fs::read_to_string(dir.join("advise.csv")).unwrap();
+    let rows: Vec<&str> = csv.lines().collect();
+    assert_eq!(rows.len(), 1 + 9);
+    assert!(
+        rows[0].starts_with("brace_stiffness_n_per_m,objective_total:brace2.force"),
+        "{}",
+        rows[0]
+    );
+    let svg = std::fs::read_to_string(dir.join("advise.svg")).unwrap();
+    assert!(svg.contains("<svg") && svg.contains("</svg>"));
+    std::fs::remove_dir_all(&dir).ok();
+}
+
+#[test]
+fn two_free_supports_find_the_symmetric_least_moment() {
+    // Each support free on its own half: the least largest moment is symmetric, (√2 − 1)/2·L
+    // from each end, found on the 2-D map.
+    let r = json(&[
+        "advise",
+        "--vary",
+        "rear-position=0.5..3.5:7",
+        "--vary",
+        "front-position=5..8:7",
+        "--minimise",
+        "static-moment",
+        "--json",
+    ]);
+    let l = r["scenario"]["beam"]["length"].as_f64().unwrap();
+    let best = &r["advice"]["best"]["values"];
+    let (rear, front) = (best[0].as_f64().unwrap() / l, best[1].as_f64().unwrap() / l);
+    let known = (2f64.sqrt() - 1.0) / 2.0;
+    assert!((rear - known).abs() < 1e-3, "{rear}");
+    assert!((1.0 - front - known).abs() < 1e-3, "{front}");
+    assert_eq!(r["advice"]["grid"].as_array().unwrap().len(), 49);
+}
+
+#[test]
+fn no_feasible_design_fails_with_its_nearest_miss() {
+    let mut args = CLEARANCE.to_vec();
+    args[6] = "peak:p1.rel_disp<=1e-3";
+    let out = beamride(&args);
+    assert!(!out.status.success());
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(
+        err.contains("no feasible design") && err.contains("brace-stiffness = 560,000 N/m"),
+        "{err}"
+    );
+    let out = beamride(&[
+        "advise",
+        "--vary",
+        "brace-stiffness=-1..5",
+        "--minimise",
+        "stress",
+    ]);
+    assert!(!out.status.success());
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(err.contains("brace-stiffness"), "{err}");
+}

@@ -1,0 +1,172 @@
+//! The design advisor: the four known support positions of a uniform beam under its own weight
+//! found to 1e-4·L by the static criteria, a recommended design whose margins the ordinary trip
+//! report confirms, and bad questions named.
+#![allow(clippy::unwrap_used)]
+
+use beamride::physics::{
+    Criterion, DesignAxis, DesignLimit, DesignSpace, DesignVariable, Model, Scenario, advise,
+    apply_design, spectral_report,
+};
+
+fn overhang(s: &Scenario, steps: usize) -> DesignAxis {
+    DesignAxis {
+        variable: DesignVariable::SupportOverhang,
+        from: 0.05 * s.beam.length,
+        to: 0.45 * s.beam.length,
+        steps,
+    }
+}
+
+#[test]
+fn the_static_criteria_find_the_four_known_support_positions() {
+    let s = Scenario::default();
+    let l = s.beam.length;
+    // Least largest moment: support and mid-span moments equal, (√2 − 1)/2.
+    // Least deflection; Airy's level ends, (1 − 1/√3)/2; Bessel's least shortening.
+    let known = [
+        (Criterion::StaticMoment, (2f64.sqrt() - 1.0) / 2.0),
+        (Criterion::StaticDeflection, 0.2232),
+        (Criterion::EndSlope, (1.0 - 1.0 / 3f64.sqrt()) / 2.0),
+        (Criterion::LengthChange, 0.2203),
+    ];
+    for (criterion, expected) in known {
+        let space = DesignSpace {
+            axes: vec![overhang(&s, 21)],
+            objective: criterion.clone(),
+            limits: vec![],
+        };
+        let advice = advise(&s, &space).unwrap();
+        let best = advice.best.unwrap();
+        let found = best.values[0] / l;
+        println!("{}: {found:.5} L", criterion.name());
+        assert!(
+            (found - expected).abs() < 1e-4,
+            "{}: {found:.5} L against {expected:.4} L",
+            criterion.name()
+        );
+    }
+}
+
+/// Brace stiffness over the range where softer braces carry less force but let the beam move
+/// more against the truck bed: the clearance limit is then the active one.
+fn clearance_space(limit: f64) -> DesignSpace {
+    DesignSpace {
+        axes: vec![DesignAxis {
+            variable: DesignVariable::BraceStiffness,
+            from: 1.8e5,
+            to: 5.6e5,
+            steps: 9,
+        }],
+        objective: Criterion::Total("brace2.force".into()),
+        limits: vec![DesignLimit {
+            criterion: Criterion::Peak("p1.rel_disp".into()),
+            limit,
+        }],
+    }
+}
+
+#[test]
+fn the_recommended_design_keeps_its_limits_by_the_trip_reports_own_numbers() {
+    let s = Scenario::default();
+    let space = clearance_space(0.1);
+    let advice = advise(&s, &space).unwrap();
+    let best = advice.best.clone().unwrap();
+    // The ordinary trip report of that design gives the same numbers: the limit holds, barely
+    // (it is the active one), and the objective is the rear brace's expected largest force.
+    let design = apply_design(&s, &space.axes, &best.values);
+    let trip = spectral_report(&Model::new(&design).unwrap())
+        .unwrap()
+        .trip
+        .unwrap();
+    let rel = trip.by_id("p1.rel_disp").unwrap().expected_peak.unwrap();
+    let force = trip
+        .by_id("brace2.force")
+        .unwrap()
+        .expected_peak_total
+        .unwrap();
+    assert!(
+        (rel - best.limited[0]).abs() <= 1e-12 * rel,
+        "{rel} against {}",
+        best.limited[0]
+    );
+    assert!((force - best.objective).abs() <= 1e-12 * force);
+    assert!(
+        rel <= 0.1 && rel > 0.1 * (1.0 - 1e-3),
+        "{rel}: the limit is active"
+    );
+    // One grid step toward the infeasible side (softer) breaks it; toward the other it holds
+    // and costs force.
+    let axis = &space.axes[0];
+    let t = axis.fraction(best.values[0]);
+    let h = 1.0 / (axis.steps - 1) as f64;
+    let at = |t: f64| {
+        let design = apply_design(&s, &space.axes, &[axis.at(t)]);
+        let trip = spectral_report(&Model::new(&design).unwrap())
+            .unwrap()
+            .trip
+            .unwrap();
+        (
+            trip.by_id("p1.rel_disp").unwrap().expected_peak.unwrap(),
+            trip.by_id("brace2.force")
+                .unwrap()
+                .expected_peak_total
+                .unwrap(),
+        )
+    };
+    let (softer, _) = at(t - h);
+    assert!(softer > 0.1, "{softer}");
+    let (stiffer, more) = at(t + h);
+    assert!(stiffer <= 0.1 && more > force);
+    // The feasible range starts at the limit's crossing: the recommended design is its edge.
+    let (lo, hi) = advice.feasible_range[0].unwrap();
+    assert!(
+        (lo / best.values[0] - 1.0).abs() < 1e-3,
+        "{lo} against {}",
+        best.values[0]
+    );
+    assert_eq!(hi, axis.to);
+}
+
+#[test]
+fn no_feasible_design_gives_the_nearest_miss_and_bad_questions_are_named() {
+    let s = Scenario::default();
+    // No stiffness in the range keeps 1 mm: the nearest miss is the stiffest.
+    let advice = advise(&s, &clearance_space(1e-3)).unwrap();
+    assert!(advice.best.is_none());
+    let miss = advice.nearest_miss.unwrap();
+    assert_eq!(miss.values[0], 5.6e5);
+    assert!(miss.margins[0] < 0.0);
+
+    let mut space = clearance_space(0.1);
+    space.objective = Criterion::Peak("p9.acc".into());
+    let e = advise(&s, &space).unwrap_err().to_string();
+    assert!(e.contains("p9.acc") && e.contains("p2.acc"), "{e}");
+    space.objective = Criterion::Damage;
+    let e = advise(&s, &space).unwrap_err().to_string();
+    assert!(e.contains("S–N"), "{e}");
+    space.axes.clear();
+    let e = advise(&s, &space).unwrap_err().to_string();
+    assert!(e.contains("empty"), "{e}");
+    space.axes = vec![DesignAxis {
+        variable: DesignVariable::SupportOverhang,
+        from: 3.0,
+        to: 1.0,
+        steps: 5,
+    }];
+    let e = advise(&s, &space).unwrap_err().to_string();
+    assert!(
+        e.contains("advise.support-overhang") && e.contains("FROM must be less"),
+        "{e}"
+    );
+    space.axes[0] = DesignAxis {
+        variable: DesignVariable::SupportOverhang,
+        from: 1.0,
+        to: 5.0,
+        steps: 5,
+    };
+    let e = advise(&s, &space).unwrap_err().to_string();
+    assert!(
+        e.contains("advise.support-overhang") && e.contains("0..4.33 m, half the beam"),
+        "{e}"
+    );
+}
