@@ -39,6 +39,13 @@ fn the_advised_braces_keep_the_clearance_by_the_trip_command() {
     // Softer braces carry less force until the beam moves 0.1 m against the bed: the optimum is
     // on the limit, between grid designs (no grid design is there).
     let trip = json(&["trip", "--brace-stiffness", &format!("{k:e}"), "--json"]);
+    // The design it writes out is that design.
+    let advised = dir.join("advised.toml");
+    let again = json(&["trip", "--scenario", advised.to_str().unwrap(), "--json"]);
+    assert_eq!(
+        channel(&again, "p1.rel_disp"),
+        channel(&trip, "p1.rel_disp")
+    );
     let rel = channel(&trip, "p1.rel_disp")["expected_peak"]
         .as_f64()
         .unwrap();

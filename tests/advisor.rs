@@ -4,8 +4,8 @@
 #![allow(clippy::unwrap_used)]
 
 use beamride::physics::{
-    Criterion, DesignAxis, DesignLimit, DesignSpace, DesignVariable, Model, Scenario, advise,
-    apply_design, spectral_report,
+    Criterion, DesignAxis, DesignLimit, DesignSpace, DesignVariable, Model, Scenario, StaticShape,
+    Statics, Structure, advise, apply_design, spectral_report,
 };
 
 fn overhang(s: &Scenario, steps: usize) -> DesignAxis {
@@ -169,4 +169,42 @@ fn no_feasible_design_gives_the_nearest_miss_and_bad_questions_are_named() {
         e.contains("advise.support-overhang") && e.contains("0..4.33 m, half the beam"),
         "{e}"
     );
+}
+
+#[test]
+fn the_least_stress_supports_equalise_the_support_and_the_span() {
+    // Minimax: at the supports of least largest stress the total stress at a support (hogging)
+    // and in the span (sagging) are equal, static plus dynamic, though neither part is equal
+    // alone; the dynamic bending moves them off the static answer, (√2 − 1)/2·L.
+    let s = Scenario::default();
+    let space = DesignSpace {
+        axes: vec![overhang(&s, 31)],
+        objective: Criterion::Stress,
+        limits: vec![],
+    };
+    let advice = advise(&s, &space).unwrap();
+    let best = advice.best.unwrap();
+    let mut design = apply_design(&s, &space.axes, &best.values);
+    let structure = Structure::new(&design).unwrap();
+    let statics = Statics::solve(&structure).unwrap();
+    let peaks = StaticShape::of(&structure, &statics).moment_peaks();
+    assert_eq!(peaks.len(), 3, "{peaks:?}");
+    let first = design.observation_points().len();
+    design.add_points(&peaks);
+    let trip = spectral_report(&Model::new(&design).unwrap())
+        .unwrap()
+        .trip
+        .unwrap();
+    let total = |k: usize| {
+        let id = format!("p{}.stress", first + k + 1);
+        trip.by_id(&id).unwrap().expected_peak_total.unwrap()
+    };
+    let (support, span) = (total(0).max(total(2)), total(1));
+    assert!(
+        (support / span - 1.0).abs() < 2e-3,
+        "{support} against {span}"
+    );
+    assert!((best.objective / span - 1.0).abs() < 1e-9);
+    let found = best.values[0] / s.beam.length;
+    assert!(found < (2f64.sqrt() - 1.0) / 2.0 - 1e-3, "{found}");
 }

@@ -12,7 +12,7 @@ use crate::cli::args::{RouteArgs, ScenarioArgs};
 use crate::cli::output;
 use crate::physics::{
     Advice, Criterion, DesignAxis, DesignLimit, DesignPoint, DesignSpace, Scenario, advise,
-    three_digits,
+    apply_design, three_digits,
 };
 
 /// `beamride advise`.
@@ -40,8 +40,9 @@ pub struct AdviseArgs {
     /// `slack-per-hour<=1`, `stress<=2.9e6`, `damage<=0.1`).
     #[arg(long, value_name = "CRITERION<=X", value_parser = DesignLimit::parse)]
     limit: Vec<DesignLimit>,
-    /// Write DIR/advise.csv (every grid design) and DIR/advise.svg (the curve with the feasible
-    /// range shaded, or the map with the infeasible designs hatched, the optimum marked).
+    /// Write DIR/advise.csv (every grid design), DIR/advise.svg (the curve with the feasible
+    /// range shaded, or the map with the infeasible designs hatched, the optimum marked) and
+    /// DIR/advised.toml (the scenario with the recommended design: `trip --scenario` it).
     #[arg(long, value_name = "DIR")]
     out: Option<PathBuf>,
     /// Print the advice as one JSON object.
@@ -192,7 +193,16 @@ pub fn run(a: &AdviseArgs) -> anyhow::Result<()> {
     let page = advice_page(&s, &advice);
     if let Some(dir) = &a.out {
         std::fs::create_dir_all(dir).with_context(|| format!("cannot create {}", dir.display()))?;
-        for path in output::advice_figures::write_advice(&advice, dir)? {
+        let mut written = output::advice_figures::write_advice(&advice, dir)?;
+        if let Some(best) = &advice.best {
+            // The recommended design as a scenario: `trip --scenario` judges it again.
+            let path = dir.join("advised.toml");
+            let design = apply_design(&s, &space.axes, &best.values);
+            std::fs::write(&path, design.to_toml())
+                .with_context(|| format!("cannot write {}", path.display()))?;
+            written.push(path);
+        }
+        for path in written {
             eprintln!("wrote {}", path.display());
         }
     }

@@ -84,6 +84,17 @@ impl StaticShape {
         self.moment.iter().fold(0.0, |m, v| m.max(v.abs()))
     }
 
+    /// Where the moment's magnitude is locally largest, m from the left end: the supports
+    /// (hogging) and the sagging maxima between them — the sections a largest stress is at.
+    pub fn moment_peaks(&self) -> Vec<f64> {
+        let m: Vec<f64> = self.moment.iter().map(|v| v.abs()).collect();
+        let tiny = 1e-9 * self.largest_moment();
+        (1..m.len().saturating_sub(1))
+            .filter(|&i| m[i] > tiny && m[i] >= m[i - 1] && m[i] > m[i + 1])
+            .map(|i| self.x[i])
+            .collect()
+    }
+
     /// Largest deflection from the supports' chord in magnitude, m.
     pub fn largest_deflection(&self) -> f64 {
         self.deflection.iter().fold(0.0, |m, v| m.max(v.abs()))

@@ -117,10 +117,21 @@ struct Answers {
 }
 
 impl Answers {
-    fn of(s: &Scenario, needs_route: bool, needs_shape: bool) -> Result<Self, ScenarioError> {
-        let route = needs_route
-            .then(|| route_report(&judged_route(s)))
-            .transpose()?;
+    fn of(
+        s: &Scenario,
+        needs_route: bool,
+        needs_shape: bool,
+        needs_sections: bool,
+    ) -> Result<Self, ScenarioError> {
+        let mut judged = judged_route(s);
+        if needs_sections {
+            // The stress over the beam, not at the points alone: the sections of locally
+            // largest static moment join the points (a design moves them).
+            let structure = Structure::new(s)?;
+            let statics = Statics::solve(&structure)?;
+            judged.add_points(&StaticShape::of(&structure, &statics).moment_peaks());
+        }
+        let route = needs_route.then(|| route_report(&judged)).transpose()?;
         let shape = if needs_shape {
             let structure = Structure::new(s)?;
             let statics = Statics::solve(&structure)?;
@@ -232,6 +243,9 @@ fn evaluate(base: &Scenario, space: &DesignSpace, values: &[f64]) -> DesignPoint
     let criteria =
         std::iter::once(&space.objective).chain(space.limits.iter().map(|l| &l.criterion));
     let (mut needs_route, mut needs_shape) = (false, false);
+    let needs_sections = criteria
+        .clone()
+        .any(|c| matches!(c, Criterion::Stress | Criterion::Damage));
     for c in criteria.clone() {
         if c.is_static() {
             needs_shape = true;
@@ -241,7 +255,7 @@ fn evaluate(base: &Scenario, space: &DesignSpace, values: &[f64]) -> DesignPoint
     }
     let result = s
         .validate()
-        .and_then(|_| Answers::of(&s, needs_route, needs_shape))
+        .and_then(|_| Answers::of(&s, needs_route, needs_shape, needs_sections))
         .and_then(|a| {
             criteria
                 .map(|c| a.value(c))
