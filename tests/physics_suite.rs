@@ -12,6 +12,7 @@ mod beam;
 mod bending;
 mod channels;
 mod contact_length;
+mod damping_models;
 mod fatigue;
 mod measured_road;
 mod module_layers;

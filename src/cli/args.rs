@@ -8,8 +8,8 @@ use anyhow::Context as _;
 use clap::{Args, ValueEnum};
 
 use crate::physics::{
-    ContactModel, Leg, Method, ProfileSource, RoadClass, Scenario, SnCurve, Strap, Study,
-    Threshold, VehiclePreset,
+    ContactModel, DampingModel, Leg, Method, ProfileSource, RoadClass, Scenario, SnCurve, Strap,
+    Study, Threshold, VehiclePreset,
 };
 
 /// Contact model on the command line.
@@ -78,6 +78,13 @@ pub struct ScenarioArgs {
     /// Number of beam elements (default 4).
     #[arg(long, value_name = "N")]
     elements: Option<usize>,
+    /// The beam's damping model (default rayleigh, the paper's): rayleigh (α·M + β·K on
+    /// absolute velocities, fitted at the beam's first two modes on grounded braces),
+    /// relative-rayleigh (the same with α·M on the velocity relative to the truck bed) or modal
+    /// (each elastic mode of the free beam at the damping ratio, rigid motion undamped). TOML:
+    /// `[beam] damping_model`, `modal_damping_ratios = [..]`.
+    #[arg(long, value_name = "MODEL", value_parser = parse_damping_model)]
+    damping_model: Option<DampingModel>,
     /// Lowest road spatial frequency, cycles/m (default 0.011).
     #[arg(long, value_name = "C_M")]
     band_min: Option<f64>,
@@ -232,6 +239,13 @@ pub struct StructureArgs {
     /// Number of beam elements (default 4).
     #[arg(long, value_name = "N")]
     elements: Option<usize>,
+    /// The beam's damping model (default rayleigh, the paper's): rayleigh (α·M + β·K on
+    /// absolute velocities, fitted at the beam's first two modes on grounded braces),
+    /// relative-rayleigh (the same with α·M on the velocity relative to the truck bed) or modal
+    /// (each elastic mode of the free beam at the damping ratio, rigid motion undamped). TOML:
+    /// `[beam] damping_model`, `modal_damping_ratios = [..]`.
+    #[arg(long, value_name = "MODEL", value_parser = parse_damping_model)]
+    damping_model: Option<DampingModel>,
     /// Stiffness of both braces, N/m (default 1e8).
     #[arg(long, value_name = "N_M")]
     brace_stiffness: Option<f64>,
@@ -247,12 +261,26 @@ impl StructureArgs {
         if let Some(n) = self.elements {
             s.beam.elements = n;
         }
+        if let Some(m) = self.damping_model {
+            s.beam.damping_model = m;
+        }
         if let Some(k) = self.brace_stiffness {
             s.set_brace_stiffness(k);
         }
         s.validate()?;
         Ok(s)
     }
+}
+
+/// Parses a damping model's name.
+pub fn parse_damping_model(s: &str) -> Result<DampingModel, String> {
+    DampingModel::ALL
+        .into_iter()
+        .find(|m| m.key() == s)
+        .ok_or_else(|| {
+            let names: Vec<&str> = DampingModel::ALL.iter().map(|m| m.key()).collect();
+            format!("{s:?} is not a damping model: {}", names.join(", "))
+        })
 }
 
 /// Parses a road grade letter.
@@ -455,6 +483,9 @@ impl ScenarioArgs {
         }
         if let Some(n) = self.elements {
             s.beam.elements = n;
+        }
+        if let Some(m) = self.damping_model {
+            s.beam.damping_model = m;
         }
         if let Some(n) = self.band_min {
             s.road.band_min = n;

@@ -47,6 +47,7 @@ pub use measured_profile::{
     MAX_PROFILE_POINTS, MIN_PROFILE_POINTS, MeasuredProfile, ProfileSource,
 };
 pub use model::beam::{Beam, ShapeFunctions};
+pub use model::beam_damping::BeamDamping;
 pub use model::contacts::{Contact, ContactLayout, place_name};
 pub use model::dofs::{BodyDofs, BodyId, Dofs, Functional, LinearForm, Weighting};
 pub use model::rayleigh::{Rayleigh, beam_on_fixed_braces};
@@ -87,11 +88,11 @@ pub use output::warnings::{
 pub use road_class::{REFERENCE_FREQUENCY, RoadClass};
 pub use scenario::{
     Axle, AxleGroup, BeamParams, Brace, BraceParams, ContactModel, ContactParams, Criterion,
-    DEFAULT_DESIGN_STEPS, DEFAULT_TRIP_DURATION, DESIGN_STEPS, DesignAxis, DesignLimit,
-    DesignSpace, DesignVariable, GRAVITY, Hitch, Leg, MAX_AXLES, MAX_BODIES, MAX_DESIGN_VARIABLES,
-    MAX_ELEMENTS, MAX_LEGS, MAX_POINTS, MAX_STRAPS, MAX_THRESHOLDS, MAX_TRIP_DURATION, Obstacle,
-    PointParams, RoadParams, RunParams, Scenario, Strap, Threshold, Trailer, TripParams, TyreData,
-    VehicleParams, VehiclePreset,
+    DEFAULT_DESIGN_STEPS, DEFAULT_TRIP_DURATION, DESIGN_STEPS, DampingModel, DesignAxis,
+    DesignLimit, DesignSpace, DesignVariable, GRAVITY, Hitch, Leg, MAX_AXLES, MAX_BODIES,
+    MAX_DESIGN_VARIABLES, MAX_ELEMENTS, MAX_LEGS, MAX_POINTS, MAX_STRAPS, MAX_THRESHOLDS,
+    MAX_TRIP_DURATION, Obstacle, PointParams, RoadParams, RunParams, Scenario, Strap, Threshold,
+    Trailer, TripParams, TyreData, VehicleParams, VehiclePreset,
 };
 pub use section::{
     CONCRETE_DENSITY, CONCRETE_YOUNGS_MODULUS, MASS_TOLERANCE, STIFFNESS_TOLERANCE, Section,

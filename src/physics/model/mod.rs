@@ -7,6 +7,7 @@
 //! and the contact are the input, built beside it.
 
 pub(crate) mod beam;
+pub(crate) mod beam_damping;
 pub(crate) mod braces;
 pub(crate) mod contacts;
 pub(crate) mod dofs;
@@ -23,6 +24,7 @@ use crate::physics::eigen::{self, Modes};
 use crate::physics::error::ScenarioError;
 use crate::physics::scenario::Scenario;
 use beam::Beam;
+use beam_damping::BeamDamping;
 use braces::PlacedBrace;
 use contacts::{Contact, ContactLayout};
 use dofs::{Dofs, LinearForm};
@@ -87,6 +89,8 @@ pub struct Structure {
     pub damping: DMatrix<f64>,
     /// The beam's Rayleigh damping.
     pub rayleigh: Rayleigh,
+    /// The beam's damping under the scenario's model (its part of `damping`).
+    pub beam_damping: BeamDamping,
 }
 
 /// Adds `k·a·aᵀ` to `matrix`.
@@ -176,9 +180,9 @@ impl Structure {
         let (mb, kb) = (beam.mass_matrix(), beam.stiffness());
         mass.view_mut((0, 0), (nb, nb)).copy_from(&mb);
         stiffness.view_mut((0, 0), (nb, nb)).copy_from(&kb);
-        damping
-            .view_mut((0, 0), (nb, nb))
-            .copy_from(&(&mb * rayleigh.alpha + &kb * rayleigh.beta));
+        let beam_damping =
+            beam_damping::assemble(&scenario.beam, &beam, &braces, &dofs, &rayleigh)?;
+        damping.copy_from(&beam_damping.matrix);
         for (i, m) in vehicle.masses() {
             mass[(i, i)] = m;
         }
@@ -199,6 +203,7 @@ impl Structure {
             stiffness,
             damping,
             rayleigh,
+            beam_damping,
         })
     }
 

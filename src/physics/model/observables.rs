@@ -33,19 +33,11 @@ impl Structure {
     /// relative to the girder's supports.
     pub fn relative_deflection(&self, x: f64) -> Functional {
         let mut f = self.beam_deflection(x);
-        let (front, rear) = (&self.braces[0], &self.braces[self.braces.len() - 1]);
-        if front.body == rear.body {
-            let (body, offset) = super::braces::bed_offset(&self.braces, x);
-            f.displacement
-                .extend(self.dofs.body(body).point(offset, -1.0));
-        } else {
-            let (l1, l2) = (front.brace.beam_position, rear.brace.beam_position);
-            let t = (x - l2) / (l1 - l2);
-            for (brace, share) in [(front, t), (rear, 1.0 - t)] {
-                f.displacement
-                    .extend(self.dofs.body(brace.body).point(brace.body_offset, -share));
-            }
-        }
+        f.displacement.extend(
+            super::beam_damping::bed_motion(&self.braces, &self.dofs, x)
+                .into_iter()
+                .map(|(j, c)| (j, -c)),
+        );
         f
     }
 
@@ -73,7 +65,7 @@ impl Structure {
 
     /// Bending moment at `x` (sagging positive, as `EI·w''`), N·m, from the dynamic equilibrium
     /// of the part of the beam beyond `x` (towards `x = L`): the moment about the section of its
-    /// inertia `−ρA·ẅ`, of the mass-proportional damping `−α·ρA·ẇ`, and of the brace forces
+    /// inertia `−ρA·ẅ`, of the mass-proportional damping `−α·ρA·ẇ` (or the damping model's own field, §20), and of the brace forces
     /// acting there, `M(x) = ∫ₓᴸ (ξ − x)·(−ρA)(ẅ + α·ẇ) dξ + Σ_{l_i > x} (l_i − x)·F_i`, less
     /// `(s_j − x)·T_j` of each strap beyond, which pulls the beam down with its tension.
     ///
@@ -109,12 +101,25 @@ impl Structure {
         let rho_a = beam.mass_per_length;
         let alpha = self.rayleigh.alpha;
         let mut displacement: LinearForm = Vec::new();
-        let mut velocity: LinearForm = lever
-            .iter()
-            .enumerate()
-            .filter(|(_, g)| **g != 0.0)
-            .map(|(j, g)| (j, -rho_a * alpha * g))
-            .collect();
+        let mut velocity: LinearForm = match &self.beam_damping.distributed {
+            // The paper's α on the beam's own velocities.
+            None => lever
+                .iter()
+                .enumerate()
+                .filter(|(_, g)| **g != 0.0)
+                .map(|(j, g)| (j, -rho_a * alpha * g))
+                .collect(),
+            // The damping field −ρA·N·G·ż: its moment is −ρA·leverᵀ·G·ż.
+            Some(g) => (0..g.ncols())
+                .map(|k| {
+                    (
+                        k,
+                        -rho_a * (0..g.nrows()).map(|j| lever[j] * g[(j, k)]).sum::<f64>(),
+                    )
+                })
+                .filter(|(_, c)| *c != 0.0)
+                .collect(),
+        };
         let acceleration: LinearForm = lever
             .iter()
             .enumerate()

@@ -14,7 +14,7 @@ mod route;
 mod validation;
 mod vehicle;
 
-pub use beam::BeamParams;
+pub use beam::{BeamParams, DampingModel};
 pub use braces::{Brace, BraceParams};
 pub use design::{
     Criterion, DEFAULT_DESIGN_STEPS, DESIGN_STEPS, DesignAxis, DesignLimit, DesignSpace,

@@ -16,6 +16,9 @@ use crate::physics::bound::{Bound, FieldPath};
 use crate::physics::error::ScenarioError;
 use crate::physics::measured_profile::ProfileSource;
 
+/// Modal damping ratios listed at most.
+const MAX_MODAL_RATIOS: usize = 64;
+
 /// The time steps a run may take in all.
 const RUN_STEPS: Bound =
     Bound::closed(0.0, 5.0e7, "time steps").because("in all: (duration + warm_up) / time_step");
@@ -40,7 +43,20 @@ impl BeamParams {
         Self::ELEMENTS.check_count(at("elements"), self.elements)?;
         self.section
             .section(self.flexural_rigidity, self.mass_per_length)?;
-        Self::DAMPING_RATIO.check(at("damping_ratio"), self.damping_ratio)
+        Self::DAMPING_RATIO.check(at("damping_ratio"), self.damping_ratio)?;
+        if self.modal_damping_ratios.len() > MAX_MODAL_RATIOS {
+            return Err(ScenarioError::Inconsistent {
+                field: at("modal_damping_ratios").to_string(),
+                message: format!(
+                    "{} ratios: at most {MAX_MODAL_RATIOS} (the last applies to every mode after)",
+                    self.modal_damping_ratios.len()
+                ),
+            });
+        }
+        for (i, &r) in self.modal_damping_ratios.iter().enumerate() {
+            Self::DAMPING_RATIO.check(at("modal_damping_ratios").index(i), r)?;
+        }
+        Ok(())
     }
 
     /// A position on the beam, from its left end (`0` to `L`).
