@@ -32,8 +32,9 @@ fn the_advised_braces_keep_the_clearance_by_the_trip_command() {
     let dir = std::env::temp_dir().join(format!("beamride-advise-{}", std::process::id()));
     let mut args = CLEARANCE.to_vec();
     let out = dir.to_str().unwrap();
-    args.extend(["--json", "--out", out]);
-    let advice = &json(&args)["advice"];
+    args.extend(["--json", "--sensitivity", "--out", out]);
+    let answer = json(&args);
+    let advice = &answer["advice"];
     let k = advice["best"]["values"][0].as_f64().unwrap();
     let force = advice["best"]["objective"].as_f64().unwrap();
     // Softer braces carry less force until the beam moves 0.1 m against the bed: the optimum is
@@ -73,6 +74,13 @@ fn the_advised_braces_keep_the_clearance_by_the_trip_command() {
     );
     let svg = std::fs::read_to_string(dir.join("advise.svg")).unwrap();
     assert!(svg.contains("<svg") && svg.contains("</svg>"));
+    // The sensitivity: nine inputs at two ends, as CSV (and a tornado) too.
+    let rows = answer["sensitivity"]["rows"].as_array().unwrap();
+    assert_eq!(rows.len(), 9);
+    let table = std::fs::read_to_string(dir.join("sensitivity.csv")).unwrap();
+    assert_eq!(table.lines().count(), 1 + 1 + 18);
+    let tornado = std::fs::read_to_string(dir.join("tornado.svg")).unwrap();
+    assert!(tornado.contains("suspension stiffness"));
     std::fs::remove_dir_all(&dir).ok();
 }
 

@@ -4,8 +4,9 @@
 #![allow(clippy::unwrap_used)]
 
 use beamride::physics::{
-    Criterion, DesignAxis, DesignLimit, DesignSpace, DesignVariable, Model, Scenario, StaticShape,
-    Statics, Structure, advise, apply_design, spectral_report,
+    Criterion, DampingModel, DesignAxis, DesignLimit, DesignSpace, DesignVariable, Model,
+    SPEED_RANGE, SPRING_RANGE, Scenario, StaticShape, Statics, Structure, advise, apply_design,
+    sensitivity, spectral_report,
 };
 
 fn overhang(s: &Scenario, steps: usize) -> DesignAxis {
@@ -207,4 +208,46 @@ fn the_least_stress_supports_equalise_the_support_and_the_span() {
     assert!((best.objective / span - 1.0).abs() < 1e-9);
     let found = best.values[0] / s.beam.length;
     assert!(found < (2f64.sqrt() - 1.0) / 2.0 - 1e-3, "{found}");
+}
+
+#[test]
+fn each_sensitivity_end_is_the_design_judged_on_that_changed_scenario() {
+    let s = Scenario::default();
+    let space = clearance_space(0.1);
+    let best = advise(&s, &space).unwrap().best.unwrap();
+    let sens = sensitivity(&s, &space, &best.values);
+    assert_eq!(sens.reference.objective, best.objective);
+    assert_eq!(sens.rows.len(), 9);
+    // Largest swing first.
+    let swings: Vec<f64> = sens.rows.iter().map(|r| r.swing(best.objective)).collect();
+    assert!(swings.windows(2).all(|w| w[0] >= w[1]), "{swings:?}");
+    // The ends, judged again by the trip report of the changed scenario.
+    let judged = |change: &dyn Fn(&mut Scenario)| {
+        let mut design = apply_design(&s, &space.axes, &best.values);
+        change(&mut design);
+        let trip = spectral_report(&Model::new(&design).unwrap())
+            .unwrap()
+            .trip
+            .unwrap();
+        trip.by_id("brace2.force")
+            .unwrap()
+            .expected_peak_total
+            .unwrap()
+    };
+    let row = |name: &str| sens.rows.iter().find(|r| r.input == name).unwrap();
+    let faster = judged(&|d: &mut Scenario| d.run.speed *= 1.0 + SPEED_RANGE);
+    assert_eq!(row("speed").at[1].objective, faster);
+    let softer = judged(&|d: &mut Scenario| {
+        for a in &mut d.vehicle.axles {
+            a.suspension_stiffness *= 1.0 - SPRING_RANGE;
+        }
+    });
+    assert_eq!(row("suspension stiffness").at[0].objective, softer);
+    let modal = judged(&|d: &mut Scenario| d.beam.damping_model = DampingModel::Modal);
+    let models = row("beam damping model");
+    assert_eq!(models.ends[1], "modal");
+    assert_eq!(models.at[1].objective, modal);
+    // More beam damping, less force; less, more.
+    let ratio = row("beam damping ratio");
+    assert!(ratio.at[0].objective > best.objective && ratio.at[1].objective < best.objective);
 }

@@ -75,6 +75,10 @@ pub use output::route::{
     route_peak, route_report,
 };
 pub use output::route_run::{RouteRun, RouteRunPart, route_run};
+pub use output::sensitivity::{
+    BAND_MAX_FACTOR, BEAM_DAMPING_RATIOS, MASS_RANGE, SPEED_RANGE, SPRING_RANGE, Sensitivity,
+    SensitivityRow, sensitivity,
+};
 pub use output::studies::{self, Shared, Spacing, Study, StudyRow, Sweep, study_rms_row};
 pub use output::trip::{
     Crossing, EULER_GAMMA, HOUR, TripChannel, TripReport, alpha1, davenport_peak_factor,

@@ -11,8 +11,8 @@ use clap::Args;
 use crate::cli::args::{RouteArgs, ScenarioArgs};
 use crate::cli::output;
 use crate::physics::{
-    Advice, Criterion, DesignAxis, DesignLimit, DesignPoint, DesignSpace, Scenario, advise,
-    apply_design, three_digits,
+    Advice, Criterion, DesignAxis, DesignLimit, DesignPoint, DesignSpace, Scenario, Sensitivity,
+    advise, apply_design, sensitivity, three_digits,
 };
 
 /// `beamride advise`.
@@ -45,6 +45,13 @@ pub struct AdviseArgs {
     /// DIR/advised.toml (the scenario with the recommended design: `trip --scenario` it).
     #[arg(long, value_name = "DIR")]
     out: Option<PathBuf>,
+    /// How far the recommended design's answers move when the model's assumptions are wrong:
+    /// each of suspension and tyre stiffness and damping ±20 %, the bodies' masses ±10 %, the
+    /// beam's damping ratio 1 % and 5 %, the road band's upper edge half an octave either way,
+    /// the speed ±10 % and the other two damping models, in turn (with --out: sensitivity.csv
+    /// and tornado.svg).
+    #[arg(long)]
+    sensitivity: bool,
     /// Print the advice as one JSON object.
     #[arg(long)]
     json: bool,
@@ -180,6 +187,46 @@ pub fn advice_page(s: &Scenario, advice: &Advice) -> String {
     out
 }
 
+/// The sensitivity table as Markdown: the objective and each margin at both ends of each input.
+pub fn sensitivity_page(space: &DesignSpace, sens: &Sensitivity) -> String {
+    let r = &sens.reference;
+    let mut out = format!(
+        "\n## If the model's assumptions are wrong\n\nThe recommended design with one input \
+         moved at a time, the largest change of {} first (as assumed: {}).\n\n| input | end | {} \
+         | change |",
+        space.objective.name(),
+        criterion_text(&space.objective, r.objective),
+        space.objective.name()
+    );
+    for l in &space.limits {
+        out += &format!(" margin {} |", l.criterion.name());
+    }
+    out += "\n|---|---|---|---|";
+    out += &"---|".repeat(space.limits.len());
+    out += "\n";
+    for row in &sens.rows {
+        for (end, p) in row.ends.iter().zip(&row.at) {
+            let (value, change) = match &p.error {
+                Some(e) => (format!("cannot be evaluated: {e}"), "-".to_owned()),
+                None => (
+                    criterion_text(&space.objective, p.objective),
+                    format!("{:+.1} %", 100.0 * (p.objective / r.objective - 1.0)),
+                ),
+            };
+            out += &format!("| {} | {end} | {value} | {change} |", row.input);
+            for &m in &p.margins {
+                out += &format!(
+                    " {:+.1} %{} |",
+                    100.0 * m,
+                    if m < 0.0 { " broken" } else { "" }
+                );
+            }
+            out += "\n";
+        }
+    }
+    out
+}
+
 /// Runs `beamride advise`.
 pub fn run(a: &AdviseArgs) -> anyhow::Result<()> {
     let mut s = a.scenario.build()?;
@@ -190,7 +237,18 @@ pub fn run(a: &AdviseArgs) -> anyhow::Result<()> {
         limits: a.limit.clone(),
     };
     let advice = advise(&s, &space)?;
-    let page = advice_page(&s, &advice);
+    let mut page = advice_page(&s, &advice);
+    let sensitivity = if a.sensitivity {
+        advice
+            .best
+            .as_ref()
+            .map(|best| sensitivity(&s, &space, &best.values))
+    } else {
+        None
+    };
+    if let Some(sens) = &sensitivity {
+        page += &sensitivity_page(&space, sens);
+    }
     if let Some(dir) = &a.out {
         std::fs::create_dir_all(dir).with_context(|| format!("cannot create {}", dir.display()))?;
         let mut written = output::advice_figures::write_advice(&advice, dir)?;
@@ -202,12 +260,21 @@ pub fn run(a: &AdviseArgs) -> anyhow::Result<()> {
                 .with_context(|| format!("cannot write {}", path.display()))?;
             written.push(path);
         }
+        if let Some(sens) = &sensitivity {
+            written.extend(output::advice_figures::write_sensitivity(
+                &advice, sens, dir,
+            )?);
+        }
         for path in written {
             eprintln!("wrote {}", path.display());
         }
     }
     if a.json {
-        output::print_json(&serde_json::json!({ "scenario": s, "advice": advice }))?;
+        output::print_json(&serde_json::json!({
+            "scenario": s,
+            "advice": advice,
+            "sensitivity": sensitivity,
+        }))?;
     } else {
         output::emit(&page);
     }

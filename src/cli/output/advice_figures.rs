@@ -9,7 +9,7 @@ use anyhow::{Context as _, anyhow};
 use plotters::prelude::*;
 
 use super::svg::number_label;
-use crate::physics::{Advice, DesignAxis};
+use crate::physics::{Advice, DesignAxis, DesignPoint, Sensitivity};
 
 /// Writes the CSV and the SVG; returns their paths.
 pub fn write_advice(advice: &Advice, dir: &Path) -> anyhow::Result<Vec<PathBuf>> {
@@ -248,6 +248,127 @@ fn draw_map(advice: &Advice, path: &Path) -> DrawResult {
             Circle::new(at, 8, WHITE.stroke_width(3)),
             Circle::new(at, 5, RED.filled()),
         ])?;
+    }
+    root.present()?;
+    Ok(())
+}
+
+/// `advise --sensitivity --out DIR`: `sensitivity.csv` (each input's ends, the objective and
+/// every margin there) and `tornado.svg` (the objective's change at each end, in per cent of
+/// the design's own, largest swing on top). Returns their paths.
+pub fn write_sensitivity(
+    advice: &Advice,
+    sensitivity: &Sensitivity,
+    dir: &Path,
+) -> anyhow::Result<Vec<PathBuf>> {
+    let csv_path = dir.join("sensitivity.csv");
+    let mut w = csv::Writer::from_path(&csv_path)
+        .with_context(|| format!("cannot create {}", csv_path.display()))?;
+    let mut header = vec![
+        "input".to_owned(),
+        "end".to_owned(),
+        format!("objective_{}", advice.space.objective.name()),
+    ];
+    for l in &advice.space.limits {
+        header.push(format!("margin_{}", l.criterion.name()));
+    }
+    w.write_record(&header)?;
+    let mut record = |input: &str, end: &str, p: &DesignPoint| -> anyhow::Result<()> {
+        let mut row = vec![
+            input.to_owned(),
+            end.to_owned(),
+            format!("{:e}", p.objective),
+        ];
+        row.extend(p.margins.iter().map(|m| format!("{m:e}")));
+        w.write_record(&row)?;
+        Ok(())
+    };
+    record("as assumed", "", &sensitivity.reference)?;
+    for r in &sensitivity.rows {
+        for (end, p) in r.ends.iter().zip(&r.at) {
+            record(&r.input, end, p)?;
+        }
+    }
+    w.flush()?;
+    let svg_path = dir.join("tornado.svg");
+    draw_tornado(advice, sensitivity, &svg_path)
+        .map_err(|e| anyhow!("cannot write {}: {e}", svg_path.display()))?;
+    Ok(vec![csv_path, svg_path])
+}
+
+fn draw_tornado(advice: &Advice, sensitivity: &Sensitivity, path: &Path) -> DrawResult {
+    let reference = sensitivity.reference.objective;
+    let change = |p: &DesignPoint| 100.0 * (p.objective / reference - 1.0);
+    let rows = &sensitivity.rows;
+    let extent = rows
+        .iter()
+        .flat_map(|r| r.at.iter().map(change))
+        .filter(|c| c.is_finite())
+        .fold(1.0f64, |m, c| m.max(c.abs()))
+        * 1.15;
+    let n = rows.len();
+    let root = SVGBackend::new(path, (900, 90 + 44 * n as u32)).into_drawing_area();
+    root.fill(&WHITE)?;
+    let mut chart = ChartBuilder::on(&root)
+        .caption(
+            format!(
+                "{}: change at each end of each input (as assumed: {})",
+                advice.space.objective.name(),
+                crate::physics::three_digits(reference)
+            ),
+            ("sans-serif", 16),
+        )
+        .margin(14)
+        .x_label_area_size(40)
+        .y_label_area_size(190)
+        .build_cartesian_2d(-extent..extent, 0.0..n as f64)?;
+    chart
+        .configure_mesh()
+        .x_desc("change of the objective [%]")
+        .y_labels(0)
+        .x_label_formatter(&|x: &f64| format!("{x:+.0}"))
+        .label_style(("sans-serif", 13))
+        .disable_y_mesh()
+        .draw()?;
+    let colours = [RGBColor(70, 110, 200), RGBColor(220, 120, 50)];
+    for (k, r) in rows.iter().enumerate() {
+        // Largest swing on top.
+        let y = (n - 1 - k) as f64;
+        for (end, p) in r.at.iter().enumerate() {
+            let c = change(p);
+            if !c.is_finite() {
+                continue;
+            }
+            let (band_lo, band_hi) = if end == 0 {
+                (y + 0.52, y + 0.85)
+            } else {
+                (y + 0.15, y + 0.48)
+            };
+            chart.draw_series(std::iter::once(Rectangle::new(
+                [(0.0, band_lo), (c, band_hi)],
+                colours[end].filled(),
+            )))?;
+            chart.draw_series(std::iter::once(Text::new(
+                r.ends[end].clone(),
+                (if c >= 0.0 { c } else { 0.0 } + 0.01 * extent, band_hi),
+                ("sans-serif", 11),
+            )))?;
+        }
+    }
+    chart.draw_series(std::iter::once(PathElement::new(
+        vec![(0.0, 0.0), (0.0, n as f64)],
+        BLACK.stroke_width(1),
+    )))?;
+    // Each input's name left of its pair of bars (the axis' own labels fall between rows).
+    let style = TextStyle::from(("sans-serif", 13).into_font()).pos(
+        plotters::style::text_anchor::Pos::new(
+            plotters::style::text_anchor::HPos::Right,
+            plotters::style::text_anchor::VPos::Center,
+        ),
+    );
+    for (k, r) in rows.iter().enumerate() {
+        let (x, y) = chart.backend_coord(&(-extent, (n - 1 - k) as f64 + 0.5));
+        root.draw(&Text::new(r.input.clone(), (x - 8, y), style.clone()))?;
     }
     root.present()?;
     Ok(())

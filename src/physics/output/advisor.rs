@@ -238,7 +238,7 @@ fn unreachable_static(c: &Criterion) -> Result<f64, ScenarioError> {
 }
 
 /// Evaluates one design.
-fn evaluate(base: &Scenario, space: &DesignSpace, values: &[f64]) -> DesignPoint {
+pub(crate) fn evaluate(base: &Scenario, space: &DesignSpace, values: &[f64]) -> DesignPoint {
     let s = apply_design(base, &space.axes, values);
     let criteria =
         std::iter::once(&space.objective).chain(space.limits.iter().map(|l| &l.criterion));
@@ -292,7 +292,11 @@ fn evaluate(base: &Scenario, space: &DesignSpace, values: &[f64]) -> DesignPoint
 }
 
 /// Evaluates `designs`, side by side natively.
-fn evaluate_all(base: &Scenario, space: &DesignSpace, designs: &[Vec<f64>]) -> Vec<DesignPoint> {
+pub(crate) fn evaluate_all(
+    base: &Scenario,
+    space: &DesignSpace,
+    designs: &[Vec<f64>],
+) -> Vec<DesignPoint> {
     #[cfg(not(target_arch = "wasm32"))]
     {
         use rayon::prelude::*;

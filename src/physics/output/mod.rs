@@ -10,6 +10,7 @@ pub(crate) mod report;
 pub(crate) mod road_analysis;
 pub(crate) mod route;
 pub(crate) mod route_run;
+pub(crate) mod sensitivity;
 pub mod studies;
 pub(crate) mod trip;
 pub(crate) mod warnings;
