@@ -1,12 +1,13 @@
 //! The design advisor: the four known support positions of a uniform beam under its own weight
 //! found to 1e-4·L by the static criteria, a recommended design whose margins the ordinary trip
-//! report confirms, and bad questions named.
+//! report confirms, its sensitivity and its odds over what is not known (each re-judged by the
+//! trip report), and bad questions named.
 #![allow(clippy::unwrap_used)]
 
 use beamride::physics::{
     Criterion, DampingModel, DesignAxis, DesignLimit, DesignSpace, DesignVariable, Model,
     SPEED_RANGE, SPRING_RANGE, Scenario, StaticShape, Statics, Structure, advise, apply_design,
-    sensitivity, spectral_report,
+    drawn_scenario, sensitivity, spectral_report, standard_draws, uncertainty, wilson_interval,
 };
 
 fn overhang(s: &Scenario, steps: usize) -> DesignAxis {
@@ -250,4 +251,87 @@ fn each_sensitivity_end_is_the_design_judged_on_that_changed_scenario() {
     // More beam damping, less force; less, more.
     let ratio = row("beam damping ratio");
     assert!(ratio.at[0].objective > best.objective && ratio.at[1].objective < best.objective);
+}
+
+#[test]
+fn wilsons_interval_has_its_textbook_values() {
+    let (lo, hi) = wilson_interval(5, 10);
+    assert!(
+        (lo - 0.2366).abs() < 1e-4 && (hi - 0.7634).abs() < 1e-4,
+        "{lo} {hi}"
+    );
+    let (lo, hi) = wilson_interval(0, 10);
+    assert!(lo.abs() < 1e-12 && (hi - 0.2775).abs() < 1e-4, "{lo} {hi}");
+    let (lo, hi) = wilson_interval(10, 10);
+    assert!(
+        (lo - 0.7225).abs() < 1e-4 && (hi - 1.0).abs() < 1e-12,
+        "{lo} {hi}"
+    );
+}
+
+#[test]
+fn the_draws_are_standard_normal_and_seeded() {
+    let z = standard_draws(20_000, 7);
+    assert_eq!(z, standard_draws(20_000, 7));
+    assert_ne!(z[0], standard_draws(1, 8)[0]);
+    for k in 0..7 {
+        let n = z.len() as f64;
+        let mean = z.iter().map(|d| d[k]).sum::<f64>() / n;
+        let var = z.iter().map(|d| (d[k] - mean).powi(2)).sum::<f64>() / n;
+        // Four standard errors.
+        assert!(mean.abs() < 4.0 / n.sqrt(), "input {k}: mean {mean}");
+        assert!(
+            (var - 1.0).abs() < 4.0 * (2.0 / n).sqrt(),
+            "input {k}: variance {var}"
+        );
+        let beyond = z.iter().filter(|d| d[k] > 1.959_964).count() as f64 / n;
+        assert!(
+            (beyond - 0.025).abs() < 4.0 * (0.025f64 * 0.975 / n).sqrt(),
+            "{beyond}"
+        );
+    }
+}
+
+#[test]
+fn the_odds_of_a_limit_count_the_draws_the_trip_report_keeps_it_in() {
+    let s = Scenario::default();
+    let space = clearance_space(0.11);
+    let best = advise(&s, &space).unwrap().best.unwrap();
+    let (draws, seed) = (200, 3);
+    let u = uncertainty(&s, &space, &best.values, draws, seed);
+    let design = apply_design(&s, &space.axes, &best.values);
+    let kept = standard_draws(draws, seed)
+        .iter()
+        .filter(|z| {
+            let drawn = drawn_scenario(&design, z);
+            let trip = spectral_report(&Model::new(&drawn).unwrap())
+                .unwrap()
+                .trip
+                .unwrap();
+            trip.by_id("p1.rel_disp").unwrap().expected_peak.unwrap() <= 0.11
+        })
+        .count();
+    assert_eq!(u.limits[0].held, kept);
+    assert_eq!(u.all.held, kept);
+    // On its limit the design keeps it in some draws and not in others (more often than not:
+    // the beam's damping ratio is drawn log-uniform over 1–5 %, median 2.2 %, above 2 %).
+    let (lo, hi) = u.limits[0].interval;
+    let p = kept as f64 / draws as f64;
+    assert!(
+        kept > 0 && kept < draws && lo < p && p < hi,
+        "{kept}: {lo}..{hi}"
+    );
+    // The failures lean on a stiffer suspension and a less damped beam (the tornado's two
+    // largest rows, each breaking the limit at that end).
+    let lean = |name: &str| {
+        let k = u.drivers.iter().position(|d| d.input == name).unwrap();
+        (k, u.drivers[k].mean_when_failing)
+    };
+    let (k, suspension) = lean("suspension stiffness");
+    assert!(k < 2 && suspension > 0.3, "{:?}", u.drivers);
+    let (k, damping) = lean("beam damping ratio");
+    assert!(k < 2 && damping < -0.3, "{:?}", u.drivers);
+    // Far inside the limit, every draw keeps it.
+    let far = uncertainty(&s, &clearance_space(1.0), &best.values, draws, seed);
+    assert_eq!(far.all.held, draws);
 }

@@ -85,6 +85,11 @@ pub use output::trip::{
     irregularity_factor, largest_expected_moment, largest_expected_stress, level_upcrossing_rate,
     poisson_exceedance, trip_channel, trip_report, zero_upcrossing_rate,
 };
+pub use output::uncertainty::{
+    BEAM_DAMPING_RANGE, DEFAULT_DRAWS, Driver, LimitOdds, MASS_SIGMA, MAX_DRAWS, SPEED_SIGMA,
+    SPRING_SIGMA, UNCERTAIN_INPUTS, Uncertainty, drawn_scenario, standard_draws, uncertainty,
+    wilson_interval,
+};
 pub use output::warnings::{
     RMS_OVER_STATIC, SETTLING_DECAYS, SIGN_CHANGES_PER_HOUR, Warning, WarningKind, count_text,
     load_warnings, run_warnings, separation_summary, settling_time, slowest_decay, three_digits,

@@ -11,8 +11,9 @@ use clap::Args;
 use crate::cli::args::{RouteArgs, ScenarioArgs};
 use crate::cli::output;
 use crate::physics::{
-    Advice, Criterion, DesignAxis, DesignLimit, DesignPoint, DesignSpace, Scenario, Sensitivity,
-    advise, apply_design, sensitivity, three_digits,
+    Advice, Criterion, DEFAULT_DRAWS, DesignAxis, DesignLimit, DesignPoint, DesignSpace, MAX_DRAWS,
+    Scenario, Sensitivity, Uncertainty, advise, apply_design, sensitivity, three_digits,
+    uncertainty,
 };
 
 /// `beamride advise`.
@@ -52,6 +53,19 @@ pub struct AdviseArgs {
     /// and tornado.svg).
     #[arg(long)]
     sensitivity: bool,
+    /// Monte Carlo over what is not known: the recommended design judged on --draws scenarios
+    /// whose suspension and tyre stiffness and damping (log-normal, σ 10 %), sprung mass (σ 5 %),
+    /// beam damping ratio (log-uniform 1–5 %) and speed (σ 5 %) are drawn; the chance each limit
+    /// holds with its 95 % interval, and the inputs the failures lean on.
+    #[arg(long)]
+    uncertain: bool,
+    /// Draws of --uncertain (1 to 100000).
+    #[arg(long, value_name = "N", default_value_t = DEFAULT_DRAWS as u32,
+          value_parser = clap::value_parser!(u32).range(1..=MAX_DRAWS as i64))]
+    draws: u32,
+    /// Seed of --uncertain's draws (the same draws everywhere).
+    #[arg(long, value_name = "N", default_value_t = 1)]
+    draws_seed: u64,
     /// Print the advice as one JSON object.
     #[arg(long)]
     json: bool,
@@ -227,6 +241,40 @@ pub fn sensitivity_page(space: &DesignSpace, sens: &Sensitivity) -> String {
     out
 }
 
+/// The Monte Carlo's answer as Markdown.
+pub fn uncertainty_page(space: &DesignSpace, u: &Uncertainty) -> String {
+    let mut out = format!(
+        "\n## Over what is not known\n\nThe recommended design on {} drawn scenarios (seed {}): \
+         {} mean {}, standard deviation {}.\n\n| limit | holds in | probability | 95 % interval |\n\
+         |---|---|---|---|\n",
+        u.draws,
+        u.seed,
+        space.objective.name(),
+        criterion_text(&space.objective, u.objective.0),
+        criterion_text(&space.objective, u.objective.1),
+    );
+    for o in u.limits.iter().chain(std::iter::once(&u.all)) {
+        out += &format!(
+            "| {} | {} of {} | {:.3} | {:.3} – {:.3} |\n",
+            o.limit, o.held, u.draws, o.probability, o.interval.0, o.interval.1
+        );
+    }
+    if u.failed_to_evaluate > 0 {
+        out += &format!(
+            "\n{} draws could not be evaluated and count as failures.\n",
+            u.failed_to_evaluate
+        );
+    }
+    if u.all.held < u.draws {
+        out += "\nWhat the failing draws lean on (their mean draw, in standard deviations from \
+                the value assumed):\n\n";
+        for d in &u.drivers {
+            out += &format!("- {}: {:+.2} σ\n", d.input, d.mean_when_failing);
+        }
+    }
+    out
+}
+
 /// Runs `beamride advise`.
 pub fn run(a: &AdviseArgs) -> anyhow::Result<()> {
     let mut s = a.scenario.build()?;
@@ -248,6 +296,17 @@ pub fn run(a: &AdviseArgs) -> anyhow::Result<()> {
     };
     if let Some(sens) = &sensitivity {
         page += &sensitivity_page(&space, sens);
+    }
+    let odds = if a.uncertain {
+        advice
+            .best
+            .as_ref()
+            .map(|best| uncertainty(&s, &space, &best.values, a.draws as usize, a.draws_seed))
+    } else {
+        None
+    };
+    if let Some(u) = &odds {
+        page += &uncertainty_page(&space, u);
     }
     if let Some(dir) = &a.out {
         std::fs::create_dir_all(dir).with_context(|| format!("cannot create {}", dir.display()))?;
@@ -274,6 +333,7 @@ pub fn run(a: &AdviseArgs) -> anyhow::Result<()> {
             "scenario": s,
             "advice": advice,
             "sensitivity": sensitivity,
+            "uncertainty": odds,
         }))?;
     } else {
         output::emit(&page);

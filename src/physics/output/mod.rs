@@ -13,4 +13,5 @@ pub(crate) mod route_run;
 pub(crate) mod sensitivity;
 pub mod studies;
 pub(crate) mod trip;
+pub(crate) mod uncertainty;
 pub(crate) mod warnings;

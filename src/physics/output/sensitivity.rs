@@ -218,7 +218,7 @@ pub fn sensitivity(base: &Scenario, space: &DesignSpace, values: &[f64]) -> Sens
 }
 
 /// One design on several scenarios, side by side natively.
-fn evaluate_scenarios(
+pub(crate) fn evaluate_scenarios(
     scenarios: &[Scenario],
     space: &DesignSpace,
     values: &[f64],
