@@ -5,10 +5,11 @@
 use std::hint::black_box;
 
 use beamride::physics::{
-    DEFAULT_TOLERANCE, Leg, MeasuredProfile, Model, RoadProfile, Scenario, Simulation,
-    SpectralSolver, Weighting, analyse_measured, newmark_report_on, route_report,
+    DEFAULT_TOLERANCE, DesignAxis, DesignLimit, DesignSpace, Leg, MeasuredProfile, Model,
+    RoadProfile, Scenario, Simulation, SpectralSolver, Weighting, advise, analyse_measured,
+    newmark_report_on, route_report, uncertainty,
 };
-use criterion::{Criterion, Throughput, criterion_group, criterion_main};
+use criterion::{Criterion as Bench, Throughput, criterion_group, criterion_main};
 
 /// The sum of the acceleration variances at the paper's three points (with their displacement
 /// and velocity variances computed alongside, as the report does).
@@ -37,7 +38,7 @@ fn rms_from_scenario(s: &Scenario) -> f64 {
     three_point_rms(&model, &solver)
 }
 
-fn spectral(c: &mut Criterion) {
+fn spectral(c: &mut Bench) {
     let s = Scenario::default();
     let model = Model::new(&s).unwrap();
     let solver = SpectralSolver::new(&model.structure).unwrap();
@@ -49,7 +50,7 @@ fn spectral(c: &mut Criterion) {
     });
 }
 
-fn newmark(c: &mut Criterion) {
+fn newmark(c: &mut Bench) {
     let s = Scenario::default();
     let model = Model::new(&s).unwrap();
     let road = RoadProfile::generate(&s.road, 2000.0);
@@ -123,7 +124,7 @@ fn bench_steps(
 /// The command's path: a whole Newmark report of the paper's scenario over 10⁵ measured steps
 /// with its default channels (every channel observed and its statistics kept each step, then
 /// the spectral trip statistics once, about 1 ms), beside the bare step above.
-fn newmark_report_path(c: &mut Criterion) {
+fn newmark_report_path(c: &mut Bench) {
     let mut s = Scenario::default();
     let steps = 100_000u64;
     s.run.warm_up = 0.0;
@@ -139,7 +140,7 @@ fn newmark_report_path(c: &mut Criterion) {
     group.finish();
 }
 
-fn sweep(c: &mut Criterion) {
+fn sweep(c: &mut Bench) {
     let mut group = c.benchmark_group("sweep");
     group.sample_size(10);
     group.bench_function("brace stiffness, 100 values 1e5..1e10, spectral", |b| {
@@ -158,7 +159,7 @@ fn sweep(c: &mut Criterion) {
     group.finish();
 }
 
-fn road(c: &mut Criterion) {
+fn road(c: &mut Bench) {
     let s = Scenario::default();
     let mut group = c.benchmark_group("road");
     group.sample_size(10);
@@ -189,7 +190,7 @@ fn road(c: &mut Criterion) {
 
 /// A route of three legs (city, motorway, site road): the spectral trip report of each leg,
 /// summed.
-fn route(c: &mut Criterion) {
+fn route(c: &mut Bench) {
     let s = Scenario {
         route: [
             "grade=C,speed=12,distance=40e3",
@@ -206,10 +207,45 @@ fn route(c: &mut Criterion) {
     });
 }
 
+/// The design advisor: a 40 × 40 grid of brace stiffness × support overhang over the 3-leg route,
+/// refined (issue 21's target: ≤ 1 s), and 1000 Monte Carlo draws of the spectral trip report
+/// at one design (≤ 2 s).
+fn advisor(c: &mut Bench) {
+    let s = Scenario {
+        route: [
+            "grade=C,speed=12,distance=40e3",
+            "grade=A,speed=25,distance=300e3",
+            "grade=E,speed=5,distance=5e3",
+        ]
+        .iter()
+        .map(|l| Leg::parse_pairs(l).unwrap())
+        .collect(),
+        ..Scenario::default()
+    };
+    let space = DesignSpace {
+        axes: vec![
+            DesignAxis::parse("brace-stiffness=1e6..1e8:40").unwrap(),
+            DesignAxis::parse("support-overhang=0.5..3.5:40").unwrap(),
+        ],
+        objective: beamride::physics::Criterion::parse("stress").unwrap(),
+        limits: vec![DesignLimit::parse("total:brace2.force<=6e4").unwrap()],
+    };
+    let mut group = c.benchmark_group("advisor");
+    group.sample_size(10);
+    group.bench_function("40 x 40 grid over a 3-leg route, refined", |b| {
+        b.iter(|| black_box(advise(&s, &space).unwrap().evaluations))
+    });
+    let best = advise(&s, &space).unwrap().best.unwrap();
+    group.bench_function("1000 Monte Carlo draws of the trip report", |b| {
+        b.iter(|| black_box(uncertainty(&s, &space, &best.values, 1000, 1).all.held))
+    });
+    group.finish();
+}
+
 /// The tractor-semitrailer (two bodies, five axles) with an eight-element beam: the spectral RMS
 /// from the scenario, and Newmark steps with linear contacts and with contacts that may
 /// separate (on the paper's road they stay closed).
-fn vehicles(c: &mut Criterion) {
+fn vehicles(c: &mut Bench) {
     let mut s = Scenario::default();
     s.set_vehicle(beamride::physics::VehiclePreset::TractorSemitrailer);
     s.beam.elements = 8;
@@ -241,6 +277,7 @@ criterion_group!(
     sweep,
     road,
     route,
+    advisor,
     vehicles
 );
 criterion_main!(benches);
