@@ -335,3 +335,55 @@ fn the_odds_of_a_limit_count_the_draws_the_trip_report_keeps_it_in() {
     let far = uncertainty(&s, &clearance_space(1.0), &best.values, draws, seed);
     assert_eq!(far.all.held, draws);
 }
+
+#[test]
+fn the_least_strap_pretension_that_keeps_the_braces_from_going_slack() {
+    // Grade D at 10 m/s: the braces go slack tens of times an hour; two straps pulling the beam
+    // down add to the braces' static load, and the least pretension that keeps it to one an
+    // hour is on that limit (the strap's largest tension grows with its pretension).
+    let mut s = Scenario::default();
+    s.road.grade = beamride::physics::RoadClass::D;
+    for x in [1.0, 7.66] {
+        s.straps.push(beamride::physics::Strap {
+            beam_position: x,
+            stiffness: 5e5,
+            damping: 0.0,
+            pretension: 1e4,
+        });
+    }
+    let space = DesignSpace {
+        axes: vec![DesignAxis::parse("strap-pretension=0..2e5:21").unwrap()],
+        objective: Criterion::parse("total:strap1.force").unwrap(),
+        limits: vec![DesignLimit::parse("slack-per-hour<=1").unwrap()],
+    };
+    let best = advise(&s, &space).unwrap().best.unwrap();
+    assert!(
+        best.margins[0] >= 0.0 && best.margins[0] < 0.01,
+        "{:?}",
+        best.margins
+    );
+    let slack = |pretension: f64| {
+        let design = apply_design(&s, &space.axes, &[pretension]);
+        let trip = spectral_report(&Model::new(&design).unwrap())
+            .unwrap()
+            .trip
+            .unwrap();
+        trip.channels
+            .iter()
+            .filter(|c| c.critical_event == Some("slack"))
+            .filter_map(|c| c.critical.as_ref())
+            .map(|x| x.expected_in_trip)
+            .sum::<f64>()
+            / (trip.duration / 3600.0)
+    };
+    assert!((slack(best.values[0]) - best.limited[0]).abs() < 1e-9 * best.limited[0]);
+    assert!(slack(best.values[0] - 1e4) > 1.0);
+    // Without straps the variable is named as the error.
+    let e = advise(&Scenario::default(), &space)
+        .unwrap_err()
+        .to_string();
+    assert!(
+        e.contains("advise.strap-pretension") && e.contains("no tie-down straps"),
+        "{e}"
+    );
+}

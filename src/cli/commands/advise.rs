@@ -27,7 +27,8 @@ pub struct AdviseArgs {
     /// A design variable and its range, once or twice (a curve or a map):
     /// `VARIABLE=FROM..TO[:STEPS]`, VARIABLE one of brace-stiffness, front-stiffness,
     /// rear-stiffness (N/m, equal ratios), brace-damping (N·s/m), support-overhang (m from
-    /// each end, symmetric), front-position, rear-position (m from the left end). 21 steps
+    /// each end, symmetric), front-position, rear-position (m from the left end),
+    /// strap-pretension (N) or strap-stiffness (N/m) of every strap (with --strap). 21 steps
     /// unless given.
     #[arg(long, value_name = "VAR=A..B[:N]", value_parser = DesignAxis::parse, required = true)]
     vary: Vec<DesignAxis>,

@@ -92,6 +92,16 @@ pub fn apply_design(base: &Scenario, axes: &[DesignAxis], values: &[f64]) -> Sce
             }
             DesignVariable::FrontPosition => b.front.beam_position = v,
             DesignVariable::RearPosition => b.rear.beam_position = v,
+            DesignVariable::StrapPretension => {
+                for strap in &mut s.straps {
+                    strap.pretension = v;
+                }
+            }
+            DesignVariable::StrapStiffness => {
+                for strap in &mut s.straps {
+                    strap.stiffness = v;
+                }
+            }
         }
     }
     s
@@ -431,6 +441,20 @@ fn refine(base: &Scenario, space: &DesignSpace, start: DesignPoint) -> (DesignPo
 pub fn advise(base: &Scenario, space: &DesignSpace) -> Result<Advice, ScenarioError> {
     base.validate()?;
     space.validate(base.beam.length)?;
+    if let Some(a) = space.axes.iter().find(|a| {
+        matches!(
+            a.variable,
+            DesignVariable::StrapPretension | DesignVariable::StrapStiffness
+        )
+    }) && base.straps.is_empty()
+    {
+        return Err(ScenarioError::Inconsistent {
+            field: format!("advise.{}", a.variable.name()),
+            message: "the scenario has no tie-down straps (add them with --strap X,K,P or \
+                      [[straps]])"
+                .into(),
+        });
+    }
     let designs = grid_designs(&space.axes);
     let grid = evaluate_all(base, space, &designs);
     let mut evaluations = grid.len();

@@ -6,6 +6,7 @@
 use serde::{Deserialize, Serialize};
 
 use crate::physics::error::ScenarioError;
+use crate::physics::scenario::Strap;
 
 /// Most variables a design space may have (a curve or a map).
 pub const MAX_DESIGN_VARIABLES: usize = 2;
@@ -33,11 +34,15 @@ pub enum DesignVariable {
     FrontPosition,
     /// Where the rear brace holds the beam, from its left end, m.
     RearPosition,
+    /// Every tie-down strap's pretension, N.
+    StrapPretension,
+    /// Every tie-down strap's stiffness, N/m (equal-ratio steps).
+    StrapStiffness,
 }
 
 impl DesignVariable {
     /// Every variable, in the order the help lists them.
-    pub const ALL: [Self; 7] = [
+    pub const ALL: [Self; 9] = [
         Self::BraceStiffness,
         Self::FrontStiffness,
         Self::RearStiffness,
@@ -45,6 +50,8 @@ impl DesignVariable {
         Self::SupportOverhang,
         Self::FrontPosition,
         Self::RearPosition,
+        Self::StrapPretension,
+        Self::StrapStiffness,
     ];
 
     /// The variable's name (`support-overhang`).
@@ -57,14 +64,20 @@ impl DesignVariable {
             Self::SupportOverhang => "support-overhang",
             Self::FrontPosition => "front-position",
             Self::RearPosition => "rear-position",
+            Self::StrapPretension => "strap-pretension",
+            Self::StrapStiffness => "strap-stiffness",
         }
     }
 
     /// Its SI unit.
     pub fn unit(self) -> &'static str {
         match self {
-            Self::BraceStiffness | Self::FrontStiffness | Self::RearStiffness => "N/m",
+            Self::BraceStiffness
+            | Self::FrontStiffness
+            | Self::RearStiffness
+            | Self::StrapStiffness => "N/m",
             Self::BraceDamping => "N·s/m",
+            Self::StrapPretension => "N",
             _ => "m",
         }
     }
@@ -73,7 +86,10 @@ impl DesignVariable {
     pub fn geometric(self) -> bool {
         matches!(
             self,
-            Self::BraceStiffness | Self::FrontStiffness | Self::RearStiffness
+            Self::BraceStiffness
+                | Self::FrontStiffness
+                | Self::RearStiffness
+                | Self::StrapStiffness
         )
     }
 
@@ -194,6 +210,16 @@ impl DesignAxis {
                 0.0,
                 beam_length,
                 format!("0..{beam_length} {unit}, the beam"),
+            ),
+            DesignVariable::StrapPretension => (
+                Strap::PRETENSION.lo(),
+                Strap::PRETENSION.hi(),
+                Strap::PRETENSION.allowed(),
+            ),
+            DesignVariable::StrapStiffness => (
+                Strap::STIFFNESS.lo(),
+                Strap::STIFFNESS.hi(),
+                Strap::STIFFNESS.allowed(),
             ),
         };
         let inside = |v: f64| v >= lo && v <= hi && !(self.variable.geometric() && v <= 0.0);
