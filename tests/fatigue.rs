@@ -93,6 +93,35 @@ fn stress_is_moment_over_section_modulus() {
     }
 }
 
+/// A section given by its modulus alone is a `modulus` section, in the file read back and in
+/// the model, and its stress is the moment over that modulus; with a shape it is refused.
+#[test]
+fn a_section_given_by_its_modulus_is_named_so() {
+    let s = Scenario::from_toml("[beam.section]\nsection_modulus = 6e-3\n").unwrap();
+    assert_eq!(s.beam.section.shape, SectionShape::Modulus);
+    assert!(s.to_toml().contains("shape = \"modulus\""));
+    let model = Model::new(&s).unwrap();
+    assert_eq!(model.section.shape, SectionShape::Modulus);
+    assert!(!model.section.assumed);
+    let r = spectral_report(&model).unwrap();
+    let at = Location::Point(2);
+    let (m, sigma) = (
+        r.channel(Quantity::BendingMoment, at).unwrap(),
+        r.channel(Quantity::BendingStress, at).unwrap(),
+    );
+    assert!(rel(sigma.rms, m.rms / 6e-3) < 1e-9);
+    let e = Scenario::from_toml("[beam.section]\nshape = \"modulus\"\n").unwrap_err();
+    assert!(
+        e.to_string().contains("beam.section.section_modulus"),
+        "{e}"
+    );
+    let e = Scenario::from_toml(
+        "[beam.section]\nshape = \"rectangle\"\nwidth = 0.2\nheight = 0.4\nsection_modulus = 6e-3\n",
+    )
+    .unwrap_err();
+    assert!(e.to_string().contains("either the section modulus"), "{e}");
+}
+
 /// Dirlik against the rainflow count of long time runs, and the narrow band above both.
 #[test]
 fn dirlik_agrees_with_rainflow_counting_of_time_runs() {

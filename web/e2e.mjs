@@ -413,6 +413,23 @@ async function chooseFile(page, button, name, text) {
   }
 }
 
+/** A click on the app's button `button` that starts a download, and the download. As with
+ * the file chooser, the button is found afresh before each click and a click that starts no
+ * download within 8 s is made again (up to three): the side panel scrolls smoothly, so a
+ * rectangle read just after a wheel step may be a frame old, and a slow frame on this emulated
+ * GPU can miss a click (a clean-clone run on a loaded machine timed out at 10 s here). */
+async function clickForDownload(page, button) {
+  for (let attempt = 1; ; attempt++) {
+    const rect = await widget(page, button, { x: 150, y: 500 });
+    const started = page.waitForEvent("download", { timeout: 8000 }).catch(() => null);
+    await clickOn(page, rect);
+    const download = await started;
+    if (download) return download;
+    if (attempt >= 3) throw new Error(`'${button}' started no download in ${attempt} clicks`);
+    console.log(`     '${button}' started no download; clicking again`);
+  }
+}
+
 /** The scenario saved as TOML through the browser's download, and a TOML file loaded through
  * its file chooser, both by clicking the app's buttons. */
 async function fileCase(browser, base) {
@@ -421,11 +438,7 @@ async function fileCase(browser, base) {
   await page.goto(base + "#speed=17&grade=D&k=4e7");
   await appStarted(page);
   await page.waitForTimeout(500);
-  const save = await widget(page, "save toml", { x: 150, y: 500 });
-  const [download] = await Promise.all([
-    page.waitForEvent("download", { timeout: 10000 }),
-    clickOn(page, save),
-  ]);
+  const download = await clickForDownload(page, "save toml");
   const saved = readFileSync(await download.path(), "utf8");
   const shown = await page.evaluate(() => window.beamride.beamride_scenario_toml());
   console.log(`     downloaded ${download.suggestedFilename()}, ${saved.length} bytes`);

@@ -37,6 +37,9 @@ pub enum SectionShape {
     HollowRectangle,
     /// A circular tube of outer `diameter` with walls `wall` thick (`wall = diameter/2`: solid).
     Tube,
+    /// No shape: the elastic section modulus `section_modulus` given alone (what a report says
+    /// of such a section; a file may name it or leave the shape out).
+    Modulus,
 }
 
 impl SectionShape {
@@ -47,6 +50,7 @@ impl SectionShape {
             Self::Rectangle => "rectangle",
             Self::HollowRectangle => "hollow_rectangle",
             Self::Tube => "tube",
+            Self::Modulus => "modulus",
         }
     }
 }
@@ -177,7 +181,7 @@ impl SectionParams {
             ("wall", self.wall),
         ];
         let needed: &[&str] = match self.shape {
-            SectionShape::Fitted => &[],
+            SectionShape::Fitted | SectionShape::Modulus => &[],
             SectionShape::Rectangle => &["width", "height"],
             SectionShape::HollowRectangle => &["width", "height", "wall"],
             SectionShape::Tube => &["diameter", "wall"],
@@ -207,7 +211,7 @@ impl SectionParams {
         }
         if let Some(w) = self.section_modulus {
             Self::SECTION_MODULUS.check(at.key("section_modulus"), w)?;
-            if self.shape != SectionShape::Fitted {
+            if !matches!(self.shape, SectionShape::Fitted | SectionShape::Modulus) {
                 return Err(ScenarioError::Inconsistent {
                     field: at.key("section_modulus").into(),
                     message: format!(
@@ -217,7 +221,7 @@ impl SectionParams {
                 });
             }
             return Ok(Section {
-                shape: self.shape,
+                shape: SectionShape::Modulus,
                 assumed: false,
                 area: None,
                 second_moment: None,
@@ -225,6 +229,12 @@ impl SectionParams {
                 width: None,
                 height: None,
                 section_modulus: w,
+            });
+        }
+        if self.shape == SectionShape::Modulus {
+            return Err(ScenarioError::Inconsistent {
+                field: at.key("section_modulus").into(),
+                message: "a modulus section needs it (m³)".into(),
             });
         }
         let get = |v: Option<f64>| v.unwrap_or(0.0);
@@ -235,7 +245,7 @@ impl SectionParams {
             get(self.wall),
         );
         let (area, second_moment, c) = match self.shape {
-            SectionShape::Fitted => {
+            SectionShape::Fitted | SectionShape::Modulus => {
                 let area = rho_a / self.density;
                 let i = ei / self.youngs_modulus;
                 let h = (12.0 * i / area).sqrt();
@@ -260,7 +270,7 @@ impl SectionParams {
             }
         };
         let (width, height) = match self.shape {
-            SectionShape::Fitted => (Some(area / (2.0 * c)), Some(2.0 * c)),
+            SectionShape::Fitted | SectionShape::Modulus => (Some(area / (2.0 * c)), Some(2.0 * c)),
             SectionShape::Rectangle | SectionShape::HollowRectangle => (Some(b), Some(h)),
             SectionShape::Tube => (None, None),
         };

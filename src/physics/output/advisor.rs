@@ -10,6 +10,7 @@
 
 use serde::Serialize;
 
+use crate::physics::bound::FieldPath;
 use crate::physics::error::ScenarioError;
 use crate::physics::model::Structure;
 use crate::physics::model::static_shape::StaticShape;
@@ -18,7 +19,7 @@ use crate::physics::output::channels::Quantity;
 use crate::physics::output::route::{RouteReport, route_report};
 use crate::physics::output::trip::HOUR;
 use crate::physics::scenario::design::{Criterion, DesignAxis, DesignSpace, DesignVariable};
-use crate::physics::scenario::{Leg, Scenario};
+use crate::physics::scenario::{Leg, Scenario, Strap};
 
 /// Rounds of refinement around the best cell, each halving the step: the optimum is then
 /// resolved to a 1/1024 of a grid step.
@@ -454,6 +455,16 @@ pub fn advise(base: &Scenario, space: &DesignSpace) -> Result<Advice, ScenarioEr
                       [[straps]])"
                 .into(),
         });
+    }
+    for a in &space.axes {
+        let bound = match a.variable {
+            DesignVariable::StrapPretension => Strap::PRETENSION,
+            DesignVariable::StrapStiffness => Strap::STIFFNESS,
+            _ => continue,
+        };
+        let field = FieldPath::new("advise").key(a.variable.name());
+        bound.check(&field, a.from)?;
+        bound.check(&field, a.to)?;
     }
     let designs = grid_designs(&space.axes);
     let grid = evaluate_all(base, space, &designs);

@@ -6,7 +6,6 @@
 use serde::{Deserialize, Serialize};
 
 use crate::physics::error::ScenarioError;
-use crate::physics::scenario::Strap;
 
 /// Most variables a design space may have (a curve or a map).
 pub const MAX_DESIGN_VARIABLES: usize = 2;
@@ -211,15 +210,12 @@ impl DesignAxis {
                 beam_length,
                 format!("0..{beam_length} {unit}, the beam"),
             ),
-            DesignVariable::StrapPretension => (
-                Strap::PRETENSION.lo(),
-                Strap::PRETENSION.hi(),
-                Strap::PRETENSION.allowed(),
-            ),
+            // The straps' own bounds are checked where the scenario is known (`advise`).
+            DesignVariable::StrapPretension => (0.0, f64::INFINITY, format!("0 {unit} or more")),
             DesignVariable::StrapStiffness => (
-                Strap::STIFFNESS.lo(),
-                Strap::STIFFNESS.hi(),
-                Strap::STIFFNESS.allowed(),
+                f64::MIN_POSITIVE,
+                f64::INFINITY,
+                format!("more than 0 {unit}"),
             ),
         };
         let inside = |v: f64| v >= lo && v <= hi && !(self.variable.geometric() && v <= 0.0);

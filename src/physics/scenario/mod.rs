@@ -28,7 +28,7 @@ use super::bound::{Bound, FieldPath};
 use super::error::{ScenarioError, plain_words};
 use super::measured_profile::ProfileSource;
 use super::road_class::RoadClass;
-use super::section::{SectionParams, SnCurve};
+use super::section::{SectionParams, SectionShape, SnCurve};
 use vehicle::{PAPER_FRONT_RATIO, PAPER_REAR_RATIO, PAPER_WHEELBASE};
 
 /// Standard gravity, m/s².
@@ -400,12 +400,20 @@ impl Scenario {
         let mut merged =
             toml::Table::try_from(base).map_err(|e| ScenarioError::Parse(e.to_string()))?;
         overlay(&mut merged, user);
-        serde_path_to_error::deserialize(toml::Value::Table(merged)).map_err(
-            |e: serde_path_to_error::Error<toml::de::Error>| ScenarioError::Unreadable {
-                field: field_path(e.path()),
-                message: plain_words(e.inner().message()),
-            },
-        )
+        let mut scenario: Self = serde_path_to_error::deserialize(toml::Value::Table(merged))
+            .map_err(|e: serde_path_to_error::Error<toml::de::Error>| {
+                ScenarioError::Unreadable {
+                    field: field_path(e.path()),
+                    message: plain_words(e.inner().message()),
+                }
+            })?;
+        // A section given by its modulus alone has no shape: say so when the scenario is
+        // echoed, rather than the default `fitted`.
+        let section = &mut scenario.beam.section;
+        if section.section_modulus.is_some() && section.shape == SectionShape::Fitted {
+            section.shape = SectionShape::Modulus;
+        }
+        Ok(scenario)
     }
 
     /// The scenario as TOML text (what [`Scenario::from_toml`] reads back).
