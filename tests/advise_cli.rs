@@ -129,3 +129,32 @@ fn no_feasible_design_fails_with_its_nearest_miss() {
     let err = String::from_utf8_lossy(&out.stderr);
     assert!(err.contains("brace-stiffness"), "{err}");
 }
+
+#[test]
+fn modes_names_the_modal_damping_of_each_free_beam_mode() {
+    let r = json(&[
+        "modes",
+        "--damping-model",
+        "modal",
+        "--elements",
+        "16",
+        "--json",
+    ]);
+    let d = &r["beam_damping"];
+    assert_eq!(d["model"], "modal");
+    let modes = d["modes"].as_array().unwrap();
+    // 2·17 DOFs less the two rigid-body modes.
+    assert_eq!(modes.len(), 32);
+    assert!(modes.iter().all(|m| m["damping_ratio"] == 0.02));
+    // The free-free beam's first bending mode, (4.7300 / L)²·√(EI/ρA)/2π.
+    let (l, ei, rho_a) = (8.66f64, 3.0e7f64, 230.95f64);
+    let exact =
+        4.730_040_745f64.powi(2) / (2.0 * std::f64::consts::PI * l * l) * (ei / rho_a).sqrt();
+    let f1 = modes[0]["frequency_hz"].as_f64().unwrap();
+    assert!((f1 / exact - 1.0).abs() < 1e-4, "{f1} against {exact}");
+    // The paper's model keeps its output as it was: no such key.
+    assert!(json(&["modes", "--json"]).get("beam_damping").is_none());
+    let bad = beamride(&["modes", "--damping-model", "viscous"]);
+    assert!(!bad.status.success());
+    assert!(String::from_utf8_lossy(&bad.stderr).contains("relative-rayleigh"));
+}

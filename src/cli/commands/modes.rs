@@ -1,10 +1,11 @@
-//! `beamride modes`: natural frequencies of the whole undamped system, and the Rayleigh fit.
+//! `beamride modes`: natural frequencies of the whole undamped system, and the beam's damping (the
+//! Rayleigh fit, or the modal model's ratio per free-beam mode).
 
 use clap::Args;
 
 use crate::cli::args::StructureArgs;
 use crate::cli::output;
-use crate::physics::Structure;
+use crate::physics::{DampingModel, Structure};
 
 /// `beamride modes`.
 #[derive(Debug, Args)]
@@ -29,7 +30,7 @@ pub fn run(a: &ModesArgs) -> anyhow::Result<()> {
         let shapes: Vec<Vec<f64>> = (0..freqs.len())
             .map(|k| modes.shapes.column(k).iter().copied().collect())
             .collect();
-        return output::print_json(&serde_json::json!({
+        let mut json = serde_json::json!({
             "frequencies_hz": freqs,
             "dofs": names,
             "mode_shapes": shapes,
@@ -38,7 +39,12 @@ pub fn run(a: &ModesArgs) -> anyhow::Result<()> {
                 "beta": rayleigh.beta,
                 "fitted_frequencies_hz": rayleigh.frequencies_hz(),
             },
-        }));
+        });
+        // The paper's model needs no word (and keeps the paper's output as it was).
+        if !s.beam.damping_model.is_paper() {
+            json["beam_damping"] = beam_damping_json(&structure, s.beam.damping_model);
+        }
+        return output::print_json(&json);
     }
     let mut out = String::from("natural frequencies of the undamped beam-vehicle system\n");
     for (k, f) in freqs.iter().enumerate() {
@@ -59,10 +65,44 @@ pub fn run(a: &ModesArgs) -> anyhow::Result<()> {
         ));
     }
     let [f1, f2] = rayleigh.frequencies_hz();
-    out.push_str(&format!(
-        "Rayleigh: alpha = {:.4e} 1/s, beta = {:.4e} s (fitted at {f1:.3} and {f2:.3} Hz)\n",
-        rayleigh.alpha, rayleigh.beta
-    ));
+    match s.beam.damping_model {
+        DampingModel::Rayleigh => out.push_str(&format!(
+            "Rayleigh: alpha = {:.4e} 1/s, beta = {:.4e} s (fitted at {f1:.3} and {f2:.3} Hz)\n",
+            rayleigh.alpha, rayleigh.beta
+        )),
+        DampingModel::RelativeRayleigh => out.push_str(&format!(
+            "Rayleigh on the velocity relative to the truck bed: alpha = {:.4e} 1/s, beta = \
+             {:.4e} s (fitted at {f1:.3} and {f2:.3} Hz)\n",
+            rayleigh.alpha, rayleigh.beta
+        )),
+        DampingModel::Modal => {
+            out.push_str("modal damping of the free beam's elastic modes:\n");
+            for (k, (omega, zeta)) in structure.beam_damping.modal_ratios.iter().enumerate() {
+                out.push_str(&format!(
+                    "{:>3}  {:>10.4} Hz   ζ = {:.2} %\n",
+                    k + 1,
+                    omega / (2.0 * std::f64::consts::PI),
+                    100.0 * zeta
+                ));
+            }
+        }
+    }
     output::emit(&out);
     Ok(())
+}
+
+/// The beam's damping model and, for the modal one, each free-beam mode's ratio.
+fn beam_damping_json(structure: &Structure, model: DampingModel) -> serde_json::Value {
+    let modes: Vec<serde_json::Value> = structure
+        .beam_damping
+        .modal_ratios
+        .iter()
+        .map(|(omega, zeta)| {
+            serde_json::json!({
+                "frequency_hz": omega / (2.0 * std::f64::consts::PI),
+                "damping_ratio": zeta,
+            })
+        })
+        .collect();
+    serde_json::json!({ "model": model.key(), "modes": modes })
 }
