@@ -57,7 +57,7 @@ type Change = Box<dyn Fn(&mut Scenario)>;
 
 /// The vehicle's spring-dampers an input scales.
 #[derive(Clone, Copy)]
-enum Spring {
+pub(crate) enum Spring {
     SuspensionStiffness,
     SuspensionDamping,
     TyreStiffness,
@@ -65,63 +65,77 @@ enum Spring {
 }
 
 /// Scales every axle's (and axle group's) `spring` by `f`.
-fn scale_springs(spring: Spring, f: f64) -> Change {
-    Box::new(move |s: &mut Scenario| {
-        let v = &mut s.vehicle;
-        for a in &mut v.axles {
-            match spring {
-                Spring::SuspensionStiffness => a.suspension_stiffness *= f,
-                Spring::SuspensionDamping => a.suspension_damping *= f,
-                Spring::TyreStiffness => a.tyre_stiffness *= f,
-                Spring::TyreDamping => a.tyre_damping *= f,
-            }
+pub(crate) fn scale_springs(s: &mut Scenario, spring: Spring, f: f64) {
+    let v = &mut s.vehicle;
+    for a in &mut v.axles {
+        match spring {
+            Spring::SuspensionStiffness => a.suspension_stiffness *= f,
+            Spring::SuspensionDamping => a.suspension_damping *= f,
+            Spring::TyreStiffness => a.tyre_stiffness *= f,
+            Spring::TyreDamping => a.tyre_damping *= f,
         }
-        for g in &mut v.groups {
-            match spring {
-                Spring::SuspensionStiffness => g.suspension_stiffness *= f,
-                Spring::SuspensionDamping => g.suspension_damping *= f,
-                Spring::TyreStiffness | Spring::TyreDamping => {}
-            }
+    }
+    for g in &mut v.groups {
+        match spring {
+            Spring::SuspensionStiffness => g.suspension_stiffness *= f,
+            Spring::SuspensionDamping => g.suspension_damping *= f,
+            Spring::TyreStiffness | Spring::TyreDamping => {}
         }
-    })
+    }
+}
+
+/// Scales the sprung masses (bodies, trailers, axle groups) and their pitch inertias by `f`.
+pub(crate) fn scale_sprung_mass(s: &mut Scenario, f: f64) {
+    let v = &mut s.vehicle;
+    v.body_mass *= f;
+    v.body_pitch_inertia *= f;
+    for t in &mut v.trailers {
+        t.mass *= f;
+        t.pitch_inertia *= f;
+    }
+    for g in &mut v.groups {
+        g.mass *= f;
+        g.pitch_inertia *= f;
+    }
+}
+
+/// Sets the beam's damping ratio (the modal model's listed ratios replaced by it).
+pub(crate) fn set_beam_damping_ratio(s: &mut Scenario, ratio: f64) {
+    s.beam.damping_ratio = ratio;
+    if !s.beam.modal_damping_ratios.is_empty() {
+        s.beam.modal_damping_ratios = vec![ratio];
+    }
+}
+
+/// Scales the speed, and every leg's that sets one, by `f`.
+pub(crate) fn scale_speed(s: &mut Scenario, f: f64) {
+    s.run.speed *= f;
+    for leg in &mut s.route {
+        if let Some(v) = &mut leg.speed {
+            *v *= f;
+        }
+    }
 }
 
 /// The inputs and their two ends.
 fn inputs(base: &Scenario) -> Vec<(String, [String; 2], [Change; 2])> {
     let pct = |f: f64| format!("{:+.0} %", 100.0 * f);
+    let scaled = |spring: Spring, f: f64| -> Change {
+        Box::new(move |s: &mut Scenario| scale_springs(s, spring, f))
+    };
     let spring = |name: &str, spring: Spring| {
         (
             name.to_owned(),
             [pct(-SPRING_RANGE), pct(SPRING_RANGE)],
             [
-                scale_springs(spring, 1.0 - SPRING_RANGE),
-                scale_springs(spring, 1.0 + SPRING_RANGE),
+                scaled(spring, 1.0 - SPRING_RANGE),
+                scaled(spring, 1.0 + SPRING_RANGE),
             ],
         )
     };
-    let mass = |f: f64| -> Change {
-        Box::new(move |s: &mut Scenario| {
-            let v = &mut s.vehicle;
-            v.body_mass *= f;
-            v.body_pitch_inertia *= f;
-            for t in &mut v.trailers {
-                t.mass *= f;
-                t.pitch_inertia *= f;
-            }
-            for g in &mut v.groups {
-                g.mass *= f;
-                g.pitch_inertia *= f;
-            }
-        })
-    };
-    let ratio = |r: f64| -> Change {
-        Box::new(move |s: &mut Scenario| {
-            s.beam.damping_ratio = r;
-            if !s.beam.modal_damping_ratios.is_empty() {
-                s.beam.modal_damping_ratios = vec![r];
-            }
-        })
-    };
+    let mass = |f: f64| -> Change { Box::new(move |s: &mut Scenario| scale_sprung_mass(s, f)) };
+    let ratio =
+        |r: f64| -> Change { Box::new(move |s: &mut Scenario| set_beam_damping_ratio(s, r)) };
     let band = |f: f64| -> Change {
         Box::new(move |s: &mut Scenario| {
             s.road.band_max *= f;
@@ -132,16 +146,7 @@ fn inputs(base: &Scenario) -> Vec<(String, [String; 2], [Change; 2])> {
             }
         })
     };
-    let speed = |f: f64| -> Change {
-        Box::new(move |s: &mut Scenario| {
-            s.run.speed *= f;
-            for leg in &mut s.route {
-                if let Some(v) = &mut leg.speed {
-                    *v *= f;
-                }
-            }
-        })
-    };
+    let speed = |f: f64| -> Change { Box::new(move |s: &mut Scenario| scale_speed(s, f)) };
     let model =
         |m: DampingModel| -> Change { Box::new(move |s: &mut Scenario| s.beam.damping_model = m) };
     let others: Vec<DampingModel> = DampingModel::ALL

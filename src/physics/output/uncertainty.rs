@@ -8,7 +8,10 @@ use rand_chacha::ChaCha8Rng;
 use serde::Serialize;
 
 use crate::physics::output::advisor::DesignPoint;
-use crate::physics::output::sensitivity::evaluate_scenarios;
+use crate::physics::output::sensitivity::{
+    Spring, evaluate_scenarios, scale_speed, scale_springs, scale_sprung_mass,
+    set_beam_damping_ratio,
+};
 use crate::physics::scenario::Scenario;
 use crate::physics::scenario::design::DesignSpace;
 
@@ -112,43 +115,21 @@ pub fn standard_draws(draws: usize, seed: u64) -> Vec<[f64; 7]> {
 pub fn drawn_scenario(base: &Scenario, z: &[f64; 7]) -> Scenario {
     let mut s = base.clone();
     let f = |k: usize, sigma: f64| (sigma * z[k]).exp();
-    let v = &mut s.vehicle;
-    for a in &mut v.axles {
-        a.suspension_stiffness *= f(0, SPRING_SIGMA);
-        a.suspension_damping *= f(1, SPRING_SIGMA);
-        a.tyre_stiffness *= f(2, SPRING_SIGMA);
-        a.tyre_damping *= f(3, SPRING_SIGMA);
+    let springs = [
+        Spring::SuspensionStiffness,
+        Spring::SuspensionDamping,
+        Spring::TyreStiffness,
+        Spring::TyreDamping,
+    ];
+    for (k, spring) in springs.into_iter().enumerate() {
+        scale_springs(&mut s, spring, f(k, SPRING_SIGMA));
     }
-    for g in &mut v.groups {
-        g.suspension_stiffness *= f(0, SPRING_SIGMA);
-        g.suspension_damping *= f(1, SPRING_SIGMA);
-    }
-    let m = f(4, MASS_SIGMA);
-    v.body_mass *= m;
-    v.body_pitch_inertia *= m;
-    for t in &mut v.trailers {
-        t.mass *= m;
-        t.pitch_inertia *= m;
-    }
-    for g in &mut v.groups {
-        g.mass *= m;
-        g.pitch_inertia *= m;
-    }
+    scale_sprung_mass(&mut s, f(4, MASS_SIGMA));
     // Log-uniform: the normal draw through its distribution function.
     let (lo, hi) = BEAM_DAMPING_RANGE;
     let u = 0.5 * (1.0 + libm::erf(z[5] / std::f64::consts::SQRT_2));
-    let ratio = lo * (hi / lo).powf(u);
-    s.beam.damping_ratio = ratio;
-    if !s.beam.modal_damping_ratios.is_empty() {
-        s.beam.modal_damping_ratios = vec![ratio];
-    }
-    let speed = f(6, SPEED_SIGMA);
-    s.run.speed *= speed;
-    for leg in &mut s.route {
-        if let Some(v) = &mut leg.speed {
-            *v *= speed;
-        }
-    }
+    set_beam_damping_ratio(&mut s, lo * (hi / lo).powf(u));
+    scale_speed(&mut s, f(6, SPEED_SIGMA));
     s
 }
 
