@@ -166,6 +166,11 @@ fn road(c: &mut Bench) {
     group.bench_function("generate 2 km (2^17 points)", |b| {
         b.iter(|| black_box(RoadProfile::generate(&s.road, 2000.0).period()))
     });
+    // The longest road (2^22 points, capped): what `beamride road --length 500000` and a
+    // 50 000 s time run synthesise.
+    group.bench_function("generate 500 km (2^22 points, the cap)", |b| {
+        b.iter(|| black_box(RoadProfile::generate(&s.road, 500_000.0).period()))
+    });
     // A 10 km profile at 25 mm (400 001 points), as `beamride road analyse` reads one: parse,
     // then the Welch PSD, the fit and the IRI.
     let text: String = std::iter::once("distance_m,elevation_mm\n".to_owned())

@@ -10,6 +10,7 @@
 //! least as accurate as the platform's. Any other value passes through unchanged (rustfft
 //! converts no other constant for these lengths but `√½`, which is a twiddle too).
 
+use std::cell::RefCell;
 use std::f64::consts::PI;
 use std::ops::{
     Add, AddAssign, Div, DivAssign, Mul, MulAssign, Neg, Rem, RemAssign, Sub, SubAssign,
@@ -30,9 +31,73 @@ const TOLERANCE: f64 = 16.0 * f64::EPSILON;
 #[repr(transparent)]
 pub struct PortableF64(pub f64);
 
+thread_local! {
+    /// The grid cosines of the length [`InverseFft::new`] is planning: a twiddle's snap is then a
+    /// table look-up, not a `cos` each (rustfft converts some 5·10⁶ values planning 2^22 points).
+    static PLANNING: RefCell<Option<GridCosines>> = const { RefCell::new(None) };
+}
+
+/// `cos(2π·j/n)` for `j = 0..=n/4`, by libm: the values [`exact_twiddle`] snaps to for the
+/// twiddles of length `n`. `2π/n` is `2π/2^GRID_BITS` times a power of two, so `(2π/n)·j` is
+/// the same double as `(2π/2^GRID_BITS)·j'` for the same angle, and so is its cosine.
+struct GridCosines {
+    step: f64,
+    cosines: Vec<f64>,
+}
+
+impl GridCosines {
+    fn new(n: usize) -> Self {
+        let step = 2.0 * PI / n as f64;
+        let cosines = (0..=n / 4).map(|j| libm::cos(step * j as f64)).collect();
+        Self { step, cosines }
+    }
+
+    /// The grid cosine `a` (in `(0, 1]`) is, if it is one of this length's.
+    fn snap(&self, a: f64) -> Option<f64> {
+        // The index only needs `acos` to well within half a grid step (7.5e-7 rad at 2^22
+        // points): Hastings' polynomial (Abramowitz & Stegun 4.4.46, |error| ≤ 2.2e-8 rad) does,
+        // at a fraction of libm's cost; the table check below catches any miss, which then takes
+        // the exact path. A positive value's `as` cast after `+ 0.5` is its rounding.
+        let j = (hastings_acos(a) / self.step + 0.5) as usize;
+        let c = *self.cosines.get(j)?;
+        ((c - a).abs() <= TOLERANCE).then_some(c)
+    }
+}
+
+/// `acos(a)` for `a` in `[0, 1]` to within 2.2e-8 rad (Abramowitz & Stegun 4.4.46 give 2e-8;
+/// its ten-digit coefficients reach 2.18e-8).
+fn hastings_acos(a: f64) -> f64 {
+    const C: [f64; 8] = [
+        1.570_796_305_0,
+        -0.214_598_801_6,
+        0.088_978_987_4,
+        -0.050_174_304_6,
+        0.030_891_881_0,
+        -0.017_088_125_6,
+        0.006_670_090_1,
+        -0.001_262_491_1,
+    ];
+    let poly = C.iter().rev().fold(0.0, |acc, &c| acc * a + c);
+    (1.0 - a).sqrt() * poly
+}
+
+/// The portable value of `x` if it is (to within `TOLERANCE`) the cosine or sine of a twiddle
+/// angle, else `x`: the planning length's table when there is one, else [`exact_twiddle`]
+/// (both give the same bits for a twiddle of that length).
+fn portable_twiddle(x: f64) -> f64 {
+    let a = x.abs();
+    if !(a > 0.0 && a <= 1.0) {
+        return x;
+    }
+    match PLANNING.with_borrow(|grid| grid.as_ref().and_then(|g| g.snap(a))) {
+        Some(c) => c.copysign(x),
+        None => exact_twiddle(x),
+    }
+}
+
 /// The portable value of `x` if it is (to within `TOLERANCE`) the cosine or sine of `2π·j/2^GRID_BITS`
 /// for an integer `j`, else `x`.
-fn portable_twiddle(x: f64) -> f64 {
+fn exact_twiddle(x: f64) -> f64 {
     let a = x.abs();
     if !(a > 0.0 && a <= 1.0) {
         return x;
@@ -66,22 +131,33 @@ impl InverseFft {
             n.is_power_of_two() && n.trailing_zeros() <= GRID_BITS as u32,
             "portable FFT length must be a power of two up to 2^{GRID_BITS}"
         );
+        PLANNING.set(Some(GridCosines::new(n)));
         let fft = rustfft::FftPlanner::<PortableF64>::new().plan_fft_inverse(n);
+        PLANNING.set(None);
         Self { fft }
     }
 
-    /// Transforms `buffer` (of the planned length) in place, in the portable number type.
-    pub fn process_portable(&self, buffer: &mut [Complex<PortableF64>]) {
+    /// The transform of `spectrum` (of the planned length), in the portable number type.
+    ///
+    /// Out of place, leaving `spectrum` as it is: the in-place transform would need a scratch
+    /// buffer as long as the signal (64 MB at 2^22 points) and copy it back, for the same
+    /// arithmetic in the same order, so the same bits.
+    pub fn transform(&self, spectrum: &[Complex<PortableF64>]) -> Vec<Complex<PortableF64>> {
         assert_eq!(
-            buffer.len(),
+            spectrum.len(),
             self.fft.len(),
-            "buffer length is not the planned length"
+            "spectrum length is not the planned length"
         );
-        self.fft.process(buffer);
+        let zero = Complex::new(PortableF64(0.0), PortableF64(0.0));
+        let mut signal = vec![zero; spectrum.len()];
+        let mut scratch = vec![zero; self.fft.get_immutable_scratch_len()];
+        self.fft
+            .process_immutable_with_scratch(spectrum, &mut signal, &mut scratch);
+        signal
     }
 
     /// Transforms `buffer` (of the planned length) in place (the tests' form; the road builds
-    /// its buffers in the portable type and calls [`InverseFft::process_portable`]).
+    /// its spectra in the portable type and calls [`InverseFft::transform`]).
     #[cfg(test)]
     pub fn process(&self, buffer: &mut [num_complex::Complex64]) {
         assert_eq!(
@@ -237,6 +313,61 @@ mod tests {
                 }
             }
         }
+    }
+
+    /// The table planning uses gives the plan the same twiddles, so the same bits, as snapping
+    /// each value on its own: against a plan made with no table (and run in place).
+    #[test]
+    fn the_planning_table_changes_no_bit() {
+        for bits in [3, 10, 16] {
+            let n = 1usize << bits;
+            let spectrum: Vec<Complex<PortableF64>> = (0..n)
+                .map(|k| {
+                    let c = Complex64::from_polar(1.0, (k as f64 * 0.37).sin() * 3.0);
+                    Complex::new(PortableF64(c.re), PortableF64(c.im))
+                })
+                .collect();
+            let tabled = InverseFft::new(n).transform(&spectrum);
+            let mut untabled = spectrum;
+            assert!(PLANNING.with_borrow(Option::is_none));
+            rustfft::FftPlanner::<PortableF64>::new()
+                .plan_fft_inverse(n)
+                .process(&mut untabled);
+            for (a, b) in tabled.iter().zip(&untabled) {
+                assert_eq!(a.re.0.to_bits(), b.re.0.to_bits(), "length {n}");
+                assert_eq!(a.im.0.to_bits(), b.im.0.to_bits(), "length {n}");
+            }
+        }
+    }
+
+    /// The table snaps exactly the values the exact path snaps, at the grid's own angles.
+    #[test]
+    fn the_table_snaps_as_the_exact_path_does() {
+        let n = 1 << 12;
+        let grid = GridCosines::new(n);
+        for k in 0..n {
+            let angle = -2.0 * PI / n as f64 * k as f64;
+            for x in [angle.cos(), angle.sin()] {
+                let a = x.abs();
+                if a > 0.0 && a <= 1.0 {
+                    let tabled = grid.snap(a).map(|c| c.copysign(x));
+                    assert_eq!(tabled.map(f64::to_bits), Some(exact_twiddle(x).to_bits()));
+                }
+            }
+        }
+    }
+
+    /// Hastings' `acos` is within 2.2e-8 rad of libm's over `[0, 1]`: far inside the half grid
+    /// step (7.5e-7 rad at 2^22 points) the table's index needs.
+    #[test]
+    fn hastings_acos_is_within_its_bound() {
+        let worst = (0..=100_000)
+            .map(|i| {
+                let a = f64::from(i) / 100_000.0;
+                (hastings_acos(a) - libm::acos(a)).abs()
+            })
+            .fold(0.0, f64::max);
+        assert!(worst <= 2.2e-8, "largest error {worst:e}");
     }
 
     /// Values that are not twiddles pass through (the grid cosines nearest 0.5 or 0.3 are some

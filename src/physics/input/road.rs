@@ -14,13 +14,13 @@
 //! [`RoadProfile::digest`] fingerprints a realisation so the two builds can be compared.
 
 use std::f64::consts::PI;
-use std::hash::Hasher;
 use std::sync::Arc;
 
 use num_complex::{Complex, Complex64};
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 use serde::Serialize;
+use xxhash_rust::xxh3::Xxh3;
 
 use super::fft::{InverseFft, PortableF64};
 use crate::physics::measured_profile::MeasuredProfile;
@@ -78,8 +78,8 @@ pub struct RoadProfile {
     dx: f64,
     /// Unit-roughness samples per grid point: `[R, r, r', r'']` (running integral, height,
     /// slope, curvature).
-    samples: Vec<[f64; 4]>,
-    /// FNV-1a of the grid spacing and every sample's bits (see `digest`), once asked.
+    samples: GridSamples,
+    /// XXH3 of the grid spacing and every sample's bits (see `digest`), once asked.
     samples_digest: std::sync::OnceLock<u64>,
     /// Mean square of the unit-roughness heights over the grid.
     unit_mean_square: f64,
@@ -123,40 +123,26 @@ impl RoadProfile {
         let period = dx * points as f64;
         let dn = 1.0 / period;
 
-        // Phases for every grid harmonic in order, so a seed means the same thing on every band.
-        let mut rng = ChaCha8Rng::seed_from_u64(params.seed);
-        let half = points / 2;
-        let mut harmonics = Vec::new();
-        for k in 1..half {
-            let phase = 2.0 * PI * rng.random::<f64>();
-            let n = k as f64 * dn;
-            // Cell of harmonic k; the first cell reaches down to 0 so no band power is lost.
-            let lo = if k == 1 { 0.0 } else { n - 0.5 * dn };
-            let hi = n + 0.5 * dn;
-            let power = band_integral(lo.max(n_min), hi.min(n_max));
-            if power > 0.0 {
-                harmonics.push(Harmonic {
-                    frequency: n,
-                    amplitude: (2.0 * power).sqrt(),
-                    phase,
-                });
-            }
-        }
-
+        // The transform's plan (its twiddles) and the harmonics are independent: side by side.
+        let (fft, harmonics) = side_by_side(
+            || InverseFft::new(points),
+            || harmonics_of(params.seed, points, dn, (n_min, n_max)),
+        );
         let scale = params.grade.roughness().sqrt();
-        Self::of_harmonics(params, harmonics, (points, dx, period, scale), None)
+        Self::of_harmonics(params, harmonics, (points, dx, period, scale), None, &fft)
     }
 
     /// The road of `harmonics` (unit roughness, spaced `1/period`) on a grid of `points` spaced
     /// `dx` over `period` m, scaled by `scale`, with the band, seed and obstacle of `params`:
-    /// what a synthetic and a measured road share.
+    /// what a synthetic and a measured road share. `fft` is planned for `points`.
     fn of_harmonics(
         params: &RoadParams,
         harmonics: Vec<Harmonic>,
         (points, dx, period, scale): (usize, f64, f64, f64),
         measured: Option<Arc<MeasuredProfile>>,
+        fft: &InverseFft,
     ) -> Self {
-        let samples = synthesise(&harmonics, points, 1.0 / period);
+        let samples = synthesise(&harmonics, points, 1.0 / period, fft);
         let unit_mean_square =
             samples.iter().map(|v| v[1] * v[1]).sum::<f64>() / samples.len() as f64;
         Self {
@@ -232,7 +218,14 @@ impl RoadProfile {
             .next_power_of_two()
             .clamp(1024, MAX_GRID);
         let dx = period / points as f64;
-        Self::of_harmonics(params, harmonics, (points, dx, period, 1.0), Some(profile))
+        let fft = InverseFft::new(points);
+        Self::of_harmonics(
+            params,
+            harmonics,
+            (points, dx, period, 1.0),
+            Some(profile),
+            &fft,
+        )
     }
 
     /// The measured profile this road is made of, if it is not synthetic.
@@ -338,24 +331,35 @@ impl RoadProfile {
         }
     }
 
-    /// A fingerprint of the realisation, as 16 hex digits: FNV-1a over the bits of the grid
-    /// spacing and every grid sample (hashed once, the first time it is asked), then of the grade's
-    /// scale. Equal digests natively and in wasm mean the same road, bit for bit.
+    /// A fingerprint of the realisation, as 16 hex digits: XXH3-64 over the bits of the grid
+    /// spacing and every grid sample (hashed once, the first time it is asked), then of the
+    /// grade's scale. Equal digests natively and in wasm mean the same road, bit for bit.
     pub fn digest(&self) -> String {
-        // FNV-1a is a chain of dependent multiplies a byte (0.16 s for 2^22 points): hashed
-        // when first asked, not for every run that never shows it.
+        // Hashed when first asked, not for every run that never shows it (2^22 points are
+        // 128 MB: some 20 ms of XXH3, where FNV-1a's byte-wise chain took 0.16 s).
         let samples_digest = *self.samples_digest.get_or_init(|| {
-            let mut hasher = fnv::FnvHasher::default();
-            hasher.write(&self.dx.to_bits().to_le_bytes());
-            for x in self.samples.iter().flatten() {
-                hasher.write(&x.to_bits().to_le_bytes());
+            let mut hasher = Xxh3::new();
+            hasher.update(&self.dx.to_bits().to_le_bytes());
+            // Point by point, `[R, r, r', r'']`, through a buffer of 64 points' bytes.
+            let mut bytes = [0u8; 32 * 64];
+            let mut used = 0;
+            for sample in self.samples.iter() {
+                for x in sample {
+                    bytes[used..used + 8].copy_from_slice(&x.to_bits().to_le_bytes());
+                    used += 8;
+                }
+                if used == bytes.len() {
+                    hasher.update(&bytes);
+                    used = 0;
+                }
             }
-            hasher.finish()
+            hasher.update(&bytes[..used]);
+            hasher.digest()
         });
-        let mut hasher = fnv::FnvHasher::default();
-        hasher.write(&samples_digest.to_le_bytes());
-        hasher.write(&self.scale.to_bits().to_le_bytes());
-        format!("{:016x}", hasher.finish())
+        let mut hasher = Xxh3::new();
+        hasher.update(&samples_digest.to_le_bytes());
+        hasher.update(&self.scale.to_bits().to_le_bytes());
+        format!("{:016x}", hasher.digest())
     }
 
     /// The grid cell holding `s` and the cubic Hermite basis there. The grid length is a power
@@ -385,7 +389,11 @@ impl RoadProfile {
     /// `c + 1` as its derivative.
     #[inline(always)]
     fn interpolate(&self, cell: &Cell, c: usize) -> f64 {
-        let (a, b, h) = (&self.samples[cell.a], &self.samples[cell.b], &cell.basis);
+        let (a, b, h) = (
+            self.samples.at(cell.a),
+            self.samples.at(cell.b),
+            &cell.basis,
+        );
         h[0] * a[c] + h[1] * a[c + 1] + h[2] * b[c] + h[3] * b[c + 1]
     }
 
@@ -479,9 +487,61 @@ struct Cell {
     basis: [f64; 4],
 }
 
+/// The harmonics of a synthetic road of `points` grid points spaced `dn` cycles/m apart on
+/// the band `(n_min, n_max)`: every grid harmonic's phase drawn in order from `seed` (so a seed
+/// means the same thing on every band), kept where its cell meets the band.
+fn harmonics_of(seed: u64, points: usize, dn: f64, (n_min, n_max): (f64, f64)) -> Vec<Harmonic> {
+    let mut rng = ChaCha8Rng::seed_from_u64(seed);
+    let mut harmonics = Vec::new();
+    for k in 1..points / 2 {
+        let phase = 2.0 * PI * rng.random::<f64>();
+        let n = k as f64 * dn;
+        // Cell of harmonic k; the first cell reaches down to 0 so no band power is lost.
+        let lo = if k == 1 { 0.0 } else { n - 0.5 * dn };
+        let hi = n + 0.5 * dn;
+        let power = band_integral(lo.max(n_min), hi.min(n_max));
+        if power > 0.0 {
+            harmonics.push(Harmonic {
+                frequency: n,
+                amplitude: (2.0 * power).sqrt(),
+                phase,
+            });
+        }
+    }
+    harmonics
+}
+
+/// The unit-roughness samples at the grid points as the two packed transforms leave them:
+/// `low[j] = R + i·r`, `high[j] = r' + i·r''`. Not interleaved into one array: that copy would
+/// touch another 128 MB at 2^22 points, and a run's look-ups stay in cache either way (the
+/// tyres move a fraction of a grid step per time step).
+#[derive(Clone, Debug)]
+struct GridSamples {
+    low: Vec<Complex<PortableF64>>,
+    high: Vec<Complex<PortableF64>>,
+}
+
+impl GridSamples {
+    fn len(&self) -> usize {
+        self.low.len()
+    }
+
+    /// `[R, r, r', r'']` at grid point `j`.
+    #[inline(always)]
+    fn at(&self, j: usize) -> [f64; 4] {
+        let (low, high) = (self.low[j], self.high[j]);
+        [low.re.0, low.im.0, high.re.0, high.im.0]
+    }
+
+    /// `[R, r, r', r'']` at every grid point in order.
+    fn iter(&self) -> impl Iterator<Item = [f64; 4]> + '_ {
+        (0..self.len()).map(|j| self.at(j))
+    }
+}
+
 /// Evaluates `[R, r, r', r'']` of the harmonics on `points` grid points by two packed inverse
 /// FFTs (each packs two real signals as real and imaginary part).
-fn synthesise(harmonics: &[Harmonic], points: usize, dn: f64) -> Vec<[f64; 4]> {
+fn synthesise(harmonics: &[Harmonic], points: usize, dn: f64, fft: &InverseFft) -> GridSamples {
     // Built in the FFT's own number type, so that no 2^22-point buffer is copied in or out.
     let zero = Complex::new(PortableF64(0.0), PortableF64(0.0));
     let mut first = vec![zero; points];
@@ -506,14 +566,24 @@ fn synthesise(harmonics: &[Harmonic], points: usize, dn: f64) -> Vec<[f64; 4]> {
         pack(&mut first, integral, height);
         pack(&mut second, slope, curvature);
     }
-    let fft = InverseFft::new(points);
-    fft.process_portable(&mut first);
-    fft.process_portable(&mut second);
-    first
-        .iter()
-        .zip(&second)
-        .map(|(a, b)| [a.re.0, a.im.0, b.re.0, b.im.0])
-        .collect()
+    // The two transforms are independent (each keeps its bits).
+    let (low, high) = side_by_side(|| fft.transform(&first), || fft.transform(&second));
+    GridSamples { low, high }
+}
+
+/// `a()` and `b()`, on two threads natively (one in wasm, which has one).
+fn side_by_side<A: Send, B: Send>(
+    a: impl FnOnce() -> A + Send,
+    b: impl FnOnce() -> B + Send,
+) -> (A, B) {
+    #[cfg(not(target_arch = "wasm32"))]
+    {
+        rayon::join(a, b)
+    }
+    #[cfg(target_arch = "wasm32")]
+    {
+        (a(), b())
+    }
 }
 
 /// Height of a (1 − cos) obstacle, m.
