@@ -251,6 +251,57 @@ fn the_batched_observer_reads_every_channel_as_one_at_a_time_does() {
     }
 }
 
+/// The blocked product (states recorded a block at a time, each channel's terms applied along
+/// the block) gives every channel the same bits as the per-step product, over a run that ends
+/// part-way through a block, linear and with contacts that open.
+#[test]
+fn the_blocked_product_has_the_per_step_bits() {
+    let mut rough = Scenario::default();
+    rough.road.grade = RoadClass::D;
+    rough.run.speed = 20.0;
+    rough.contact.model = beamride::physics::ContactModel::Point;
+    rough.set_brace_stiffness(3e7);
+    for (s, unilateral) in [(Scenario::default(), false), (rough, true)] {
+        let model = Model::new(&s).unwrap();
+        let road = RoadProfile::generate(&s.road, 2000.0);
+        let mut sim = Simulation::new(&model.structure, &model.input, 1e-3, &road, 0.0).unwrap();
+        sim.set_unilateral(&model.structure, unilateral);
+        let channels = model.channels();
+        let st = &model.structure;
+        let mut per_step = Observer::new(
+            channels.iter().map(|c| &c.functional),
+            st.dofs.total,
+            st.axle_count(),
+            st.contacts.len(),
+        );
+        let mut blocked = per_step.clone();
+        let (mut expected, mut got): (Vec<f64>, Vec<f64>) = (Vec::new(), Vec::new());
+        for _ in 0..1001 {
+            sim.step(&road);
+            expected.extend_from_slice(per_step.observe(&sim));
+            if blocked.record(&sim) {
+                got.extend(blocked.recorded().flatten());
+            }
+        }
+        got.extend(blocked.recorded().flatten());
+        assert_eq!(got.len(), expected.len());
+        assert_eq!(got.len(), 1001 * channels.len());
+        for (k, (a, b)) in got.iter().zip(&expected).enumerate() {
+            let same = a.to_bits() == b.to_bits() || (*a == 0.0 && *b == 0.0);
+            assert!(
+                same,
+                "step {} channel {}: {a:e} against {b:e}",
+                k / channels.len(),
+                channels[k % channels.len()].id
+            );
+        }
+        assert!(
+            blocked.recorded().next().is_none(),
+            "the block is empty once read"
+        );
+    }
+}
+
 /// Welford's update keeps the digits of a small signal on a large mean: a sine of amplitude 1
 /// on 1e6 over 1e6 samples has RMS 1/√2 about its mean, which `Σx²/n − m²` loses (it
 /// subtracts two numbers near 1e12 in 1e-16 steps), and both statistics keep.

@@ -455,9 +455,12 @@ pub fn newmark_report_on(model: &Model, road: &RoadProfile) -> Result<Report, Sc
     let mut stats = ChannelStats::new(channels.len());
     let mut twin_stats = ChannelStats::new(channels.len());
     // Rainflow counters for the stresses, only when there is an S–N curve to count them for.
-    let mut counters: Vec<Option<Rainflow>> = channels
+    // Each is (channel, counter): a step visits the counted channels only.
+    let mut counters: Vec<(usize, Rainflow)> = channels
         .iter()
-        .map(|c| (s.fatigue.is_some() && c.quantity == Quantity::BendingStress).then(Rainflow::new))
+        .enumerate()
+        .filter(|(_, c)| s.fatigue.is_some() && c.quantity == Quantity::BendingStress)
+        .map(|(i, _)| (i, Rainflow::new()))
         .collect();
     // Every channel in one sparse product a step (the twin's the same, on its own state).
     let contacts = model.structure.contacts.len();
@@ -468,27 +471,43 @@ pub fn newmark_report_on(model: &Model, road: &RoadProfile) -> Result<Report, Sc
         contacts,
     );
     let mut twin_observer = observer.clone();
+    // The states are recorded a block at a time and the channels taken over the block
+    // (`Observer::record`): the same values, in the same order, as one step at a time.
+    let mut tally = |observer: &mut Observer| {
+        for values in observer.recorded() {
+            stats.push(values);
+            for (i, counter) in &mut counters {
+                counter.push(values[*i]);
+            }
+        }
+    };
+    let tally_twin = |observer: &mut Observer, twin_stats: &mut ChannelStats| {
+        for values in observer.recorded() {
+            twin_stats.push(values);
+        }
+    };
     for _ in 0..grid.steps {
         sim.step(road);
-        let values = observer.observe(&sim);
-        stats.push(values);
-        for (counter, &x) in counters.iter_mut().zip(values) {
-            if let Some(counter) = counter {
-                counter.push(x);
-            }
+        if observer.record(&sim) {
+            tally(&mut observer);
         }
         if let Some(t) = &mut twin {
             t.step(road);
-            twin_stats.push(twin_observer.observe(t));
+            if twin_observer.record(t) {
+                tally_twin(&mut twin_observer, &mut twin_stats);
+            }
         }
     }
+    tally(&mut observer);
+    tally_twin(&mut twin_observer, &mut twin_stats);
     let rms = stats.rms();
     let peaks = stats.max_abs().to_vec();
     let mut report = Report::assemble(Method::Newmark, model, &channels, &rms, Some(&peaks));
     if let Some(curve) = &s.fatigue {
         let hours = grid.steps as f64 * grid.dt / super::trip::HOUR;
-        for (value, counter) in report.channels.iter_mut().zip(&counters) {
-            if let Some(counter) = counter {
+        // The report's channels are the run's, in order.
+        for (i, counter) in &counters {
+            if let Some(value) = report.channels.get_mut(*i) {
                 value.rainflow_damage_per_hour = Some(counter.damage(curve) / hours);
             }
         }

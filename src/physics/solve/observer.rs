@@ -11,6 +11,10 @@ use crate::physics::solve::integrator::Simulation;
 /// Channels a group runs side by side.
 const LANES: usize = 4;
 
+/// Steps a block of recorded states holds ([`Observer::record`]): each channel's sum then runs
+/// over the block's steps side by side, 32 accumulators (eight AVX2 registers).
+const BLOCK: usize = 32;
+
 /// The channels of a time run as one sparse product.
 #[derive(Clone, Debug)]
 pub struct Observer {
@@ -30,6 +34,75 @@ pub struct Observer {
     /// modulus: computed once), and the channels' values.
     of: Vec<(usize, f64)>,
     values: Vec<f64>,
+    /// The blocked product ([`Observer::record`]).
+    block: Block,
+}
+
+/// A block of recorded states and the blocked product over it: each distinct channel's terms in
+/// its own order over the state columns any channel reads, each term applied to a block of steps
+/// at once. A channel's sum is the same terms added in the same order as in
+/// [`Observer::observe`], so it has the same bits; the block is what the processor's vector
+/// lanes run along (contiguous steps, no gathers).
+#[derive(Clone, Debug)]
+struct Block {
+    /// Distinct channel `d`'s terms are `terms[rows[d]..rows[d + 1]]`, as (index into `used`,
+    /// coefficient).
+    rows: Vec<usize>,
+    terms: Vec<(u32, f64)>,
+    /// The state columns any term reads.
+    used: Vec<u32>,
+    /// `states[k·BLOCK + t]`: column `used[k]` of the state at the block's step `t`.
+    states: Vec<f64>,
+    /// Steps recorded so far.
+    filled: usize,
+    /// `sums[d·BLOCK + t]`: distinct channel `d` at step `t`.
+    sums: Vec<f64>,
+    /// `values[t·channels + i]`: channel `i` at step `t`.
+    values: Vec<f64>,
+}
+
+impl Block {
+    fn new(starts: &[usize], terms: &[(u32, f64)], channels: usize) -> Self {
+        let mut used: Vec<u32> = terms.iter().map(|t| t.0).collect();
+        used.sort_unstable();
+        used.dedup();
+        let terms: Vec<(u32, f64)> = terms
+            .iter()
+            .map(|&(column, c)| {
+                let k = used.binary_search(&column).unwrap_or_default();
+                (k as u32, c)
+            })
+            .collect();
+        let distinct = starts.len() - 1;
+        Self {
+            rows: starts.to_vec(),
+            terms,
+            states: vec![0.0; used.len() * BLOCK],
+            used,
+            filled: 0,
+            sums: vec![0.0; distinct * BLOCK],
+            values: vec![0.0; channels * BLOCK],
+        }
+    }
+
+    /// Every distinct channel's sum at every step of the block.
+    #[inline(always)]
+    fn products(&mut self) {
+        let (columns, _) = self.states.as_chunks::<BLOCK>();
+        let (sums, _) = self.sums.as_chunks_mut::<BLOCK>();
+        for (d, sums) in sums.iter_mut().enumerate() {
+            let mut acc = [0.0; BLOCK];
+            for &(k, c) in &self.terms[self.rows[d]..self.rows[d + 1]] {
+                let Some(column) = columns.get(k as usize) else {
+                    continue;
+                };
+                for (a, &x) in acc.iter_mut().zip(column) {
+                    *a += c * x;
+                }
+            }
+            *sums = acc;
+        }
+    }
 }
 
 impl Observer {
@@ -97,6 +170,7 @@ impl Observer {
             (kept, all)
         };
         let distinct = firsts.len();
+        let block = Block::new(&starts, &terms, channels);
         // Channels of like length side by side, so that little is padding.
         let mut order: Vec<usize> = (0..distinct).collect();
         order.sort_by_key(|&i| starts[i + 1] - starts[i]);
@@ -133,7 +207,43 @@ impl Observer {
             distinct: vec![0.0; distinct],
             of,
             values: vec![0.0; channels],
+            block,
         }
+    }
+
+    /// Records the simulation's state now for the blocked product; `true` when the block is
+    /// full, and [`Observer::recorded`] must then be read before the next record. A long run's
+    /// channels cost a few times less so than by [`Observer::observe`] a step, with the same bits.
+    #[inline]
+    pub fn record(&mut self, sim: &Simulation) -> bool {
+        sim.write_observed_state(&mut self.state);
+        let block = &mut self.block;
+        // Masked indices (both lengths are powers of two): no bounds checks in the loop.
+        let (t, mask) = (block.filled & (BLOCK - 1), self.state.len() - 1);
+        let (columns, _) = block.states.as_chunks_mut::<BLOCK>();
+        for (steps, &column) in columns.iter_mut().zip(&block.used) {
+            steps[t] = self.state[column as usize & mask];
+        }
+        block.filled += 1;
+        block.filled == BLOCK
+    }
+
+    /// Every channel's value at each step recorded since the last call, in order (one slice of
+    /// every channel, in the order given, per step); the block is then empty.
+    pub fn recorded(&mut self) -> std::slice::ChunksExact<'_, f64> {
+        self.arch.dispatch(BlockProducts {
+            block: &mut self.block,
+        });
+        let block = &mut self.block;
+        let (channels, steps) = (self.of.len(), block.filled);
+        for (i, &(d, a)) in self.of.iter().enumerate() {
+            let sums = &block.sums[d * BLOCK..d * BLOCK + steps];
+            for (t, &y) in sums.iter().enumerate() {
+                block.values[t * channels + i] = a * y;
+            }
+        }
+        block.filled = 0;
+        block.values[..steps * channels].chunks_exact(channels.max(1))
     }
 
     /// Every channel's value in the simulation's state now, in the order given.
@@ -203,6 +313,20 @@ impl pulp::WithSimd for Products<'_> {
     #[inline(always)]
     fn with_simd<S: pulp::Simd>(self, _simd: S) {
         self.observer.products();
+    }
+}
+
+/// The blocked products at the processor's SIMD level: the same sums in the same order.
+struct BlockProducts<'a> {
+    block: &'a mut Block,
+}
+
+impl pulp::WithSimd for BlockProducts<'_> {
+    type Output = ();
+
+    #[inline(always)]
+    fn with_simd<S: pulp::Simd>(self, _simd: S) {
+        self.block.products();
     }
 }
 
