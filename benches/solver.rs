@@ -193,10 +193,9 @@ fn road(c: &mut Bench) {
     group.finish();
 }
 
-/// A route of three legs (city, motorway, site road): the spectral trip report of each leg,
-/// summed.
-fn route(c: &mut Bench) {
-    let s = Scenario {
+/// The paper's scenario on a route of three legs: city, motorway, site road.
+fn three_leg_route() -> Scenario {
+    Scenario {
         route: [
             "grade=C,speed=12,distance=40e3",
             "grade=A,speed=25,distance=300e3",
@@ -206,7 +205,13 @@ fn route(c: &mut Bench) {
         .map(|l| Leg::parse_pairs(l).unwrap())
         .collect(),
         ..Scenario::default()
-    };
+    }
+}
+
+/// A route of three legs (city, motorway, site road): the spectral trip report of each leg,
+/// summed.
+fn route(c: &mut Bench) {
+    let s = three_leg_route();
     c.bench_function("route of 3 legs, spectral trip report", |b| {
         b.iter(|| black_box(route_report(&s).unwrap().duration))
     });
@@ -216,17 +221,7 @@ fn route(c: &mut Bench) {
 /// refined (issue 21's target: ≤ 1 s), and 1000 Monte Carlo draws of the spectral trip report
 /// at one design (≤ 2 s).
 fn advisor(c: &mut Bench) {
-    let s = Scenario {
-        route: [
-            "grade=C,speed=12,distance=40e3",
-            "grade=A,speed=25,distance=300e3",
-            "grade=E,speed=5,distance=5e3",
-        ]
-        .iter()
-        .map(|l| Leg::parse_pairs(l).unwrap())
-        .collect(),
-        ..Scenario::default()
-    };
+    let s = three_leg_route();
     let space = DesignSpace {
         axes: vec![
             DesignAxis::parse("brace-stiffness=1e6..1e8:40").unwrap(),

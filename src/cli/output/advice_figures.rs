@@ -6,6 +6,7 @@
 use std::path::{Path, PathBuf};
 
 use anyhow::{Context as _, anyhow};
+use plotters::coord::types::RangedCoordf64;
 use plotters::prelude::*;
 
 use super::svg::number_label;
@@ -96,6 +97,26 @@ fn cell(a: &DesignAxis, values: &[f64], i: usize) -> (f64, f64) {
 
 type DrawResult = Result<(), Box<dyn std::error::Error>>;
 
+/// The chart the advice's figures share: `root` filled white, a caption of the given size,
+/// label areas `(below, left)` px and the axes' ranges.
+fn chart_on<'a, 'b>(
+    root: &'b DrawingArea<SVGBackend<'a>, plotters::coord::Shift>,
+    (caption, size): (String, u32),
+    (below, left): (u32, u32),
+    (x, y): (std::ops::Range<f64>, std::ops::Range<f64>),
+) -> Result<
+    ChartContext<'b, SVGBackend<'a>, Cartesian2d<RangedCoordf64, RangedCoordf64>>,
+    Box<dyn std::error::Error>,
+> {
+    root.fill(&WHITE)?;
+    Ok(ChartBuilder::on(root)
+        .caption(caption, ("sans-serif", size))
+        .margin(14)
+        .x_label_area_size(below)
+        .y_label_area_size(left)
+        .build_cartesian_2d(x, y)?)
+}
+
 fn title(advice: &Advice) -> String {
     format!(
         "least {}: the recommended design marked",
@@ -124,13 +145,7 @@ fn draw_curve(advice: &Advice, path: &Path) -> DrawResult {
     };
     let (x0, x1) = (coordinate(a, a.from), coordinate(a, a.to));
     let root = SVGBackend::new(path, (900, 520)).into_drawing_area();
-    root.fill(&WHITE)?;
-    let mut chart = ChartBuilder::on(&root)
-        .caption(title(advice), ("sans-serif", 18))
-        .margin(14)
-        .x_label_area_size(46)
-        .y_label_area_size(76)
-        .build_cartesian_2d(x0..x1, y0..y1)?;
+    let mut chart = chart_on(&root, (title(advice), 18), (46, 76), (x0..x1, y0..y1))?;
     chart
         .configure_mesh()
         .x_desc(format!("{} [{}]", a.variable.name(), a.variable.unit()))
@@ -196,18 +211,10 @@ fn draw_map(advice: &Advice, path: &Path) -> DrawResult {
         (lo.min(v), hi.max(v))
     });
     let root = SVGBackend::new(path, (900, 720)).into_drawing_area();
-    root.fill(&WHITE)?;
     let (x0, x1) = (coordinate(ax, ax.from), coordinate(ax, ax.to));
     let (y0, y1) = (coordinate(ay, ay.from), coordinate(ay, ay.to));
-    let mut chart = ChartBuilder::on(&root)
-        .caption(
-            format!("{} (dark: least; hatched: a limit broken)", title(advice)),
-            ("sans-serif", 17),
-        )
-        .margin(14)
-        .x_label_area_size(46)
-        .y_label_area_size(76)
-        .build_cartesian_2d(x0..x1, y0..y1)?;
+    let caption = format!("{} (dark: least; hatched: a limit broken)", title(advice));
+    let mut chart = chart_on(&root, (caption, 17), (46, 76), (x0..x1, y0..y1))?;
     chart
         .configure_mesh()
         .x_desc(format!("{} [{}]", ax.variable.name(), ax.variable.unit()))
@@ -308,20 +315,13 @@ fn draw_tornado(advice: &Advice, sensitivity: &Sensitivity, path: &Path) -> Draw
         * 1.15;
     let n = rows.len();
     let root = SVGBackend::new(path, (900, 90 + 44 * n as u32)).into_drawing_area();
-    root.fill(&WHITE)?;
-    let mut chart = ChartBuilder::on(&root)
-        .caption(
-            format!(
-                "{}: change at each end of each input (as assumed: {})",
-                advice.space.objective.name(),
-                crate::physics::three_digits(reference)
-            ),
-            ("sans-serif", 16),
-        )
-        .margin(14)
-        .x_label_area_size(40)
-        .y_label_area_size(190)
-        .build_cartesian_2d(-extent..extent, 0.0..n as f64)?;
+    let caption = format!(
+        "{}: change at each end of each input (as assumed: {})",
+        advice.space.objective.name(),
+        crate::physics::three_digits(reference)
+    );
+    let ranges = (-extent..extent, 0.0..n as f64);
+    let mut chart = chart_on(&root, (caption, 16), (40, 190), ranges)?;
     chart
         .configure_mesh()
         .x_desc("change of the objective [%]")

@@ -106,13 +106,7 @@ impl RouteReport {
 
 /// The route of `scenario` (its `route`, which must have at least one leg).
 pub fn route_report(scenario: &Scenario) -> Result<RouteReport, ScenarioError> {
-    scenario.validate()?;
-    if scenario.route.is_empty() {
-        return Err(ScenarioError::Inconsistent {
-            field: "route".into(),
-            message: "a route needs at least one leg".into(),
-        });
-    }
+    scenario.validate_route()?;
     // A leg changes only the road input (road and speed): the structure and its complex modes
     // are built once for the route.
     let structure = Structure::new(scenario)?;

@@ -102,13 +102,7 @@ pub fn route_run(
     scenario: &Scenario,
     mut each_step: impl FnMut(&Simulation, usize),
 ) -> Result<RouteRun, ScenarioError> {
-    scenario.validate()?;
-    if scenario.route.is_empty() {
-        return Err(ScenarioError::Inconsistent {
-            field: "route".into(),
-            message: "a route needs at least one leg".into(),
-        });
-    }
+    scenario.validate_route()?;
     let structure = Structure::new(scenario)?;
     let first = scenario
         .leg_scenario(0)

@@ -682,6 +682,19 @@ fn upgrade_two_axle_form(user: &mut toml::Table) -> Result<(), ScenarioError> {
 }
 
 impl Scenario {
+    /// [`Scenario::validate`], and a route of at least one leg: what a route's report and its
+    /// time run both ask of their scenario.
+    pub fn validate_route(&self) -> Result<(), ScenarioError> {
+        self.validate()?;
+        if self.route.is_empty() {
+            return Err(ScenarioError::Inconsistent {
+                field: "route".into(),
+                message: "a route needs at least one leg".into(),
+            });
+        }
+        Ok(())
+    }
+
     /// The scenario of leg `index` of the route: its road and speed, its trip the leg's
     /// distance or duration, and no route. `None` past the last leg.
     pub fn leg_scenario(&self, index: usize) -> Option<Scenario> {
