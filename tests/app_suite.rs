@@ -6,6 +6,7 @@
 
 mod common;
 
+mod app_advisor;
 mod app_charts;
 mod app_controls;
 mod app_fragment;

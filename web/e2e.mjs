@@ -540,6 +540,12 @@ try {
   await runCase(browser, base, { name: "speed chart tab", fragment: "#tab=speed&grade=C" });
   await runCase(browser, base, { name: "PSD tab", fragment: "#tab=psd&speed=30" });
   await runCase(browser, base, { name: "modes tab", fragment: "#tab=modes&nel=8" });
+  // The advisor judges its grid within the frames (spectral trip reports in wasm): no error,
+  // a drawn canvas, and the scenario it was opened with.
+  await runCase(browser, base, {
+    name: "design advisor tab", fragment: "#tab=advisor&speed=15",
+    expect: (s) => s.run.speed === 15,
+  });
   await runCase(browser, base, {
     name: "fragment changed in the open page", fragment: "", then: "#speed=30&grade=E&k=5e6",
     expect: (s) => s.run.speed === 30 && s.road.grade === "E" && s.braces.rear.stiffness === 5e6,

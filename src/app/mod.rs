@@ -21,11 +21,13 @@
 //!
 //! The app never does physics itself: it edits a scenario and calls [`crate::physics`].
 
+pub mod advisor_view;
 pub mod bending;
 #[cfg(target_arch = "wasm32")]
 pub mod browser;
 pub mod controls;
 pub mod design_chart;
+pub mod design_grid;
 pub mod display;
 pub mod draw;
 pub mod draw_vehicle;
@@ -626,6 +628,10 @@ impl BeamrideApp {
         ui.allocate_ui_with_layout(size, egui::Layout::top_down(egui::Align::Min), |ui| {
             views[shown].ui(ui, live, &frame);
         });
+        // A design the view asks for (the advisor's click) is an edit like any other.
+        if let Some(s) = self.views[shown].take_request() {
+            self.state.scenario = s;
+        }
         // The picked quantity travels in the link (displacement, every chart's first, unsaid).
         self.state.quantity = self.views[shown]
             .quantity()

@@ -39,6 +39,11 @@ pub trait View {
         false
     }
 
+    /// A scenario the user asked the view to apply (a design clicked), once.
+    fn take_request(&mut self) -> Option<crate::physics::Scenario> {
+        None
+    }
+
     /// Drops what the view keeps for comparison (pinned curves), as a lesson starts clean.
     fn unpin(&mut self) {}
 

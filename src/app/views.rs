@@ -2,6 +2,7 @@
 //! chart is one file implementing [`View`] and one line in that list; its [`View::key`] is its
 //! name in a link (`tab=psd`).
 
+use super::advisor_view::AdvisorView;
 use super::design_chart::design_chart;
 use super::modes_view::ModesView;
 use super::psd_plot::PsdPlot;
@@ -20,6 +21,7 @@ pub fn plot_views() -> Vec<Box<dyn View>> {
         Box::new(design_chart()),
         Box::new(speed_chart()),
         Box::new(ModesView::default()),
+        Box::new(AdvisorView::default()),
     ]
 }
 
@@ -39,6 +41,6 @@ mod tests {
         for (i, k) in keys.iter().enumerate() {
             assert!(!keys[..i].contains(k), "{k} twice");
         }
-        assert_eq!(keys, ["time", "psd", "design", "speed", "modes"]);
+        assert_eq!(keys, ["time", "psd", "design", "speed", "modes", "advisor"]);
     }
 }

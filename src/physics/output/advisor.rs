@@ -248,8 +248,9 @@ fn unreachable_static(c: &Criterion) -> Result<f64, ScenarioError> {
     )))
 }
 
-/// Evaluates one design.
-pub(crate) fn evaluate(base: &Scenario, space: &DesignSpace, values: &[f64]) -> DesignPoint {
+/// Evaluates one design: `base` with `values` of the space's variables set, judged by its
+/// objective and limits (what each grid point of [`advise`] is).
+pub fn evaluate_design(base: &Scenario, space: &DesignSpace, values: &[f64]) -> DesignPoint {
     let s = apply_design(base, &space.axes, values);
     let criteria =
         std::iter::once(&space.objective).chain(space.limits.iter().map(|l| &l.criterion));
@@ -313,12 +314,15 @@ pub(crate) fn evaluate_all(
         use rayon::prelude::*;
         designs
             .par_iter()
-            .map(|v| evaluate(base, space, v))
+            .map(|v| evaluate_design(base, space, v))
             .collect()
     }
     #[cfg(target_arch = "wasm32")]
     {
-        designs.iter().map(|v| evaluate(base, space, v)).collect()
+        designs
+            .iter()
+            .map(|v| evaluate_design(base, space, v))
+            .collect()
     }
 }
 
@@ -578,7 +582,7 @@ pub fn advise(base: &Scenario, space: &DesignSpace) -> Result<Advice, ScenarioEr
                 for _ in 0..EDGE_BISECTIONS {
                     let mid = 0.5 * (inside + outside);
                     evaluations += 1;
-                    if keep(&evaluate(base, space, &on_line(mid))) {
+                    if keep(&evaluate_design(base, space, &on_line(mid))) {
                         inside = mid;
                     } else {
                         outside = mid;
