@@ -691,7 +691,7 @@ impl View for AdvisorView {
             self.tornado = None;
         }
         if let Some(grid) = &mut self.grid {
-            grid.advance(s, work.budget);
+            grid.advance(s, work);
         }
     }
 

@@ -1,12 +1,17 @@
 //! The advisor tab's grid: every design of a one- or two-variable [`DesignSpace`] judged for the
-//! live scenario (or its route) by `physics::evaluate_design`, a few designs per frame within
-//! the frame's budget so that the animation keeps its frames, and filled in from the first
-//! design on. A change of the scenario other than in the varied variables restarts it;
-//! applying one of its designs does not.
+//! live scenario (or its route) by `physics::evaluate_design`, filled in from the first design
+//! on: in the page's Web Worker (the sweeps' worker, `sweep_worker`), so the page's thread only
+//! draws; natively, in tests, or where the worker could not start, a few designs per frame
+//! within the frame's budget. A change of the scenario other than in the varied variables
+//! restarts it (a new generation: late designs of the old one are dropped); applying one of its
+//! designs does not.
 
-use web_time::{Duration, Instant};
+use web_time::Instant;
 
-use crate::physics::{DesignPoint, DesignSpace, Scenario, apply_design, evaluate_design};
+use crate::physics::{DesignPoint, DesignSpace, Scenario, apply_design};
+
+use super::sweep::Work;
+use super::sweep_worker::{DesignJob, DesignRow, DesignTask, ProfilePoints};
 
 /// A design space's grid, evaluated progressively.
 #[derive(Clone, Debug)]
@@ -16,10 +21,14 @@ pub struct DesignGrid {
     designs: Vec<Vec<f64>>,
     /// Each design's verdict, once judged for the current key.
     points: Vec<Option<DesignPoint>>,
-    /// The next design to judge.
-    next: usize,
+    /// Designs judged for the current key.
+    judged: usize,
     /// The scenario with the varied variables at the first design: what the points are for.
     key: Option<Scenario>,
+    /// Restarts so far.
+    generation: u64,
+    /// The designs judged in the frame, when not by a worker.
+    local: Option<DesignTask>,
 }
 
 impl DesignGrid {
@@ -38,8 +47,10 @@ impl DesignGrid {
             points: vec![None; designs.len()],
             designs,
             space,
-            next: 0,
+            judged: 0,
             key: None,
+            generation: 0,
+            local: None,
         }
     }
 
@@ -55,33 +66,71 @@ impl DesignGrid {
         }
     }
 
-    /// Restarts if `scenario` differs from the one judged other than in the varied variables,
-    /// then judges designs until `budget` is spent (at least one per call while any is left).
-    pub fn advance(&mut self, scenario: &Scenario, budget: Duration) {
+    /// Restarts if `scenario` differs from the one judged other than in the varied variables
+    /// (posting the new job to the worker, if there is one); then takes the designs the worker
+    /// has judged, or judges designs in the frame until `work.budget` is spent (at least one per
+    /// call while any is left).
+    pub fn advance(&mut self, scenario: &Scenario, work: Work<'_>) {
+        let worker = work.worker.filter(|w| w.running());
         let key = self.key_of(scenario);
-        if self.key.as_ref() != Some(&key) {
+        // A job the worker was given but cannot finish (it stopped) is judged here instead.
+        let stranded = worker.is_none() && self.local.is_none() && !self.done();
+        if self.key.as_ref() != Some(&key) || stranded {
             self.key = Some(key);
             self.points.fill(None);
-            self.next = 0;
+            self.judged = 0;
+            self.generation += 1;
+            let job = DesignJob {
+                generation: self.generation,
+                base: scenario.clone(),
+                space: self.space.clone(),
+                designs: self.designs.clone(),
+                profile: ProfilePoints::of(scenario),
+            };
+            match worker {
+                Some(w) => {
+                    w.post_design(&job);
+                    self.local = None;
+                }
+                None => self.local = Some(DesignTask::new(job)),
+            }
+        }
+        if let Some(w) = worker {
+            for row in w.take_designs() {
+                self.receive(row);
+            }
+            return;
         }
         let start = Instant::now();
-        while let Some(values) = self.designs.get(self.next) {
-            self.points[self.next] = Some(evaluate_design(scenario, &self.space, values));
-            self.next += 1;
-            if start.elapsed() >= budget {
+        while let Some(row) = self.local.as_mut().and_then(DesignTask::step) {
+            self.receive(row);
+            if start.elapsed() >= work.budget {
                 break;
             }
         }
     }
 
+    /// Stores a judged design, unless it is of an older generation.
+    pub fn receive(&mut self, row: DesignRow) {
+        if row.generation != self.generation {
+            return;
+        }
+        if let Some(slot) = self.points.get_mut(row.index) {
+            if slot.is_none() {
+                self.judged += 1;
+            }
+            *slot = Some(row.point);
+        }
+    }
+
     /// Whether every design is judged.
     pub fn done(&self) -> bool {
-        self.next >= self.designs.len()
+        self.judged >= self.designs.len()
     }
 
     /// The fraction of designs judged.
     pub fn progress(&self) -> f64 {
-        self.next as f64 / self.designs.len().max(1) as f64
+        self.judged as f64 / self.designs.len().max(1) as f64
     }
 
     /// Every grid design's values and verdict (once judged), the first variable fastest.
@@ -113,7 +162,9 @@ mod tests {
     #![allow(clippy::unwrap_used)]
 
     use super::*;
+    use crate::app::sweep_worker::{Row, WorkerQueue, parse_message};
     use crate::physics::{Criterion, DesignAxis, DesignLimit, advise};
+    use web_time::Duration;
 
     fn space(axes: &[&str]) -> DesignSpace {
         DesignSpace {
@@ -133,7 +184,7 @@ mod tests {
         assert_eq!(grid.shape(), (4, 3));
         let mut calls = 0;
         while !grid.done() {
-            grid.advance(&s, Duration::ZERO);
+            grid.advance(&s, Work::in_frame(Duration::ZERO));
             calls += 1;
         }
         assert_eq!(calls, 12, "one design per call at a zero budget");
@@ -159,17 +210,66 @@ mod tests {
     fn only_an_edit_outside_the_space_restarts_it() {
         let mut s = Scenario::default();
         let mut grid = DesignGrid::new(space(&["brace-stiffness=1e6..1e8:3"]));
-        grid.advance(&s, Duration::from_secs(60));
+        grid.advance(&s, Work::in_frame(Duration::from_secs(60)));
         assert!(grid.done());
         s.set_brace_stiffness(1e7);
-        grid.advance(&s, Duration::ZERO);
+        grid.advance(&s, Work::in_frame(Duration::ZERO));
         assert!(
             grid.done(),
             "the design applied is one of the grid's variables"
         );
         s.run.speed = 15.0;
-        grid.advance(&s, Duration::ZERO);
+        grid.advance(&s, Work::in_frame(Duration::ZERO));
         assert!(!grid.done(), "another speed is another question");
         assert!((grid.progress() - 1.0 / 3.0).abs() < 1e-12);
+    }
+
+    /// Through the worker's queue (as text both ways, as the page and its worker exchange it)
+    /// the grid receives the designs judged in the frame, bit for bit; a row of an older
+    /// generation is dropped.
+    #[test]
+    fn designs_from_the_worker_equal_designs_judged_in_the_frame() {
+        let s = Scenario::default();
+        let space = space(&["brace-stiffness=1e6..1e8:3"]);
+        let mut in_frame = DesignGrid::new(space.clone());
+        in_frame.advance(&s, Work::in_frame(Duration::from_secs(60)));
+        let mut remote = DesignGrid::new(space.clone());
+        remote.key = Some(remote.key_of(&s));
+        remote.generation = 5;
+        let job = DesignJob {
+            generation: 5,
+            base: s.clone(),
+            space,
+            designs: remote.designs.clone(),
+            profile: None,
+        };
+        let mut queue = WorkerQueue::default();
+        queue
+            .post(&serde_json::to_string(&crate::app::sweep_worker::Job::Design(job)).unwrap())
+            .unwrap();
+        while let Some(text) = queue.step() {
+            match parse_message(&text).unwrap() {
+                Row::Design(row) => remote.receive(row),
+                Row::Sweep(_) => panic!("no sweep was posted"),
+            }
+        }
+        assert!(remote.done());
+        for ((_, a), (_, b)) in in_frame.points().zip(remote.points()) {
+            let (a, b) = (a.unwrap(), b.unwrap());
+            assert_eq!(a.objective.to_bits(), b.objective.to_bits());
+            assert_eq!(a.margins.len(), b.margins.len());
+            for (x, y) in a.margins.iter().zip(&b.margins) {
+                assert_eq!(x.to_bits(), y.to_bits());
+            }
+        }
+        let stale = DesignRow {
+            generation: 4,
+            index: 0,
+            point: remote.points[1].clone().unwrap(),
+            took_ms: 0.0,
+        };
+        let before = remote.points[0].clone();
+        remote.receive(stale);
+        assert_eq!(remote.points[0], before, "a stale design is dropped");
     }
 }

@@ -17,7 +17,8 @@ use web_time::Instant;
 
 use crate::physics::studies::{Shared, Study, study_rms_row};
 use crate::physics::{
-    Location, MeasuredProfile, Method, ProfileSource, Quantity, Report, Scenario,
+    DesignPoint, DesignSpace, Location, MeasuredProfile, Method, ProfileSource, Quantity, Report,
+    Scenario, evaluate_design,
 };
 
 /// The RMS values of one row: every channel of its report, by quantity and location (what a
@@ -114,19 +115,24 @@ pub struct SweepTask {
     next: usize,
 }
 
+/// Puts the profile a job's JSON carried as numbers back on its scenario: it is driven on it
+/// again.
+fn restore_profile(base: &mut Scenario, profile: Option<ProfilePoints>) {
+    if let Some(p) = profile
+        && let Ok(profile) = MeasuredProfile::from_even(&p.source, p.spacing, p.heights)
+    {
+        let mut source = ProfileSource::read(profile);
+        if let Some(named) = &base.road.profile {
+            source = source.renamed(named.name());
+        }
+        base.road.profile = Some(source);
+    }
+}
+
 impl SweepTask {
     /// The task of `job`, nothing computed yet.
     pub fn new(mut job: SweepJob) -> Self {
-        // The profile the JSON left out: the scenario is driven on it again.
-        if let Some(p) = job.profile.take()
-            && let Ok(profile) = MeasuredProfile::from_even(&p.source, p.spacing, p.heights)
-        {
-            let mut source = ProfileSource::read(profile);
-            if let Some(named) = &job.base.road.profile {
-                source = source.renamed(named.name());
-            }
-            job.base.road.profile = Some(source);
-        }
+        restore_profile(&mut job.base, job.profile.take());
         Self {
             job,
             shared: None,
@@ -169,34 +175,129 @@ impl SweepTask {
     }
 }
 
-/// The worker's side: the latest job of each study, computed a row at a time.
+/// The advisor tab's designs to judge: `designs` of `space` for `base`. What the page posts to
+/// its worker for the design grid.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct DesignJob {
+    /// Counts the grid's restarts; designs of an older generation are stale.
+    pub generation: u64,
+    /// The scenario judged.
+    pub base: Scenario,
+    /// The question.
+    pub space: DesignSpace,
+    /// The designs' values, in grid order.
+    pub designs: Vec<Vec<f64>>,
+    /// The measured road profile of `base`, as numbers.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub profile: Option<ProfilePoints>,
+}
+
+/// One judged design of a [`DesignJob`]. What a worker posts back.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct DesignRow {
+    /// The job's generation.
+    pub generation: u64,
+    /// Index of the design in the job's `designs`.
+    pub index: usize,
+    /// Its verdict.
+    pub point: DesignPoint,
+    /// Time it took to judge, ms.
+    pub took_ms: f64,
+}
+
+/// Judges a design job's designs in order, one per [`DesignTask::step`].
+#[derive(Clone, Debug)]
+pub struct DesignTask {
+    job: DesignJob,
+    next: usize,
+}
+
+impl DesignTask {
+    /// The task of `job`, nothing judged yet.
+    pub fn new(mut job: DesignJob) -> Self {
+        restore_profile(&mut job.base, job.profile.take());
+        Self { job, next: 0 }
+    }
+
+    /// Judges the next design, if any is left.
+    pub fn step(&mut self) -> Option<DesignRow> {
+        let index = self.next;
+        let values = self.job.designs.get(index)?;
+        let start = Instant::now();
+        let point = evaluate_design(&self.job.base, &self.job.space, values);
+        self.next += 1;
+        Some(DesignRow {
+            generation: self.job.generation,
+            index,
+            point,
+            took_ms: 1e3 * start.elapsed().as_secs_f64(),
+        })
+    }
+}
+
+/// A message the page posts: a sweep's rows or the design grid's designs (told apart by their
+/// fields).
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(untagged)]
+pub enum Job {
+    /// The advisor's grid.
+    Design(DesignJob),
+    /// A chart's sweep.
+    Sweep(SweepJob),
+}
+
+/// A message the worker posts back.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(untagged)]
+pub enum Row {
+    /// A judged design.
+    Design(DesignRow),
+    /// A sweep's row.
+    Sweep(SweepRow),
+}
+
+/// The worker's side: the latest job of each study and the latest design job, computed a row
+/// at a time, taking them in turn.
 #[derive(Debug, Default)]
 pub struct WorkerQueue {
     tasks: Vec<SweepTask>,
-    /// Index in `tasks` of the study whose row comes next.
+    design: Option<DesignTask>,
+    /// The task whose row comes next: an index in `tasks`, or `tasks.len()` for the design.
     turn: usize,
 }
 
 impl WorkerQueue {
-    /// Takes a job (JSON of a [`SweepJob`]); it replaces any earlier job of its study, whose
-    /// remaining rows are no longer wanted.
+    /// Takes a job (JSON of a [`SweepJob`] or a [`DesignJob`]); it replaces any earlier job of
+    /// its study (or the earlier design job), whose remaining rows are no longer wanted.
     pub fn post(&mut self, message: &str) -> Result<(), serde_json::Error> {
-        let job: SweepJob = serde_json::from_str(message)?;
-        let task = SweepTask::new(job);
-        match self.tasks.iter_mut().find(|t| t.study() == task.study()) {
-            Some(old) => *old = task,
-            None => self.tasks.push(task),
+        match serde_json::from_str(message)? {
+            Job::Sweep(job) => {
+                let task = SweepTask::new(job);
+                match self.tasks.iter_mut().find(|t| t.study() == task.study()) {
+                    Some(old) => *old = task,
+                    None => self.tasks.push(task),
+                }
+            }
+            Job::Design(job) => self.design = Some(DesignTask::new(job)),
         }
         Ok(())
     }
 
-    /// Computes the next row of the next study with rows left, as JSON of a [`SweepRow`];
-    /// `None` when every job is done.
+    /// Computes the next row of the next job with rows left, as JSON of a [`SweepRow`] or a
+    /// [`DesignRow`]; `None` when every job is done.
     pub fn step(&mut self) -> Option<String> {
-        let n = self.tasks.len();
+        let n = self.tasks.len() + 1;
         for k in 0..n {
             let i = (self.turn + k) % n;
-            if let Some(row) = self.tasks[i].step() {
+            let row = match self.tasks.get_mut(i) {
+                Some(task) => task.step().map(Row::Sweep),
+                None => self
+                    .design
+                    .as_mut()
+                    .and_then(DesignTask::step)
+                    .map(Row::Design),
+            };
+            if let Some(row) = row {
                 self.turn = (i + 1) % n;
                 return serde_json::to_string(&row).ok();
             }
@@ -205,8 +306,13 @@ impl WorkerQueue {
     }
 }
 
-/// Reads a row the worker posted.
+/// Reads a sweep's row the worker posted.
 pub fn parse_row(message: &str) -> Result<SweepRow, serde_json::Error> {
+    serde_json::from_str(message)
+}
+
+/// Reads anything the worker posted: a sweep's row or a judged design.
+pub fn parse_message(message: &str) -> Result<Row, serde_json::Error> {
     serde_json::from_str(message)
 }
 
@@ -219,7 +325,7 @@ pub use page::SweepWorker;
 mod native {
     use crate::physics::Study;
 
-    use crate::app::sweep_worker::{SweepJob, SweepRow};
+    use crate::app::sweep_worker::{DesignJob, DesignRow, SweepJob, SweepRow};
 
     /// No worker natively: this type has no values, so `Option<&SweepWorker>` is always `None`
     /// and every sweep runs within the frame.
@@ -246,6 +352,16 @@ mod native {
         pub fn take(&self, _study: Study) -> Vec<SweepRow> {
             match *self {}
         }
+
+        /// Posts a design job.
+        pub fn post_design(&self, _job: &DesignJob) {
+            match *self {}
+        }
+
+        /// The judged designs received since the last call.
+        pub fn take_designs(&self) -> Vec<DesignRow> {
+            match *self {}
+        }
     }
 }
 
@@ -258,7 +374,7 @@ mod page {
 
     use crate::physics::Study;
 
-    use crate::app::sweep_worker::{SweepJob, SweepRow, parse_row};
+    use crate::app::sweep_worker::{DesignJob, DesignRow, Row, SweepJob, SweepRow, parse_message};
 
     /// Where the worker's script is, relative to the page (the built folder's `assets/`).
     const SCRIPT: &str = "./assets/sweep_worker.js";
@@ -267,6 +383,7 @@ mod page {
     #[derive(Debug, Default)]
     struct Inbox {
         rows: Vec<SweepRow>,
+        designs: Vec<DesignRow>,
         /// Why the worker stopped (a script that failed to load, an error inside it).
         stopped: Option<String>,
     }
@@ -310,8 +427,9 @@ mod page {
                     move |event: web_sys::MessageEvent| {
                         let text = event.data().as_string().unwrap_or_default();
                         let mut inbox = inbox.borrow_mut();
-                        match parse_row(&text) {
-                            Ok(row) => inbox.rows.push(row),
+                        match parse_message(&text) {
+                            Ok(Row::Sweep(row)) => inbox.rows.push(row),
+                            Ok(Row::Design(row)) => inbox.designs.push(row),
                             Err(_) => inbox.stopped = Some(text),
                         }
                     },
@@ -348,6 +466,20 @@ mod page {
 
         /// Posts a job; it replaces the worker's earlier job of the same study.
         pub fn post(&self, job: &SweepJob) {
+            self.send(job);
+        }
+
+        /// Posts a design job; it replaces the worker's earlier one.
+        pub fn post_design(&self, job: &DesignJob) {
+            self.send(job);
+        }
+
+        /// The judged designs received since the last call.
+        pub fn take_designs(&self) -> Vec<DesignRow> {
+            std::mem::take(&mut self.inbox.borrow_mut().designs)
+        }
+
+        fn send(&self, job: &impl serde::Serialize) {
             let sent = serde_json::to_string(job)
                 .map_err(|e| format!("{e}"))
                 .and_then(|text| {

@@ -8,7 +8,7 @@
 //! route is one leg of its road, speed and trip) or, for the static criteria, by the beam's
 //! exact shape at rest ([`StaticShape`]).
 
-use serde::Serialize;
+use serde::{Deserialize, Deserializer, Serialize};
 
 use crate::physics::bound::FieldPath;
 use crate::physics::error::ScenarioError;
@@ -32,22 +32,37 @@ pub const EDGE_BISECTIONS: usize = 12;
 /// `refinement_starts`).
 pub const MAX_STARTS: usize = 4;
 
-/// One design and how it fares.
-#[derive(Clone, Debug, PartialEq, Serialize)]
+/// One design and how it fares. Read back from JSON too (the app's worker sends it): a NaN,
+/// which JSON writes as `null`, reads back as NaN.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct DesignPoint {
     /// Each variable's value, in the space's order.
     pub values: Vec<f64>,
     /// The objective there (NaN when the design could not be evaluated).
+    #[serde(deserialize_with = "nan_if_null")]
     pub objective: f64,
     /// Each limited criterion's value there.
+    #[serde(deserialize_with = "nans_if_null")]
     pub limited: Vec<f64>,
     /// Each limit's margin, `(limit − value)/|limit|` (negative: broken).
+    #[serde(deserialize_with = "nans_if_null")]
     pub margins: Vec<f64>,
     /// Whether every limit holds (and the design could be evaluated).
     pub feasible: bool,
     /// Why the design could not be evaluated, if it could not (e.g. braces in the wrong order).
-    #[serde(skip_serializing_if = "Option::is_none")]
+    #[serde(default, skip_serializing_if = "Option::is_none")]
     pub error: Option<String>,
+}
+
+/// A number JSON wrote as `null` (it was not finite) read as NaN.
+fn nan_if_null<'de, D: Deserializer<'de>>(d: D) -> Result<f64, D::Error> {
+    Ok(Option::<f64>::deserialize(d)?.unwrap_or(f64::NAN))
+}
+
+/// Numbers JSON wrote as `null` read as NaN.
+fn nans_if_null<'de, D: Deserializer<'de>>(d: D) -> Result<Vec<f64>, D::Error> {
+    let values = Vec::<Option<f64>>::deserialize(d)?;
+    Ok(values.into_iter().map(|v| v.unwrap_or(f64::NAN)).collect())
 }
 
 /// What the advisor found.
