@@ -108,6 +108,12 @@ fn a_click_on_the_curve_applies_the_design_under_it() {
         .find(|t| t.ends_with("click to apply"))
         .expect("hovering reads the design under the pointer");
     assert!(readout.contains("margin"), "{readout}");
+    // Off the chart, no design is read (egui_plot maps the pointer wherever it is).
+    h.event(egui::Event::PointerMoved(egui::pos2(5.0, 5.0)));
+    h.run_steps(2);
+    assert!(!texts(&mut h).iter().any(|t| t.ends_with("click to apply")));
+    h.event(egui::Event::PointerMoved(at));
+    h.run_steps(2);
     for pressed in [true, false] {
         h.event(egui::Event::PointerButton {
             pos: at,

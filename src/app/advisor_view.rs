@@ -463,7 +463,12 @@ impl AdvisorView {
                         .color(Color32::from_rgb(200, 60, 40)),
                 );
             }
-            pointer = plot.pointer_coordinate();
+            // Only over the chart: egui_plot maps the pointer wherever it is.
+            pointer = plot
+                .response()
+                .hovered()
+                .then(|| plot.pointer_coordinate())
+                .flatten();
         });
         self.hovered = pointer.and_then(|p| {
             xs.iter()
@@ -577,7 +582,12 @@ impl AdvisorView {
                         .color(Color32::from_rgb(230, 70, 40)),
                 );
             }
-            pointer = plot.pointer_coordinate();
+            // Only over the chart: egui_plot maps the pointer wherever it is.
+            pointer = plot
+                .response()
+                .hovered()
+                .then(|| plot.pointer_coordinate())
+                .flatten();
         });
         self.hovered = pointer.and_then(|p: PlotPoint| {
             cells
@@ -651,6 +661,14 @@ impl AdvisorView {
             .width(plot_size::width(ui))
             .height(height)
             .x_axis_label("change of the objective [%] at each end of each input")
+            // No numbers under the inputs' names, left of the bars.
+            .x_axis_formatter(move |m, _| {
+                if m.value < -1.05 * extent {
+                    String::new()
+                } else {
+                    format!("{:+}", m.value)
+                }
+            })
             .show_axes([true, false])
             .include_x(-2.6 * extent)
             .include_x(1.1 * extent)
