@@ -14,13 +14,13 @@
 //! [`RoadProfile::digest`] fingerprints a realisation so the two builds can be compared.
 
 use std::f64::consts::PI;
+use std::hash::Hasher;
 use std::sync::Arc;
 
 use num_complex::{Complex, Complex64};
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 use serde::Serialize;
-use xxhash_rust::xxh3::Xxh3;
 
 use super::fft::{InverseFft, PortableF64};
 use crate::physics::measured_profile::MeasuredProfile;
@@ -79,7 +79,7 @@ pub struct RoadProfile {
     /// Unit-roughness samples per grid point: `[R, r, r', r'']` (running integral, height,
     /// slope, curvature).
     samples: GridSamples,
-    /// XXH3 of the grid spacing and every sample's bits (see `digest`), once asked.
+    /// FNV-1a of the grid spacing and every sample's bits (see `digest`), once asked.
     samples_digest: std::sync::OnceLock<u64>,
     /// Mean square of the unit-roughness heights over the grid.
     unit_mean_square: f64,
@@ -331,35 +331,27 @@ impl RoadProfile {
         }
     }
 
-    /// A fingerprint of the realisation, as 16 hex digits: XXH3-64 over the bits of the grid
-    /// spacing and every grid sample (hashed once, the first time it is asked), then of the
-    /// grade's scale. Equal digests natively and in wasm mean the same road, bit for bit.
+    /// A fingerprint of the realisation, as 16 hex digits: FNV-1a over the bits of the grid
+    /// spacing and every grid sample (hashed once, the first time it is asked), then of the grade's
+    /// scale. Equal digests natively and in wasm mean the same road, bit for bit.
     pub fn digest(&self) -> String {
-        // Hashed when first asked, not for every run that never shows it (2^22 points are
-        // 128 MB: some 20 ms of XXH3, where FNV-1a's byte-wise chain took 0.16 s).
+        // FNV-1a is a chain of dependent multiplies a byte (0.16 s for 2^22 points): hashed
+        // when first asked, not for every run that never shows it. A faster hash would change
+        // the digests the golden outputs pin.
         let samples_digest = *self.samples_digest.get_or_init(|| {
-            let mut hasher = Xxh3::new();
-            hasher.update(&self.dx.to_bits().to_le_bytes());
-            // Point by point, `[R, r, r', r'']`, through a buffer of 64 points' bytes.
-            let mut bytes = [0u8; 32 * 64];
-            let mut used = 0;
+            let mut hasher = fnv::FnvHasher::default();
+            hasher.write(&self.dx.to_bits().to_le_bytes());
             for sample in self.samples.iter() {
                 for x in sample {
-                    bytes[used..used + 8].copy_from_slice(&x.to_bits().to_le_bytes());
-                    used += 8;
-                }
-                if used == bytes.len() {
-                    hasher.update(&bytes);
-                    used = 0;
+                    hasher.write(&x.to_bits().to_le_bytes());
                 }
             }
-            hasher.update(&bytes[..used]);
-            hasher.digest()
+            hasher.finish()
         });
-        let mut hasher = Xxh3::new();
-        hasher.update(&samples_digest.to_le_bytes());
-        hasher.update(&self.scale.to_bits().to_le_bytes());
-        format!("{:016x}", hasher.digest())
+        let mut hasher = fnv::FnvHasher::default();
+        hasher.write(&samples_digest.to_le_bytes());
+        hasher.write(&self.scale.to_bits().to_le_bytes());
+        format!("{:016x}", hasher.finish())
     }
 
     /// The grid cell holding `s` and the cubic Hermite basis there. The grid length is a power
