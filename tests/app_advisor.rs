@@ -21,18 +21,13 @@ fn advisor() -> egui_kittest::Harness<'static, BeamrideApp> {
     common::harness_of_size(BeamrideApp::new(state), 1280.0, 800.0)
 }
 
-fn texts(h: &mut egui_kittest::Harness<'static, BeamrideApp>) -> Vec<String> {
-    h.run_steps(1);
-    common::painted_texts(&h.output().shapes)
-        .into_iter()
-        .map(|t| t.text)
-        .collect()
-}
-
 /// Runs frames until the grid is judged (its progress gone), returning the frames it took.
 fn until_judged(h: &mut egui_kittest::Harness<'static, BeamrideApp>) -> usize {
     for frame in 0..2000 {
-        if !texts(h).iter().any(|t| t.starts_with("judging designs…")) {
+        if !common::texts(h)
+            .iter()
+            .any(|t| t.starts_with("judging designs…"))
+        {
             return frame;
         }
     }
@@ -86,7 +81,7 @@ fn apply_it_sets_the_best_grid_design_of_advise() {
     assert_eq!(set.rear.stiffness, best.values[0]);
     // The grid is of the other inputs: applying one of its designs keeps it judged.
     assert!(
-        !texts(&mut h)
+        !common::texts(&mut h)
             .iter()
             .any(|t| t.starts_with("judging designs…"))
     );
@@ -103,7 +98,7 @@ fn a_click_on_the_curve_applies_the_design_under_it() {
     let at = egui::pos2(0.5 * (edge(0) + edge(2)), 0.5 * (edge(1) + edge(3)));
     h.event(egui::Event::PointerMoved(at));
     h.run_steps(2);
-    let readout = texts(&mut h)
+    let readout = common::texts(&mut h)
         .into_iter()
         .find(|t| t.ends_with("click to apply"))
         .expect("hovering reads the design under the pointer");
@@ -111,18 +106,14 @@ fn a_click_on_the_curve_applies_the_design_under_it() {
     // Off the chart, no design is read (egui_plot maps the pointer wherever it is).
     h.event(egui::Event::PointerMoved(egui::pos2(5.0, 5.0)));
     h.run_steps(2);
-    assert!(!texts(&mut h).iter().any(|t| t.ends_with("click to apply")));
+    assert!(
+        !common::texts(&mut h)
+            .iter()
+            .any(|t| t.ends_with("click to apply"))
+    );
     h.event(egui::Event::PointerMoved(at));
     h.run_steps(2);
-    for pressed in [true, false] {
-        h.event(egui::Event::PointerButton {
-            pos: at,
-            button: egui::PointerButton::Primary,
-            pressed,
-            modifiers: egui::Modifiers::NONE,
-        });
-        h.run_steps(1);
-    }
+    common::click_at(&mut h, at);
     h.run_steps(2);
     let k = h.state().live.scenario().braces.front.stiffness;
     let grid = default_space().axes[0].values();

@@ -51,19 +51,14 @@ fn the_scenario_as_set_lies_on_the_brace_chart() {
     }
 }
 
-fn texts(h: &mut egui_kittest::Harness<'static, BeamrideApp>) -> Vec<String> {
-    h.run_steps(1);
-    common::painted_texts(&h.output().shapes)
-        .into_iter()
-        .map(|t| t.text)
-        .collect()
-}
-
 /// Runs frames until the shown chart's sweep is done.
 fn until_swept(h: &mut egui_kittest::Harness<'static, BeamrideApp>) {
     for _ in 0..400 {
         h.run_steps(1);
-        if texts(h).iter().all(|t| !t.starts_with("computing…")) {
+        if common::texts(h)
+            .iter()
+            .all(|t| !t.starts_with("computing…"))
+        {
             return;
         }
     }
@@ -83,7 +78,7 @@ fn brace_forces_and_pins() {
     h.run_steps(2);
     h.get_by_label("brace force").click();
     h.run_steps(2);
-    let shown = texts(&mut h);
+    let shown = common::texts(&mut h);
     assert!(
         shown.iter().any(|t| t == "brace 1 force") && shown.iter().any(|t| t == "brace 2 force"),
         "{shown:?}"
@@ -99,7 +94,7 @@ fn brace_forces_and_pins() {
     h.state_mut().state.scenario.road.grade = RoadClass::C;
     h.run_steps(2);
     until_swept(&mut h);
-    let shown = texts(&mut h);
+    let shown = common::texts(&mut h);
     let pinned = "brace 1 force, pinned: grade B, 10 m/s, patch contact, k 1.0e8 N/m";
     assert!(shown.iter().any(|t| t == pinned), "{shown:?}");
     h.get_by_label_contains("× pinned: exact value over that of grade B");
@@ -117,7 +112,7 @@ fn brace_forces_and_pins() {
     h.get_by_label("Unpin curves").click();
     h.get_by_label("Unpin values").click();
     h.run_steps(2);
-    let shown = texts(&mut h);
+    let shown = common::texts(&mut h);
     assert!(
         !shown.iter().any(|t| t == pinned || t == "×2.00"),
         "{shown:?}"
@@ -140,7 +135,7 @@ fn time_plot_labels_read_their_grid_values() {
             .cloned()
             .collect()
     };
-    let at_start = texts(&mut h);
+    let at_start = common::texts(&mut h);
     assert_eq!(negative_zero(&at_start), Vec::<String>::new());
     assert!(
         at_start.iter().any(|t| t == "-0.5"),
@@ -150,7 +145,7 @@ fn time_plot_labels_read_their_grid_values() {
     for _ in 0..120 {
         h.run_steps(1);
     }
-    assert_eq!(negative_zero(&texts(&mut h)), Vec::<String>::new());
+    assert_eq!(negative_zero(&common::texts(&mut h)), Vec::<String>::new());
 }
 
 /// The brace chart's log axis labels every decade, or every other one, on a phone as on a
@@ -165,7 +160,7 @@ fn the_brace_chart_labels_its_decades_on_a_phone() {
         };
         let mut h = common::harness_of_size(BeamrideApp::new(state), w, 844.0);
         until_swept(&mut h);
-        let decades: Vec<i32> = texts(&mut h)
+        let decades: Vec<i32> = common::texts(&mut h)
             .iter()
             .filter_map(|t| t.strip_prefix("1e")?.parse().ok())
             .filter(|d| (5..=10).contains(d))
@@ -203,7 +198,7 @@ fn the_chart_reads_the_nearest_curve_at_the_pointer() {
     let at = egui::pos2(x_label.rect.center().x, y_label.rect.top());
     h.hover_at(at);
     h.run_steps(2);
-    let shown = texts(&mut h);
+    let shown = common::texts(&mut h);
     let readout = shown
         .iter()
         .find(|t| t.contains(": RMS ") && t.contains(" mm at "))
@@ -222,7 +217,7 @@ fn the_chart_reads_the_nearest_curve_at_the_pointer() {
     // Away from the plot, no readout.
     h.hover_at(egui::pos2(5.0, 5.0));
     h.run_steps(2);
-    assert!(!texts(&mut h).iter().any(|t| t.contains(": RMS ")));
+    assert!(!common::texts(&mut h).iter().any(|t| t.contains(": RMS ")));
 }
 
 /// The time axis labels several times all along the run, on a laptop and on a phone: its

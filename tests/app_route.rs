@@ -9,7 +9,7 @@ use beamride::app::{BeamrideApp, State};
 use beamride::physics::{RoadClass, route_report};
 use egui_kittest::kittest::Queryable;
 
-use crate::common::{harness, painted_texts};
+use crate::common::{click_at, harness, painted_texts};
 
 const ROUTE: &str = "#route.0.name=city&route.0.grade=C&route.0.speed=12&route.0.distance=3000\
      &route.1.name=site&route.1.grade=E&route.1.speed=5&route.1.distance=500";
@@ -96,15 +96,7 @@ fn a_click_on_the_strip_or_the_table_plays_that_leg() {
     let at = egui::pos2(right - 10.0, y);
     h.event(egui::Event::PointerMoved(at));
     h.run_steps(1);
-    for pressed in [true, false] {
-        h.event(egui::Event::PointerButton {
-            pos: at,
-            button: egui::PointerButton::Primary,
-            pressed,
-            modifiers: egui::Modifiers::NONE,
-        });
-        h.run_steps(1);
-    }
+    click_at(&mut h, at);
     h.run_steps(2);
     assert_eq!(h.state().live.scenario().run.speed, 5.0);
     // The table's leg number plays the other.

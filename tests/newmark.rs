@@ -7,6 +7,8 @@ use beamride::physics::{
     newmark_report_on, spectral_report,
 };
 
+use crate::common;
+
 /// A scenario whose measured run covers exactly one period of the road.
 fn one_period(dt: f64, duration: f64) -> (Scenario, RoadProfile) {
     let mut s = Scenario::default();
@@ -256,12 +258,7 @@ fn the_batched_observer_reads_every_channel_as_one_at_a_time_does() {
 /// part-way through a block, linear and with contacts that open.
 #[test]
 fn the_blocked_product_has_the_per_step_bits() {
-    let mut rough = Scenario::default();
-    rough.road.grade = RoadClass::D;
-    rough.run.speed = 20.0;
-    rough.contact.model = beamride::physics::ContactModel::Point;
-    rough.set_brace_stiffness(3e7);
-    for (s, unilateral) in [(Scenario::default(), false), (rough, true)] {
+    for (s, unilateral) in [(Scenario::default(), false), (common::rough(), true)] {
         let model = Model::new(&s).unwrap();
         let road = RoadProfile::generate(&s.road, 2000.0);
         let mut sim = Simulation::new(&model.structure, &model.input, 1e-3, &road, 0.0).unwrap();

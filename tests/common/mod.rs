@@ -152,3 +152,25 @@ pub fn switch<'a>(h: &'a Harness<'static, BeamrideApp>, name: &'a str) -> egui_k
     use egui_kittest::kittest::Queryable;
     h.get_by(|n| n.label().as_deref() == Some(name) && n.role() == Role::Button)
 }
+
+/// The texts the next frame paints.
+pub fn texts(h: &mut Harness<'static, BeamrideApp>) -> Vec<String> {
+    h.run_steps(1);
+    painted_texts(&h.output().shapes)
+        .into_iter()
+        .map(|t| t.text)
+        .collect()
+}
+
+/// A primary-button press and release at `at` (where the pointer already is), a frame each.
+pub fn click_at(h: &mut Harness<'static, BeamrideApp>, at: egui::Pos2) {
+    for pressed in [true, false] {
+        h.event(egui::Event::PointerButton {
+            pos: at,
+            button: egui::PointerButton::Primary,
+            pressed,
+            modifiers: egui::Modifiers::NONE,
+        });
+        h.run_steps(1);
+    }
+}
