@@ -283,6 +283,28 @@ fn verdict_text(space: &DesignSpace, p: &DesignPoint) -> String {
     text
 }
 
+/// The grid's chart, `height` points tall: a fixed view (no scroll or drag) and no label of
+/// egui_plot's own (the readout below it names the design under the pointer).
+fn grid_plot(ui: &egui::Ui, id: &str, height: f32) -> Plot<'static> {
+    Plot::new(id)
+        .width(plot_size::width(ui))
+        .height(height)
+        .allow_scroll(false)
+        .allow_drag(false)
+        .show_x(false)
+        .show_y(false)
+        .label_formatter(|_| None)
+}
+
+/// The pointer's position on the chart, only while it is over the chart (egui_plot maps the
+/// pointer wherever it is).
+fn pointer_over(plot: &egui_plot::PlotUi<'_>) -> Option<PlotPoint> {
+    plot.response()
+        .hovered()
+        .then(|| plot.pointer_coordinate())
+        .flatten()
+}
+
 /// Light to dark with the objective's fraction of its range (dark: least).
 fn ramp(t: f64) -> Color32 {
     let t = t.clamp(0.0, 1.0) as f32;
@@ -423,21 +445,14 @@ impl AdvisorView {
         let best = grid
             .best()
             .map(|b| [coordinate(v, b.values[0]), b.objective]);
-        let mut plot = Plot::new("advisor_curve")
-            .width(plot_size::width(ui))
-            .height(height)
+        let mut plot = grid_plot(ui, "advisor_curve", height)
             .x_axis_label(variable_label(v))
             .y_axis_label(plot_size::y_label(
                 criterion_label(&space.objective, live),
                 &short_label(&space.objective, live),
                 height,
             ))
-            .y_axis_formatter(|m, _| compact(m.value))
-            .allow_scroll(false)
-            .allow_drag(false)
-            .show_x(false)
-            .show_y(false)
-            .label_formatter(|_| None);
+            .y_axis_formatter(|m, _| compact(m.value));
         if v.geometric() {
             plot = plot_size::decades_x(plot)
                 .x_axis_formatter(|m, _| super::quantity::power_of_ten(m.value));
@@ -463,12 +478,7 @@ impl AdvisorView {
                         .color(Color32::from_rgb(200, 60, 40)),
                 );
             }
-            // Only over the chart: egui_plot maps the pointer wherever it is.
-            pointer = plot
-                .response()
-                .hovered()
-                .then(|| plot.pointer_coordinate())
-                .flatten();
+            pointer = pointer_over(plot);
         });
         self.hovered = pointer.and_then(|p| {
             xs.iter()
@@ -506,16 +516,9 @@ impl AdvisorView {
             .zip(value_in(ay.variable, live.scenario()))
             .map(|(x, y)| [cx(x), cy(y)]);
         let best = grid.best().map(|b| [cx(b.values[0]), cy(b.values[1])]);
-        let mut plot = Plot::new("advisor_map")
-            .width(plot_size::width(ui))
-            .height(height)
+        let mut plot = grid_plot(ui, "advisor_map", height)
             .x_axis_label(variable_label(ax.variable))
-            .y_axis_label(variable_label(ay.variable))
-            .allow_scroll(false)
-            .allow_drag(false)
-            .show_x(false)
-            .show_y(false)
-            .label_formatter(|_| None);
+            .y_axis_label(variable_label(ay.variable));
         if ax.variable.geometric() {
             plot = plot.x_axis_formatter(|m, _| super::quantity::power_of_ten(m.value));
         }
@@ -582,12 +585,7 @@ impl AdvisorView {
                         .color(Color32::from_rgb(230, 70, 40)),
                 );
             }
-            // Only over the chart: egui_plot maps the pointer wherever it is.
-            pointer = plot
-                .response()
-                .hovered()
-                .then(|| plot.pointer_coordinate())
-                .flatten();
+            pointer = pointer_over(plot);
         });
         self.hovered = pointer.and_then(|p: PlotPoint| {
             cells
