@@ -25,6 +25,12 @@ use super::view::{View, ViewFrame};
 const CURVE_STEPS: usize = 41;
 /// Grid values of each variable of a map.
 const MAP_STEPS: usize = 11;
+/// Height of a tornado row, points: a small text line and a gap.
+const TORNADO_ROW_HEIGHT: f32 = 15.0;
+/// Height of the tornado's axis and its label, points.
+const TORNADO_AXIS_HEIGHT: f32 = 40.0;
+/// The least height of the curve or map beside a tornado, points.
+const MIN_CHART_HEIGHT: f32 = 120.0;
 
 /// A limit the tab offers, with its default value.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -615,9 +621,22 @@ impl AdvisorView {
             let c = 100.0 * (p.objective / reference - 1.0);
             if c.is_finite() { c } else { 0.0 }
         };
-        let n = sensitivity.rows.len();
-        let extent = sensitivity
-            .rows
+        // The inputs that swing it most (the rows come sorted so), as many as have a text line
+        // each in `height`: names drawn closer would overlap.
+        let fit = |h: f32| {
+            ((h - TORNADO_AXIS_HEIGHT) / TORNADO_ROW_HEIGHT)
+                .floor()
+                .max(1.0) as usize
+        };
+        // Rows left out leave a line below the chart to say so.
+        let height = if fit(height) < sensitivity.rows.len() {
+            height - TORNADO_ROW_HEIGHT
+        } else {
+            height
+        };
+        let rows = &sensitivity.rows[..sensitivity.rows.len().min(fit(height))];
+        let n = rows.len();
+        let extent = rows
             .iter()
             .flat_map(|r| r.at.iter().map(change))
             .fold(1.0f64, |m, c| m.max(c.abs()));
@@ -629,8 +648,7 @@ impl AdvisorView {
                 Color32::from_rgb(70, 120, 190)
             }
         };
-        let bars: Vec<Bar> = sensitivity
-            .rows
+        let bars: Vec<Bar> = rows
             .iter()
             .enumerate()
             .flat_map(|(i, r)| {
@@ -648,8 +666,7 @@ impl AdvisorView {
             .collect();
         // Each input named at the chart's left, clear of the bars.
         let left = -1.1 * extent;
-        let labels: Vec<(PlotPoint, String)> = sensitivity
-            .rows
+        let labels: Vec<(PlotPoint, String)> = rows
             .iter()
             .enumerate()
             .map(|(i, r)| (PlotPoint::new(left, (n - 1 - i) as f64), r.input.clone()))
@@ -681,6 +698,12 @@ impl AdvisorView {
                     );
                 }
             });
+        if n < sensitivity.rows.len() {
+            ui.weak(format!(
+                "the {n} inputs that move it most of {}; a taller window shows them all",
+                sensitivity.rows.len()
+            ));
+        }
     }
 }
 
@@ -777,8 +800,14 @@ impl View for AdvisorView {
             self.tornado = None;
         }
         let full = plot_size::remaining_height(ui, 80.0) - 44.0;
-        let (chart_height, tornado_height) = match self.tornado {
-            Some(_) => (0.6 * full, 0.4 * full),
+        // The tornado at least a text line a row (its inputs' names must not overlap), taken
+        // from the chart down to the chart's own least height.
+        let (chart_height, tornado_height) = match &self.tornado {
+            Some((_, t)) => {
+                let rows = TORNADO_ROW_HEIGHT * t.rows.len() as f32 + TORNADO_AXIS_HEIGHT;
+                let tornado = (0.4 * full).max(rows).min(full - MIN_CHART_HEIGHT);
+                (full - tornado, tornado)
+            }
             None => (full, 0.0),
         };
         if space.axes.len() == 1 {
