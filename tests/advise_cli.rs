@@ -53,9 +53,11 @@ fn the_advised_braces_keep_the_clearance_by_the_trip_command() {
     let total = channel(&trip, "brace2.force")["expected_peak_total"]
         .as_f64()
         .unwrap();
-    assert!(rel <= 0.1 && rel > 0.0999, "{rel}");
+    // To the spectral integral's tolerance on an RMS (5e-5): the advisor integrates only the
+    // channels its criteria read, the trip report all of them, on panels refined for those.
+    assert!(rel <= 0.1 * (1.0 + 5e-5) && rel > 0.0999, "{rel}");
     assert!(
-        (total / force - 1.0).abs() < 1e-12,
+        (total / force - 1.0).abs() < 5e-5,
         "{total} against {force}"
     );
     // Every grid design beats it only by breaking the limit.

@@ -10,6 +10,11 @@ use beamride::physics::{
     drawn_scenario, sensitivity, spectral_report, standard_draws, uncertainty, wilson_interval,
 };
 
+/// The spectral integral's bound on an RMS and what is read from it (1e-4 on a variance): the
+/// advisor integrates only the channels its criteria read, the trip report every channel, so
+/// the two agree to it and not to the bit.
+const QUADRATURE: f64 = 5e-5;
+
 fn overhang(s: &Scenario, steps: usize) -> DesignAxis {
     DesignAxis {
         variable: DesignVariable::SupportOverhang,
@@ -73,7 +78,9 @@ fn the_recommended_design_keeps_its_limits_by_the_trip_reports_own_numbers() {
     let space = clearance_space(0.1);
     let advice = advise(&s, &space).unwrap();
     let best = advice.best.clone().unwrap();
-    // The ordinary trip report of that design gives the same numbers: the limit holds, barely
+    // The ordinary trip report of that design gives the same numbers (to the spectral
+    // integral's tolerance: the advisor integrates only the channels its criteria read, the
+    // report every channel, on panels refined for them): the limit holds, barely
     // (it is the active one), and the objective is the rear brace's expected largest force.
     let design = apply_design(&s, &space.axes, &best.values);
     let trip = spectral_report(&Model::new(&design).unwrap())
@@ -87,13 +94,13 @@ fn the_recommended_design_keeps_its_limits_by_the_trip_reports_own_numbers() {
         .expected_peak_total
         .unwrap();
     assert!(
-        (rel - best.limited[0]).abs() <= 1e-12 * rel,
+        (rel - best.limited[0]).abs() <= QUADRATURE * rel,
         "{rel} against {}",
         best.limited[0]
     );
-    assert!((force - best.objective).abs() <= 1e-12 * force);
+    assert!((force - best.objective).abs() <= QUADRATURE * force);
     assert!(
-        rel <= 0.1 && rel > 0.1 * (1.0 - 1e-3),
+        rel <= 0.1 * (1.0 + QUADRATURE) && rel > 0.1 * (1.0 - 1e-3),
         "{rel}: the limit is active"
     );
     // One grid step toward the infeasible side (softer) breaks it; toward the other it holds
@@ -218,6 +225,7 @@ fn each_sensitivity_end_is_the_design_judged_on_that_changed_scenario() {
     let best = advise(&s, &space).unwrap().best.unwrap();
     let sens = sensitivity(&s, &space, &best.values);
     assert_eq!(sens.reference.objective, best.objective);
+    let close = |a: f64, b: f64| assert!((a - b).abs() <= QUADRATURE * b.abs(), "{a} against {b}");
     assert_eq!(sens.rows.len(), 9);
     // Largest swing first.
     let swings: Vec<f64> = sens.rows.iter().map(|r| r.swing(best.objective)).collect();
@@ -237,17 +245,17 @@ fn each_sensitivity_end_is_the_design_judged_on_that_changed_scenario() {
     };
     let row = |name: &str| sens.rows.iter().find(|r| r.input == name).unwrap();
     let faster = judged(&|d: &mut Scenario| d.run.speed *= 1.0 + SPEED_RANGE);
-    assert_eq!(row("speed").at[1].objective, faster);
+    close(row("speed").at[1].objective, faster);
     let softer = judged(&|d: &mut Scenario| {
         for a in &mut d.vehicle.axles {
             a.suspension_stiffness *= 1.0 - SPRING_RANGE;
         }
     });
-    assert_eq!(row("suspension stiffness").at[0].objective, softer);
+    close(row("suspension stiffness").at[0].objective, softer);
     let modal = judged(&|d: &mut Scenario| d.beam.damping_model = DampingModel::Modal);
     let models = row("beam damping model");
     assert_eq!(models.ends[1], "modal");
-    assert_eq!(models.at[1].objective, modal);
+    close(models.at[1].objective, modal);
     // More beam damping, less force; less, more.
     let ratio = row("beam damping ratio");
     assert!(ratio.at[0].objective > best.objective && ratio.at[1].objective < best.objective);
@@ -386,4 +394,47 @@ fn the_least_strap_pretension_that_keeps_the_braces_from_going_slack() {
         e.contains("advise.strap-pretension") && e.contains("no tie-down straps"),
         "{e}"
     );
+}
+
+#[test]
+fn a_variable_the_objective_ignores_is_chosen_for_its_margin() {
+    // The worked design of docs/model.md §19: the bending stress barely depends on the straps'
+    // pretension (they pull at the supports, where they add little moment) while slack depends
+    // on it strongly. The advisor must not recommend wherever the stress's last figures dip,
+    // but the pretension that keeps the slack limit with most room.
+    let text = std::fs::read_to_string(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/docs/worked-design.toml"
+    ))
+    .unwrap();
+    let s = Scenario::from_toml(&text).unwrap();
+    let space = DesignSpace {
+        axes: vec![DesignAxis::parse("strap-pretension=0..4e4:11").unwrap()],
+        objective: Criterion::Stress,
+        limits: vec![DesignLimit::parse("slack-per-hour<=1").unwrap()],
+    };
+    let advice = advise(&s, &space).unwrap();
+    let best = advice.best.clone().unwrap();
+    let feasible: Vec<_> = advice.grid.iter().filter(|p| p.feasible).collect();
+    let (lo, hi) = feasible.iter().fold((f64::MAX, 0.0f64), |(lo, hi), p| {
+        (lo.min(p.objective), hi.max(p.objective))
+    });
+    assert!(feasible.len() >= 2, "{} feasible", feasible.len());
+    assert!(
+        hi - lo <= beamride::physics::INDIFFERENT_FRACTION * lo,
+        "the stress moves {lo}..{hi}: not a case of an indifferent objective"
+    );
+    assert_eq!(advice.indifferent, [true]);
+    // The app's grid (no refinement) chooses the same way.
+    let tab = beamride::physics::best_judged(advice.grid.iter()).unwrap();
+    for p in &feasible {
+        assert!(best.margins[0] >= p.margins[0], "{p:?} beats {best:?}");
+        assert!(
+            tab.margins[0] >= p.margins[0],
+            "{p:?} beats the tab's {tab:?}"
+        );
+    }
+    // A variable the objective does care about is not taken for an indifferent one.
+    let cares = advise(&Scenario::default(), &clearance_space(0.1)).unwrap();
+    assert_eq!(cares.indifferent, [false]);
 }

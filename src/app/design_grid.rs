@@ -8,7 +8,7 @@
 
 use web_time::Instant;
 
-use crate::physics::{DesignPoint, DesignSpace, Scenario, apply_design};
+use crate::physics::{DesignPoint, DesignSpace, Scenario, apply_design, best_judged};
 
 use super::sweep::Work;
 use super::sweep_worker::{DesignJob, DesignRow, DesignTask, ProfilePoints};
@@ -141,13 +141,10 @@ impl DesignGrid {
             .map(|(v, p)| (v.as_slice(), p.as_ref()))
     }
 
-    /// The grid design judged best so far: the least objective among the feasible ones.
+    /// The grid design judged best so far: the least objective among the feasible ones, or
+    /// the most margin where the objective does not care (`best_judged`).
     pub fn best(&self) -> Option<&DesignPoint> {
-        self.points
-            .iter()
-            .flatten()
-            .filter(|p| p.feasible && p.objective.is_finite())
-            .min_by(|a, b| a.objective.total_cmp(&b.objective))
+        best_judged(self.points.iter().flatten())
     }
 
     /// The number of values of each axis (columns, rows; one row for a curve).
@@ -196,12 +193,7 @@ mod tests {
             assert_eq!(a.objective.to_bits(), b.objective.to_bits());
             assert_eq!(a.feasible, b.feasible);
         }
-        let best = advice
-            .grid
-            .iter()
-            .filter(|p| p.feasible)
-            .min_by(|a, b| a.objective.total_cmp(&b.objective));
-        assert_eq!(grid.best(), best);
+        assert_eq!(grid.best(), best_judged(advice.grid.iter()));
     }
 
     /// Applying a grid design (a change of the varied variable only) keeps the verdicts;

@@ -55,7 +55,8 @@ pub use model::static_shape::{STATIC_SHAPE_INTERVALS, StaticShape};
 pub use model::statics::Statics;
 pub use model::{Connection, ConnectionKind, Structure};
 pub use output::advisor::{
-    Advice, DesignPoint, FLAT_FRACTION, REFINE_ROUNDS, advise, apply_design, evaluate_design,
+    Advice, DesignPoint, FLAT_FRACTION, INDIFFERENT_FRACTION, REFINE_ROUNDS, advise, apply_design,
+    best_judged, evaluate_design,
 };
 pub use output::channels::{
     Channel, ChannelBasis, Location, ObservationPoint, Quantity, standard_channels,

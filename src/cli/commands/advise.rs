@@ -152,7 +152,13 @@ pub fn advice_page(s: &Scenario, advice: &Advice) -> String {
             );
             limits(best, &mut out);
             // An optimum on the edge of the range searched may lie beyond it.
-            for (a, &v) in space.axes.iter().zip(&best.values) {
+            for ((a, &v), _) in space
+                .axes
+                .iter()
+                .zip(&best.values)
+                .zip(&advice.indifferent)
+                .filter(|(_, indifferent)| !**indifferent)
+            {
                 let bound = if v <= a.from {
                     Some("lower")
                 } else if v >= a.to {
@@ -167,6 +173,19 @@ pub fn advice_page(s: &Scenario, advice: &Advice) -> String {
                         a.variable.name()
                     );
                 }
+            }
+            for (a, _) in space
+                .axes
+                .iter()
+                .zip(&advice.indifferent)
+                .filter(|(_, i)| **i)
+            {
+                out += &format!(
+                    "- {} barely moves the objective (less than {} % over its feasible range): \
+                     its value is the one that keeps the limits with most margin\n",
+                    a.variable.name(),
+                    100.0 * crate::physics::INDIFFERENT_FRACTION
+                );
             }
             out += "\n| variable | feasible range (the others held) | within 5 % of the best |\n|---|---|---|\n";
             for (i, a) in space.axes.iter().enumerate() {

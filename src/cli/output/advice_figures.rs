@@ -9,7 +9,7 @@ use anyhow::{Context as _, anyhow};
 use plotters::coord::types::RangedCoordf64;
 use plotters::prelude::*;
 
-use super::svg::number_label;
+use super::svg::{number_label, tick_label};
 use crate::physics::{Advice, DesignAxis, DesignPoint, Sensitivity};
 
 /// Writes the CSV and the SVG; returns their paths.
@@ -61,6 +61,7 @@ fn unit_key(a: &DesignAxis) -> &'static str {
     match a.variable.unit() {
         "N/m" => "n_per_m",
         "N·s/m" => "n_s_per_m",
+        "N" => "n",
         _ => "m",
     }
 }
@@ -138,8 +139,14 @@ fn draw_curve(advice: &Advice, path: &Path) -> DrawResult {
         .fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), p| {
             (lo.min(p.1), hi.max(p.1))
         });
-    let (y0, y1) = if y0.is_finite() && y1 > y0 {
+    // The axis spans at least 2 % of the objective: a flatter curve is drawn flat, not
+    // magnified until the integral's last figures look like a landscape.
+    let least_span = 0.02 * y0.abs().max(y1.abs());
+    let (y0, y1) = if y0.is_finite() && y1 - y0 >= least_span && y1 > y0 {
         (y0 - 0.05 * (y1 - y0), y1 + 0.05 * (y1 - y0))
+    } else if y0.is_finite() && least_span > 0.0 {
+        let mid = 0.5 * (y0 + y1);
+        (mid - 0.5 * least_span, mid + 0.5 * least_span)
     } else {
         (0.0, 1.0)
     };
@@ -151,7 +158,7 @@ fn draw_curve(advice: &Advice, path: &Path) -> DrawResult {
         .x_desc(format!("{} [{}]", a.variable.name(), a.variable.unit()))
         .y_desc(advice.space.objective.name())
         .x_label_formatter(&|u: &f64| tick(a, *u))
-        .y_label_formatter(&|v: &f64| number_label(*v))
+        .y_label_formatter(&|v: &f64| tick_label(*v, y1 - y0))
         .label_style(("sans-serif", 13))
         .light_line_style(RGBColor(235, 235, 235))
         .draw()?;

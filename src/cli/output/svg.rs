@@ -327,9 +327,46 @@ pub(crate) fn number_label(v: f64) -> String {
     }
 }
 
+/// A tick label on an axis spanning `span`: [`number_label`]'s form with as many figures as
+/// ticks a tenth of the span apart need to read apart (a stress axis from 13.49 to 13.52 MPa
+/// otherwise labels every tick "1.3e7").
+pub(crate) fn tick_label(v: f64, span: f64) -> String {
+    let a = v.abs();
+    if a == 0.0 || !span.is_finite() || span <= 0.0 {
+        return number_label(v);
+    }
+    // The decimal place of a tick step: the last figure a label must show.
+    let last = (span / 10.0).log10().floor();
+    if !(1e-3..1e5).contains(&a) {
+        let e = a.log10().floor();
+        let figures = (e - last).clamp(1.0, 8.0) as usize;
+        let m = v / 10f64.powf(e);
+        if (m.abs() - 1.0).abs() < 1e-9 && figures <= 1 {
+            return number_label(v);
+        }
+        format!("{m:.figures$}e{e}")
+    } else {
+        let decimals = (-last).clamp(4.0, 12.0) as usize;
+        let s = format!("{v:.decimals$}");
+        s.trim_end_matches('0').trim_end_matches('.').to_owned()
+    }
+}
+
 #[cfg(test)]
 mod tests {
-    use super::number_label;
+    use super::{number_label, tick_label};
+
+    #[test]
+    fn ticks_on_a_narrow_axis_read_apart() {
+        let labels: Vec<String> = (0..4)
+            .map(|i| tick_label(1.349e7 + 1e4 * i as f64, 3e4))
+            .collect();
+        assert_eq!(labels, ["1.3490e7", "1.3500e7", "1.3510e7", "1.3520e7"]);
+        assert_eq!(tick_label(3e6, 1e7), "3.0e6");
+        assert_eq!(tick_label(1e8, 1e9), "1e8");
+        assert_eq!(tick_label(1.00002, 1e-4), "1.00002");
+        assert_eq!(tick_label(0.25, 1.0), "0.25");
+    }
 
     #[test]
     fn tick_labels_read_well() {

@@ -15,9 +15,10 @@ use crate::physics::error::ScenarioError;
 use crate::physics::model::Structure;
 use crate::physics::model::static_shape::StaticShape;
 use crate::physics::model::statics::Statics;
-use crate::physics::output::channels::Quantity;
-use crate::physics::output::route::{RouteReport, route_report};
-use crate::physics::output::trip::HOUR;
+use crate::physics::output::channels::{Channel, Quantity};
+use crate::physics::output::model::Model;
+use crate::physics::output::route::{RouteReport, route_report_of};
+use crate::physics::output::trip::{HOUR, critical_event};
 use crate::physics::scenario::design::{Criterion, DesignAxis, DesignSpace, DesignVariable};
 use crate::physics::scenario::{Leg, Scenario, Strap};
 
@@ -26,6 +27,10 @@ use crate::physics::scenario::{Leg, Scenario, Strap};
 pub const REFINE_ROUNDS: usize = 10;
 /// The optimum is "flat" over the range within this fraction of the best objective.
 pub const FLAT_FRACTION: f64 = 0.05;
+/// A variable whose feasible values move the objective by less than this fraction of it is one
+/// the objective does not care about (a hundredth: far inside what the model's assumptions move
+/// it by, `docs/model.md` §19).
+pub const INDIFFERENT_FRACTION: f64 = 0.01;
 /// Bisections of each edge of a range: to a 1/4096 of a grid step.
 pub const EDGE_BISECTIONS: usize = 12;
 /// Grid cells refined at most: the best local optima and limit crossings (see
@@ -82,6 +87,10 @@ pub struct Advice {
     /// Each variable's range through the recommended design within [`FLAT_FRACTION`] of its
     /// objective (and feasible), the others held.
     pub flat_range: Vec<Option<(f64, f64)>>,
+    /// Each variable the objective does not care about: it changes by less than
+    /// [`INDIFFERENT_FRACTION`] over the variable's feasible range through the recommended
+    /// design, whose value of it is then the one that keeps the limits with most margin.
+    pub indifferent: Vec<bool>,
     /// Designs evaluated in all.
     pub evaluations: usize,
 }
@@ -140,11 +149,29 @@ fn judged_route(s: &Scenario) -> Scenario {
 struct Answers {
     route: Option<RouteReport>,
     shape: Option<StaticShape>,
+    /// The scenario the route was judged on (its whole channel list names a missing one).
+    judged: Scenario,
+}
+
+/// Whether criterion `c` reads channel `ch` of a scenario whose tensile strength is
+/// `tensile_strength` (the static criteria read none): the route is integrated for those alone.
+fn reads(c: &Criterion, ch: &Channel, tensile_strength: Option<f64>) -> bool {
+    match c {
+        Criterion::Stress | Criterion::Damage => ch.quantity == Quantity::BendingStress,
+        Criterion::Peak(id) | Criterion::Total(id) => ch.id == *id,
+        Criterion::LiftOff => critical_event(ch.quantity, tensile_strength).is_some(),
+        Criterion::SlackPerHour => critical_event(ch.quantity, tensile_strength) == Some("slack"),
+        Criterion::StaticMoment
+        | Criterion::StaticDeflection
+        | Criterion::EndSlope
+        | Criterion::LengthChange => false,
+    }
 }
 
 impl Answers {
     fn of(
         s: &Scenario,
+        criteria: &[&Criterion],
         needs_route: bool,
         needs_shape: bool,
         needs_sections: bool,
@@ -157,7 +184,11 @@ impl Answers {
             let statics = Statics::solve(&structure)?;
             judged.add_points(&StaticShape::of(&structure, &statics).moment_peaks());
         }
-        let route = needs_route.then(|| route_report(&judged)).transpose()?;
+        let tensile_strength = s.beam.section.tensile_strength;
+        let keep = |ch: &Channel| criteria.iter().any(|c| reads(c, ch, tensile_strength));
+        let route = needs_route
+            .then(|| route_report_of(&judged, &keep))
+            .transpose()?;
         let shape = if needs_shape {
             let structure = Structure::new(s)?;
             let statics = Statics::solve(&structure)?;
@@ -165,7 +196,11 @@ impl Answers {
         } else {
             None
         };
-        Ok(Self { route, shape })
+        Ok(Self {
+            route,
+            shape,
+            judged,
+        })
     }
 
     /// The value of `c`.
@@ -196,11 +231,14 @@ impl Answers {
                 field: format!("advise.{}", c.name()),
                 message: format!(
                     "no channel {id:?}: the channels are {}",
-                    r.channels
-                        .iter()
-                        .map(|c| c.id.as_str())
-                        .collect::<Vec<_>>()
-                        .join(", ")
+                    Model::new(&self.judged)
+                        .map(|m| m
+                            .channels()
+                            .iter()
+                            .map(|c| c.id.clone())
+                            .collect::<Vec<_>>()
+                            .join(", "))
+                        .unwrap_or_default()
                 ),
             })
         };
@@ -282,7 +320,10 @@ pub fn evaluate_design(base: &Scenario, space: &DesignSpace, values: &[f64]) -> 
     }
     let result = s
         .validate()
-        .and_then(|_| Answers::of(&s, needs_route, needs_shape, needs_sections))
+        .and_then(|_| {
+            let criteria: Vec<&Criterion> = criteria.clone().collect();
+            Answers::of(&s, &criteria, needs_route, needs_shape, needs_sections)
+        })
         .and_then(|a| {
             criteria
                 .map(|c| a.value(c))
@@ -344,6 +385,67 @@ pub(crate) fn evaluate_all(
 /// Whether `a` is a better feasible design than `b`.
 fn better(a: &DesignPoint, b: Option<&DesignPoint>) -> bool {
     a.feasible && b.is_none_or(|b| a.objective < b.objective)
+}
+
+/// A design's least margin (the limit nearest to breaking); −∞ when it has none to read.
+fn least_margin(p: &DesignPoint) -> f64 {
+    p.margins.iter().fold(f64::INFINITY, |m, &x| {
+        if x.is_nan() {
+            f64::NEG_INFINITY
+        } else {
+            m.min(x)
+        }
+    })
+}
+
+/// The best of designs already judged (the app's grid): the least objective among the feasible
+/// ones or, when they all lie within [`INDIFFERENT_FRACTION`] of it (the objective does not
+/// care), the one with the largest least margin, as [`advise`] chooses along a line.
+pub fn best_judged<'a>(designs: impl Iterator<Item = &'a DesignPoint>) -> Option<&'a DesignPoint> {
+    let feasible: Vec<&DesignPoint> = designs
+        .filter(|p| p.feasible && p.objective.is_finite())
+        .collect();
+    let least = feasible
+        .iter()
+        .copied()
+        .min_by(|a, b| a.objective.total_cmp(&b.objective))?;
+    let most = feasible
+        .iter()
+        .map(|p| p.objective)
+        .fold(least.objective, f64::max);
+    if feasible.len() > 1
+        && !least.margins.is_empty()
+        && most - least.objective <= INDIFFERENT_FRACTION * least.objective.abs()
+    {
+        feasible
+            .into_iter()
+            .max_by(|a, b| least_margin(a).total_cmp(&least_margin(b)))
+    } else {
+        Some(least)
+    }
+}
+
+/// On `line` (one variable's grid values through `best`, the others held), when the objective
+/// changes by less than [`INDIFFERENT_FRACTION`] of `best`'s over the feasible designs, the
+/// feasible design with the largest least margin; `None` when the objective cares.
+fn indifferent_choice(line: &[DesignPoint], best: &DesignPoint) -> Option<DesignPoint> {
+    let feasible: Vec<&DesignPoint> = line.iter().filter(|p| p.feasible).collect();
+    if feasible.len() < 2 {
+        return None;
+    }
+    let (lo, hi) = feasible
+        .iter()
+        .fold((best.objective, best.objective), |(lo, hi), p| {
+            (lo.min(p.objective), hi.max(p.objective))
+        });
+    (hi - lo <= INDIFFERENT_FRACTION * best.objective.abs())
+        .then(|| {
+            feasible
+                .into_iter()
+                .max_by(|a, b| least_margin(a).total_cmp(&least_margin(b)))
+        })
+        .flatten()
+        .cloned()
 }
 
 /// The coarse grid's designs, the first variable varying fastest.
@@ -519,6 +621,7 @@ pub fn advise(base: &Scenario, space: &DesignSpace) -> Result<Advice, ScenarioEr
             space: space.clone(),
             feasible_range: vec![None; space.axes.len()],
             flat_range: vec![None; space.axes.len()],
+            indifferent: vec![false; space.axes.len()],
             grid,
             best: None,
             nearest_miss: nearest,
@@ -534,13 +637,53 @@ pub fn advise(base: &Scenario, space: &DesignSpace) -> Result<Advice, ScenarioEr
         }
     }
 
+    // A variable the objective does not care about (it changes by less than
+    // [`INDIFFERENT_FRACTION`] over the variable's feasible grid values, the others held) is
+    // chosen for the limits instead: the value with the largest least margin. Otherwise the
+    // "optimum" is wherever the objective's last figures happen to dip.
+    let line_of = |best: &DesignPoint, d: usize| -> Vec<Vec<f64>> {
+        let axis = &space.axes[d];
+        (0..axis.steps)
+            .map(|i| {
+                let mut v = best.values.clone();
+                v[d] = axis.at(i as f64 / (axis.steps - 1) as f64);
+                v
+            })
+            .collect()
+    };
+    let mut lines: Vec<Vec<DesignPoint>> = Vec::new();
+    let mut indifferent = vec![false; space.axes.len()];
+    for (d, indifferent) in indifferent.iter_mut().enumerate() {
+        let line = evaluate_all(base, space, &line_of(&best, d));
+        evaluations += line.len();
+        if !space.limits.is_empty()
+            && let Some(choice) = indifferent_choice(&line, &best)
+        {
+            *indifferent = true;
+            if least_margin(&choice) > least_margin(&best) {
+                best = choice;
+            }
+        }
+        lines.push(line);
+    }
+    // The lines of the variables before one whose choice moved the design are re-drawn.
+    for (d, line) in lines.iter_mut().enumerate() {
+        let held = |p: &DesignPoint| {
+            (0..best.values.len()).all(|j| j == d || p.values[j] == best.values[j])
+        };
+        if !line.first().is_some_and(held) {
+            *line = evaluate_all(base, space, &line_of(&best, d));
+            evaluations += line.len();
+        }
+    }
+
     // Along each variable through the recommended design, the others held there: the run of
     // grid values around it that keeps the limits (and stays near the best), its edges found
     // by bisection.
     let mut feasible_range = Vec::new();
     let mut flat_range = Vec::new();
     let flat_limit = best.objective + FLAT_FRACTION * best.objective.abs();
-    for d in 0..space.axes.len() {
+    for (d, line) in lines.iter().enumerate() {
         let axis = &space.axes[d];
         let on_line = |t: f64| -> Vec<f64> {
             let mut v = best.values.clone();
@@ -550,12 +693,6 @@ pub fn advise(base: &Scenario, space: &DesignSpace) -> Result<Advice, ScenarioEr
         let ts: Vec<f64> = (0..axis.steps)
             .map(|i| i as f64 / (axis.steps - 1) as f64)
             .collect();
-        let line = evaluate_all(
-            base,
-            space,
-            &ts.iter().map(|&t| on_line(t)).collect::<Vec<_>>(),
-        );
-        evaluations += line.len();
         let t_best = axis.fraction(best.values[d]);
         for (keep, out) in [
             (
@@ -616,6 +753,7 @@ pub fn advise(base: &Scenario, space: &DesignSpace) -> Result<Advice, ScenarioEr
         nearest_miss: None,
         feasible_range,
         flat_range,
+        indifferent,
         evaluations,
     })
 }

@@ -330,7 +330,19 @@ pub fn spectral_report_with(
     model: &Model,
     solver: &SpectralSolver,
 ) -> Result<Report, ScenarioError> {
-    let channels = model.channels();
+    spectral_report_of(model, solver, &|_| true)
+}
+
+/// As [`spectral_report_with`] for the channels `keep` accepts only: what a question that reads
+/// two or three channels needs (the design advisor's criteria). Fewer channels refine the shared
+/// quadrature less, so the values differ from the whole report's within its tolerance.
+pub fn spectral_report_of(
+    model: &Model,
+    solver: &SpectralSolver,
+    keep: &(dyn Fn(&Channel) -> bool + Sync),
+) -> Result<Report, ScenarioError> {
+    let mut channels = model.channels();
+    channels.retain(|c| keep(c));
     let spectral = ChannelMoments::of(model, &channels, solver);
     let rms: Vec<f64> = spectral.moments.iter().map(|m| m.m0.sqrt()).collect();
     let mut report = Report::assemble(Method::Spectral, model, &channels, &rms, None);

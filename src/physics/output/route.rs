@@ -6,9 +6,10 @@
 
 use serde::Serialize;
 
+use super::channels::Channel;
 use super::fatigue::Damage;
 use super::model::Model;
-use super::report::spectral_report_with;
+use super::report::spectral_report_of;
 use super::trip::{EULER_GAMMA, TripChannel, TripReport};
 use crate::physics::error::ScenarioError;
 use crate::physics::model::Structure;
@@ -106,6 +107,14 @@ impl RouteReport {
 
 /// The route of `scenario` (its `route`, which must have at least one leg).
 pub fn route_report(scenario: &Scenario) -> Result<RouteReport, ScenarioError> {
+    route_report_of(scenario, &|_| true)
+}
+
+/// As [`route_report`] for the channels `keep` accepts only (see [`spectral_report_of`]).
+pub fn route_report_of(
+    scenario: &Scenario,
+    keep: &(dyn Fn(&Channel) -> bool + Sync),
+) -> Result<RouteReport, ScenarioError> {
     scenario.validate_route()?;
     // A leg changes only the road input (road and speed): the structure and its complex modes
     // are built once for the route.
@@ -116,7 +125,7 @@ pub fn route_report(scenario: &Scenario) -> Result<RouteReport, ScenarioError> {
             .leg_scenario(i)
             .ok_or_else(|| ScenarioError::Numerical(format!("route leg {i} is missing")))?;
         let model = Model::with_structure(&s, structure.clone())?;
-        let report = spectral_report_with(&model, &solver)?;
+        let report = spectral_report_of(&model, &solver, keep)?;
         let trip = report.trip.ok_or_else(|| {
             ScenarioError::Numerical(format!("route.{i}: the spectral trip statistics failed"))
         })?;

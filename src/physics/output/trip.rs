@@ -205,7 +205,10 @@ impl TripReport {
 }
 
 /// The event of a brace's or a tyre's total force changing sign.
-fn critical_event(quantity: Quantity, tensile_strength: Option<f64>) -> Option<&'static str> {
+pub(crate) fn critical_event(
+    quantity: Quantity,
+    tensile_strength: Option<f64>,
+) -> Option<&'static str> {
     match quantity {
         Quantity::BraceForce | Quantity::StrapForce => Some("slack"),
         Quantity::TyreForce | Quantity::HitchForce => Some("lift-off"),
