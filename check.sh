@@ -12,6 +12,41 @@ step "toolchain"
 rustup component add rustfmt clippy >/dev/null 2>&1 || rustup component add rustfmt clippy
 rustup target add wasm32-unknown-unknown >/dev/null 2>&1 || rustup target add wasm32-unknown-unknown
 
+# The system packages later steps need — Debian's lavapipe Vulkan driver (the snapshot tests
+# render with wgpu on the CPU), Chromium and binaryen (the page) — and the browser test's npm
+# packages are fetched in the background while the lints compile. One apt-get for all (apt takes
+# one at a time); should it fail, web/ci.sh and web/tools.sh try their own packages again.
+SUDO=""; [ "$(id -u)" = 0 ] || SUDO="sudo"
+missing=()
+ls /usr/share/vulkan/icd.d/lvp_icd*.json >/dev/null 2>&1 || missing+=(mesa-vulkan-drivers)
+if [ -f web/ci.sh ]; then
+  command -v chromium >/dev/null || missing+=(chromium)
+  command -v wasm-opt >/dev/null || missing+=(binaryen)
+fi
+FETCH_LOG=$(mktemp)
+FETCH_PIDS=()
+if [ ${#missing[@]} -gt 0 ]; then
+  step "installing ${missing[*]} from apt (in the background)"
+  ( $SUDO apt-get update && $SUDO env DEBIAN_FRONTEND=noninteractive apt-get install -y "${missing[@]}" ) \
+    >>"$FETCH_LOG" 2>&1 &
+  FETCH_PIDS+=($!)
+fi
+if [ -f web/package-lock.json ] && ! (cd web && npm ls --all >/dev/null 2>&1); then
+  step "npm ci for the browser test (in the background)"
+  (cd web && npm ci --no-audit --no-fund) >>"$FETCH_LOG" 2>&1 &
+  FETCH_PIDS+=($!)
+fi
+# Waits for the background installs; a failure is reported and left to the later steps.
+fetched() {
+  local failed=0
+  for pid in "${FETCH_PIDS[@]}"; do wait "$pid" || failed=1; done
+  FETCH_PIDS=()
+  if [ "$failed" = 1 ]; then
+    echo "== a background install failed (the later steps try again):" >&2
+    cat "$FETCH_LOG" >&2
+  fi
+}
+
 step "cargo fmt --check"
 cargo fmt --all -- --check
 
@@ -21,10 +56,9 @@ cargo clippy --all-targets -- -D warnings
 step "cargo clippy (wasm32 library)"
 cargo clippy --lib --target wasm32-unknown-unknown -- -D warnings
 
-# The snapshot tests render with wgpu on the CPU: Debian's lavapipe Vulkan driver.
+fetched
 if ! ls /usr/share/vulkan/icd.d/lvp_icd*.json >/dev/null 2>&1; then
   step "installing mesa-vulkan-drivers (lavapipe) for the snapshot tests"
-  SUDO=""; [ "$(id -u)" = 0 ] || SUDO="sudo"
   $SUDO apt-get update
   $SUDO env DEBIAN_FRONTEND=noninteractive apt-get install -y mesa-vulkan-drivers
 fi
