@@ -25,11 +25,21 @@ if [ -f web/ci.sh ]; then
 fi
 FETCH_LOG=$(mktemp)
 FETCH_PIDS=()
+# Exists once apt is done (the page's chain waits for it: binaryen, and apt takes one at a time).
+APT_DONE=$(mktemp -u)
 if [ ${#missing[@]} -gt 0 ]; then
   step "installing ${missing[*]} from apt (in the background)"
-  ( $SUDO apt-get update && $SUDO env DEBIAN_FRONTEND=noninteractive apt-get install -y "${missing[@]}" ) \
-    >>"$FETCH_LOG" 2>&1 &
+  (
+    rc=0
+    { $SUDO apt-get update &&
+      $SUDO env DEBIAN_FRONTEND=noninteractive apt-get install -y "${missing[@]}"; } \
+      >>"$FETCH_LOG" 2>&1 || rc=$?
+    touch "$APT_DONE"
+    exit "$rc"
+  ) &
   FETCH_PIDS+=($!)
+else
+  touch "$APT_DONE"
 fi
 if [ -f web/package-lock.json ] && ! (cd web && npm ls --all >/dev/null 2>&1); then
   step "npm ci for the browser test (in the background)"
@@ -50,11 +60,33 @@ fetched() {
 step "cargo fmt --check"
 cargo fmt --all -- --check
 
+# The page's chain (the wasm32 lints, the release wasm, the page) shares no build with the
+# native one: it runs beside it, in its own build directory (cargo locks a build directory per
+# build), on the core the native build leaves idle in its serial stretches (the library's front
+# end, each test binary's link). Its log is printed when it is waited for.
+PAGE_TARGET="$PWD/target/page"
+PAGE_LOG=$(mktemp)
+PAGE_PID=""
+if [ -f web/ci.sh ]; then
+  step "the page's chain (wasm32 lints, release wasm, page) in the background"
+  (
+    step "cargo clippy (wasm32 library)"
+    CARGO_TARGET_DIR="$PAGE_TARGET" cargo clippy --lib --target wasm32-unknown-unknown -- -D warnings
+    while [ ! -e "$APT_DONE" ]; do sleep 2; done
+    step "the page: web/build.sh"
+    CARGO_TARGET_DIR="$PAGE_TARGET" bash web/build.sh
+    step "the page's chain is done"
+  ) >"$PAGE_LOG" 2>&1 &
+  PAGE_PID=$!
+fi
+
 step "cargo clippy (native, all targets)"
 cargo clippy --all-targets -- -D warnings
 
-step "cargo clippy (wasm32 library)"
-cargo clippy --lib --target wasm32-unknown-unknown -- -D warnings
+if [ -z "$PAGE_PID" ]; then
+  step "cargo clippy (wasm32 library)"
+  cargo clippy --lib --target wasm32-unknown-unknown -- -D warnings
+fi
 
 fetched
 if ! ls /usr/share/vulkan/icd.d/lvp_icd*.json >/dev/null 2>&1; then
@@ -66,9 +98,16 @@ fi
 step "cargo test"
 cargo test
 
-if [ -f web/ci.sh ]; then
-  step "web build and browser test"
-  bash web/ci.sh
+if [ -n "$PAGE_PID" ]; then
+  step "waiting for the page's chain"
+  if ! wait "$PAGE_PID"; then
+    cat "$PAGE_LOG"
+    echo "== the page's chain failed (its log above)" >&2
+    exit 1
+  fi
+  sed 's/^/   page | /' "$PAGE_LOG"
+  step "web: the browser test of the page built"
+  BEAMRIDE_DIST="$PAGE_TARGET/web/dist" bash web/ci.sh
 else
   step "cargo build (wasm32 library)"
   cargo build --lib --release --target wasm32-unknown-unknown

@@ -24,9 +24,14 @@ if ! (cd web && npm ls --all >/dev/null 2>&1); then
   (cd web && npm ci --no-audit --no-fund)
 fi
 
-# 5. Build the page and the native CLI the test compares with.
-step "building the page"
-bash web/build.sh
+# 5. Build the page (unless BEAMRIDE_DIST names one built already: check.sh builds it beside
+#    the native tests) and the native CLI the test compares with.
+if [ -n "${BEAMRIDE_DIST:-}" ] && [ -f "$BEAMRIDE_DIST/index.html" ]; then
+  step "the page built already: $BEAMRIDE_DIST"
+else
+  step "building the page"
+  bash web/build.sh
+fi
 # The binary `cargo test` built for the CLI tests: `cargo build` would build it again with the
 # normal build's features (the test build unifies the dev-dependencies' features in), relinking
 # winit, egui and more. After `cargo test` this is a no-op.
