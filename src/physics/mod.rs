@@ -95,6 +95,7 @@ pub use output::warnings::{
     RMS_OVER_STATIC, SETTLING_DECAYS, SIGN_CHANGES_PER_HOUR, Warning, WarningKind, count_text,
     load_warnings, run_warnings, separation_summary, settling_time, slowest_decay, three_digits,
 };
+pub use output::weighting::{AnalogSection, FrequencyWeighting, WeightingFilter};
 pub use road_class::{REFERENCE_FREQUENCY, RoadClass};
 pub use scenario::{
     Axle, AxleGroup, BeamParams, Brace, BraceParams, ContactModel, ContactParams, Criterion,

@@ -15,3 +15,4 @@ pub mod studies;
 pub(crate) mod trip;
 pub(crate) mod uncertainty;
 pub(crate) mod warnings;
+pub(crate) mod weighting;
