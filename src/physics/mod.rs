@@ -7,7 +7,8 @@
 //!   field's one name), `road_class` (ISO 8608 classes), `measured_profile` (a road profile
 //!   read from CSV), `section` (the beam's cross-section, material and S–N curve), `scenario`
 //!   (every parameter, defaults from the paper's Table 1 with errata, validation), `eigen`
-//!   (generalised and state-space eigenproblems);
+//!   (generalised and state-space eigenproblems), `weighting` (frequency weightings such as
+//!   ISO 2631-1's `W_k`: a spectral gain and a discrete filter);
 //! - `model`: the structure alone — DOFs and linear forms, beam, vehicle, braces, Rayleigh
 //!   damping, statics, the functionals it offers, `M`, `K`, `C`;
 //! - `input`: the ISO 8608 road and its realisations (`fft`), the tyre contact, the road input
@@ -28,6 +29,7 @@ mod road_class;
 mod scenario;
 mod section;
 mod solve;
+mod weighting;
 
 pub use bound::{Bound, End, FieldPath};
 pub use eigen::{ComplexModes, Modes, undamped_modes};
@@ -95,7 +97,6 @@ pub use output::warnings::{
     RMS_OVER_STATIC, SETTLING_DECAYS, SIGN_CHANGES_PER_HOUR, Warning, WarningKind, count_text,
     load_warnings, run_warnings, separation_summary, settling_time, slowest_decay, three_digits,
 };
-pub use output::weighting::{AnalogSection, FrequencyWeighting, WeightingFilter};
 pub use road_class::{REFERENCE_FREQUENCY, RoadClass};
 pub use scenario::{
     Axle, AxleGroup, BeamParams, Brace, BraceParams, ContactModel, ContactParams, Criterion,
@@ -118,3 +119,4 @@ pub use solve::spectral::{
     DEFAULT_TOLERANCE, SpectralMoments, SpectralResult, SpectralSolver, StagedMoments,
 };
 pub use solve::unilateral::{ContactEvents, MAX_CONTACTS};
+pub use weighting::{AnalogSection, FrequencyWeighting, WeightingFilter};

@@ -15,4 +15,3 @@ pub mod studies;
 pub(crate) mod trip;
 pub(crate) mod uncertainty;
 pub(crate) mod warnings;
-pub(crate) mod weighting;
