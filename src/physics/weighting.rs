@@ -29,14 +29,16 @@ impl AnalogSection {
 
     /// Whether every root of the denominator has a negative real part (a stable section): a
     /// real polynomial of degree one or two is Hurwitz when its coefficients, down to its
-    /// degree, are all of one sign and none is zero.
+    /// degree, are all of one sign and none is zero; a nonzero constant has no roots.
     fn is_stable(&self) -> bool {
         let [a0, a1, a2] = self.a;
         let same = |x: &[f64]| x.iter().all(|&c| c > 0.0) || x.iter().all(|&c| c < 0.0);
         if a2 != 0.0 {
             same(&[a0, a1, a2])
+        } else if a1 != 0.0 {
+            same(&[a0, a1])
         } else {
-            a1 != 0.0 && same(&[a0, a1])
+            a0 != 0.0
         }
     }
 
@@ -180,14 +182,6 @@ impl FrequencyWeighting {
             sections.push(AnalogSection {
                 b: [gain, 0.0, 0.0],
                 a: [1.0, 0.0, 0.0],
-            });
-        }
-        // A constant section (no poles at all) has a0 alone: stable by construction.
-        let constant = sections.iter().all(|s| s.a == [1.0, 0.0, 0.0]);
-        if constant {
-            return Ok(Self {
-                name: name.to_owned(),
-                sections,
             });
         }
         Self::new(name, sections)

@@ -305,27 +305,20 @@ fn unreachable_static(c: &Criterion) -> Result<f64, ScenarioError> {
 /// objective and limits (what each grid point of [`advise`] is).
 pub fn evaluate_design(base: &Scenario, space: &DesignSpace, values: &[f64]) -> DesignPoint {
     let s = apply_design(base, &space.axes, values);
-    let criteria =
-        std::iter::once(&space.objective).chain(space.limits.iter().map(|l| &l.criterion));
-    let (mut needs_route, mut needs_shape) = (false, false);
+    let criteria: Vec<&Criterion> = std::iter::once(&space.objective)
+        .chain(space.limits.iter().map(|l| &l.criterion))
+        .collect();
     let needs_sections = criteria
-        .clone()
+        .iter()
         .any(|c| matches!(c, Criterion::Stress | Criterion::Damage));
-    for c in criteria.clone() {
-        if c.is_static() {
-            needs_shape = true;
-        } else {
-            needs_route = true;
-        }
-    }
+    let needs_shape = criteria.iter().any(|c| c.is_static());
+    let needs_route = criteria.iter().any(|c| !c.is_static());
     let result = s
         .validate()
-        .and_then(|_| {
-            let criteria: Vec<&Criterion> = criteria.clone().collect();
-            Answers::of(&s, &criteria, needs_route, needs_shape, needs_sections)
-        })
+        .and_then(|_| Answers::of(&s, &criteria, needs_route, needs_shape, needs_sections))
         .and_then(|a| {
             criteria
+                .iter()
                 .map(|c| a.value(c))
                 .collect::<Result<Vec<f64>, _>>()
         });
@@ -398,6 +391,29 @@ fn least_margin(p: &DesignPoint) -> f64 {
     })
 }
 
+/// Of `feasible` designs, when there are two or more and their objectives and `reference`
+/// all lie within [`INDIFFERENT_FRACTION`] of `reference` (the objective does not care), the
+/// one with the largest least margin.
+fn most_margin_if_indifferent<'a>(
+    feasible: &[&'a DesignPoint],
+    reference: f64,
+) -> Option<&'a DesignPoint> {
+    if feasible.len() < 2 {
+        return None;
+    }
+    let (lo, hi) = feasible.iter().fold((reference, reference), |(lo, hi), p| {
+        (lo.min(p.objective), hi.max(p.objective))
+    });
+    (hi - lo <= INDIFFERENT_FRACTION * reference.abs())
+        .then(|| {
+            feasible
+                .iter()
+                .copied()
+                .max_by(|a, b| least_margin(a).total_cmp(&least_margin(b)))
+        })
+        .flatten()
+}
+
 /// The best of designs already judged (the app's grid): the least objective among the feasible
 /// ones or, when they all lie within [`INDIFFERENT_FRACTION`] of it (the objective does not
 /// care), the one with the largest least margin, as [`advise`] chooses along a line.
@@ -409,20 +425,10 @@ pub fn best_judged<'a>(designs: impl Iterator<Item = &'a DesignPoint>) -> Option
         .iter()
         .copied()
         .min_by(|a, b| a.objective.total_cmp(&b.objective))?;
-    let most = feasible
-        .iter()
-        .map(|p| p.objective)
-        .fold(least.objective, f64::max);
-    if feasible.len() > 1
-        && !least.margins.is_empty()
-        && most - least.objective <= INDIFFERENT_FRACTION * least.objective.abs()
-    {
-        feasible
-            .into_iter()
-            .max_by(|a, b| least_margin(a).total_cmp(&least_margin(b)))
-    } else {
-        Some(least)
+    if least.margins.is_empty() {
+        return Some(least);
     }
+    most_margin_if_indifferent(&feasible, least.objective).or(Some(least))
 }
 
 /// On `line` (one variable's grid values through `best`, the others held), when the objective
@@ -430,22 +436,7 @@ pub fn best_judged<'a>(designs: impl Iterator<Item = &'a DesignPoint>) -> Option
 /// feasible design with the largest least margin; `None` when the objective cares.
 fn indifferent_choice(line: &[DesignPoint], best: &DesignPoint) -> Option<DesignPoint> {
     let feasible: Vec<&DesignPoint> = line.iter().filter(|p| p.feasible).collect();
-    if feasible.len() < 2 {
-        return None;
-    }
-    let (lo, hi) = feasible
-        .iter()
-        .fold((best.objective, best.objective), |(lo, hi), p| {
-            (lo.min(p.objective), hi.max(p.objective))
-        });
-    (hi - lo <= INDIFFERENT_FRACTION * best.objective.abs())
-        .then(|| {
-            feasible
-                .into_iter()
-                .max_by(|a, b| least_margin(a).total_cmp(&least_margin(b)))
-        })
-        .flatten()
-        .cloned()
+    most_margin_if_indifferent(&feasible, best.objective).cloned()
 }
 
 /// The coarse grid's designs, the first variable varying fastest.
